@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.25)
+project(incontact VERSION 0.1.0 LANGUAGES C CXX)
+
+# C++17 without GNU extensions: with gnu++17 Eigen's blocked paths use alloca
+# (../shared/notes/embedded.md).
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(INCONTACT_HOST "Build the host parts (port, sim, CLI)" ON)
+option(INCONTACT_BUILD_TESTS "Build the tests" ON)
+option(INCONTACT_BUILD_BENCH "Build the benchmarks" ON)
+option(INCONTACT_BUILD_SIM "Build the ODE simulator and the CLI" ON)
+option(INCONTACT_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+
+include(toolchain/cmake/warnings.cmake)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+add_subdirectory(core)
+if(INCONTACT_HOST)
+  add_subdirectory(port)
+  if(INCONTACT_BUILD_SIM)
+    add_subdirectory(sim)
+  endif()
+endif()
+if(INCONTACT_BUILD_TESTS OR INCONTACT_FUZZ OR INCONTACT_BUILD_BENCH)
+  include(CTest)
+  add_subdirectory(tests)
+endif()
+
+# Install and package config: find_package(incontact) from an install prefix.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(EXPORT incontactTargets NAMESPACE incontact::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/incontact)
+configure_package_config_file(toolchain/cmake/incontactConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/incontactConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/incontact)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/incontactConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/incontactConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/incontactConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/incontact)

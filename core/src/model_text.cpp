@@ -1,0 +1,1 @@
+// Text scanning and formatting for the model file (see model_file.hpp).

@@ -1,0 +1,17 @@
+# Tests by area; each area owns its folder.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# incontact_add_test(NAME SOURCES... [LIBS ...] [LABELS ...]): one GoogleTest executable.
+function(incontact_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES} ${T_UNPARSED_ARGUMENTS})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main incontact_warnings)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
+endfunction()
+
+foreach(area support core learn sim port target fuzz bench install golden)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+    add_subdirectory(${area})
+  endif()
+endforeach()
