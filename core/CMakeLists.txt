@@ -15,3 +15,8 @@ include(GNUInstallDirs)
 install(TARGETS incontact_core EXPORT incontactTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/incontact DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+# Offline learning (host-side, caller-provided fixed-capacity storage) in its own library.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/learn/CMakeLists.txt)
+  add_subdirectory(learn)
+endif()

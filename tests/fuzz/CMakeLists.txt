@@ -1,0 +1,18 @@
+# libFuzzer targets: every fuzz_<name>.cpp is one target, run by toolchain/test.d/30-fuzz.sh
+# for a bounded time from the seed corpus in corpus/<name>/.
+if(NOT INCONTACT_FUZZ)
+  return()
+endif()
+file(GLOB fuzz_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp)
+foreach(src ${fuzz_sources})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(${name} PRIVATE incontact::core)
+  foreach(lib incontact_port incontact_learn)
+    if(TARGET ${lib})
+      target_link_libraries(${name} PRIVATE ${lib})
+    endif()
+  endforeach()
+endforeach()
