@@ -1,6 +1,7 @@
 # incontact::core: the no-heap library (Eigen fixed-size only, no exceptions, no RTTI).
 add_library(incontact_core STATIC
   src/model_text.cpp
+  src/model_text_write.cpp
 )
 add_library(incontact::core ALIAS incontact_core)
 set_target_properties(incontact_core PROPERTIES EXPORT_NAME core)

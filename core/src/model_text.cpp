@@ -1,1 +1,121 @@
-// Text scanning and formatting for the model file (see model_file.hpp).
+// Text scanning and number parsing for the model file (see model_file.hpp).
+#include "incontact/model_text.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstring>
+
+namespace incontact::text {
+
+namespace {
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r'; }
+}  // namespace
+
+bool Reader::next(Line& line) {
+  while (pos_ < end_) {
+    const char* eol = pos_;
+    while (eol < end_ && *eol != '\n') ++eol;
+    ++line_;
+    const char* p = pos_;
+    const char* stop = p;
+    while (stop < eol && *stop != '#') ++stop;  // a comment runs to the end of the line
+    pos_ = eol < end_ ? eol + 1 : eol;
+
+    line.number = line_;
+    line.count = 0;
+    bool have_key = false;
+    while (p < stop) {
+      while (p < stop && is_space(*p)) ++p;
+      if (p >= stop) break;
+      const char* b = p;
+      while (p < stop && !is_space(*p)) ++p;
+      if (!have_key) {
+        line.key = {b, p};
+        have_key = true;
+      } else {
+        if (line.count < kMaxTokens) line.tokens[line.count] = {b, p};
+        ++line.count;
+      }
+    }
+    if (have_key) return true;
+  }
+  return false;
+}
+
+bool span_equals(Span s, const char* text) {
+  const std::size_t n = std::strlen(text);
+  return static_cast<std::size_t>(s.end - s.begin) == n && std::memcmp(s.begin, text, n) == 0;
+}
+
+namespace {
+
+template <typename T>
+NumberStatus parse_floating(Span s, T& out) {
+  const char* b = s.begin;
+  const char* e = s.end;
+  bool negative = false;
+  if (b < e && (*b == '+' || *b == '-')) {
+    negative = *b == '-';
+    ++b;
+  }
+  std::chars_format format = std::chars_format::general;
+  if (e - b > 2 && b[0] == '0' && (b[1] == 'x' || b[1] == 'X')) {
+    b += 2;
+    format = std::chars_format::hex;
+  }
+  // from_chars takes no sign after our own and no "0x" prefix; it must consume everything.
+  if (b >= e || *b == '+' || *b == '-') return NumberStatus::not_a_number;
+  T v{};
+  const auto r = std::from_chars(b, e, v, format);
+  if (r.ec == std::errc::result_out_of_range) return NumberStatus::not_finite;
+  if (r.ec != std::errc() || r.ptr != e) return NumberStatus::not_a_number;
+  if (!std::isfinite(v)) return NumberStatus::not_finite;
+  out = negative ? -v : v;
+  return NumberStatus::ok;
+}
+
+}  // namespace
+
+NumberStatus parse_number(Span s, double& out) { return parse_floating(s, out); }
+NumberStatus parse_number(Span s, float& out) { return parse_floating(s, out); }
+
+bool parse_int(Span s, long& out) {
+  const char* b = s.begin;
+  if (b < s.end && *b == '+') ++b;
+  long v = 0;
+  const auto r = std::from_chars(b, s.end, v);
+  if (r.ec != std::errc() || r.ptr != s.end || b == s.end) return false;
+  out = v;
+  return true;
+}
+
+Message::Message(char* data, std::size_t capacity) : data_(data), capacity_(capacity) {
+  if (capacity_ > 0) data_[0] = '\0';
+}
+
+Message& Message::put(const char* s) {
+  while (*s && size_ + 1 < capacity_) data_[size_++] = *s++;
+  if (capacity_ > 0) data_[size_] = '\0';
+  return *this;
+}
+
+Message& Message::put(Span s) {
+  // Quote at most 40 characters of the offending text, unprintable bytes as '?'.
+  int n = 0;
+  for (const char* p = s.begin; p < s.end && size_ + 1 < capacity_ && n < 40; ++p, ++n) {
+    const unsigned char c = static_cast<unsigned char>(*p);
+    data_[size_++] = (c >= 0x20 && c < 0x7f) ? *p : '?';
+  }
+  if (s.end - s.begin > 40) put("...");
+  if (capacity_ > 0) data_[size_] = '\0';
+  return *this;
+}
+
+Message& Message::put(long v) {
+  char buf[24];
+  const auto r = std::to_chars(buf, buf + sizeof buf - 1, v);
+  *r.ptr = '\0';
+  return put(buf);
+}
+
+}  // namespace incontact::text

@@ -48,7 +48,7 @@ enum class ModelError : std::uint8_t {
   covariance_not_positive_definite,
   duration_mean_not_positive,
   duration_variance_not_positive,
-  duration_table_empty,
+  orientation_mean_not_unit,
   contact_mixture_invalid,
   contact_probability_out_of_range,
   stiffness_range_invalid,
@@ -69,7 +69,7 @@ inline const char* to_string(ModelError e) {
     case ModelError::covariance_not_positive_definite: return "covariance is not positive definite";
     case ModelError::duration_mean_not_positive: return "duration mean is not positive";
     case ModelError::duration_variance_not_positive: return "duration variance is not positive";
-    case ModelError::duration_table_empty: return "duration table has no mass on 1..t_max";
+    case ModelError::orientation_mean_not_unit: return "mean quaternion is far from unit norm";
     case ModelError::contact_mixture_invalid: return "contact mixture is invalid";
     case ModelError::contact_probability_out_of_range: return "contact probability outside [0, 1]";
     case ModelError::stiffness_range_invalid: return "stiffness range invalid (need 0 <= k_min <= k_max)";

@@ -1,0 +1,112 @@
+// The online forward variable of the HSMM (eq. 6-8) by the residual-duration recursion of
+// Yu and Kobayashi (2003): O(N t_max + N^2) per step with an N x t_max table, normalised
+// every step (method.md, eq. 6-8 pinned).
+//
+// R(r-1, i) is the probability, jointly with the poses so far, that state i is active now and
+// its segment ends r - 1 steps from now (r = 1..t_max). With b_i the probability that a
+// segment of i starts now (pi_i at the first step, sum_j alpha_j a_ji after it):
+//   R_t(r, i) = Q_i(t) [ b_i,t pD_i(r) + R_{t-1}(r + 1, i) ]
+// and alpha_i,t = R_t(1, i) is eq. 8 with the standard initial-segment term.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+
+#include "incontact/prepared_model.hpp"
+
+namespace incontact {
+
+// What the belief h means (method.md): the paper's "segment of i ends at t" (eq. 8,
+// default) or "state i is active at t" (occupancy).
+enum class BeliefKind : std::uint8_t { segment_end, occupancy };
+
+// The first segment (method.md): the standard initial-segment term (default), or eq. 6-8 as
+// printed, which forces the first segment to end at t = 1.
+enum class InitialSegment : std::uint8_t { standard, printed };
+
+template <class Spec>
+class ForwardFilter {
+ public:
+  using Scalar = typename Spec::Scalar;
+  static constexpr int N = Spec::N;
+  static constexpr int TMax = Spec::TMax;
+
+  void reset() {
+    residual_.setZero();
+    alpha_.setZero();
+    mass_.setZero();
+    steps_ = 0;
+  }
+
+  // Advances one step with the pose log-likelihoods log Q_i(t). Returns false, changing
+  // nothing, when the pose is impossible under every reachable state (the normaliser
+  // vanishes): the caller treats that as lost track.
+  bool update(const PreparedModel<Spec>& p, const Vec<Scalar, N>& log_q, InitialSegment initial) {
+    // Q_i scaled by the largest one: the same factor for every state, so it cancels in the
+    // normalisation and nothing underflows to 0/0.
+    const Scalar max_log_q = log_q.maxCoeff();
+    Vec<Scalar, N> q_scaled;
+    for (int i = 0; i < N; ++i) q_scaled(i) = std::exp(log_q(i) - max_log_q);
+
+    const bool first = steps_ == 0;
+    Vec<Scalar, N> entry;  // b_i: a segment of i starts now
+    if (first) {
+      entry = p.initial;
+    } else {
+      entry = p.transition.transpose() * alpha_;  // sum_j alpha_j a_ji (eq. 8)
+    }
+
+    // The total of the updated table, known before writing it: sum_r pD_i(r) = 1 and the
+    // carried part is mass_i - alpha_i.
+    Scalar total = Scalar(0);
+    for (int i = 0; i < N; ++i) total += q_scaled(i) * (entry(i) + mass_(i) - alpha_(i));
+    if (!(total > std::numeric_limits<Scalar>::min()) || !std::isfinite(total)) return false;
+
+    const int t_max = p.t_max;
+    if (first && initial == InitialSegment::printed) {
+      // alpha_i,1 = pi_i Q_i(1) (eq. 6 as printed): the first segment ends at t = 1.
+      for (int i = 0; i < N; ++i) {
+        residual_.col(i).setZero();
+        residual_(0, i) = entry(i) * q_scaled(i) / total;
+      }
+    } else {
+      for (int i = 0; i < N; ++i) {
+        const Scalar scale = q_scaled(i) / total;
+        const Scalar b = entry(i);
+        for (int r = 0; r + 1 < t_max; ++r) {
+          residual_(r, i) = scale * (b * p.duration_pmf(r, i) + residual_(r + 1, i));
+        }
+        residual_(t_max - 1, i) = scale * b * p.duration_pmf(t_max - 1, i);
+      }
+    }
+    for (int i = 0; i < N; ++i) {
+      alpha_(i) = residual_(0, i);
+      Scalar m = Scalar(0);
+      for (int r = 0; r < t_max; ++r) m += residual_(r, i);
+      mass_(i) = m;
+    }
+    ++steps_;
+    return true;
+  }
+
+  // The belief h: alpha or occupancy, normalised. Returns false (h untouched) when it has no
+  // mass, e.g. no segment can end now.
+  bool belief(BeliefKind kind, Vec<Scalar, N>& h) const {
+    const Vec<Scalar, N>& v = kind == BeliefKind::segment_end ? alpha_ : mass_;
+    const Scalar sum = v.sum();
+    if (!(sum > std::numeric_limits<Scalar>::min()) || !std::isfinite(sum)) return false;
+    h = v / sum;
+    return true;
+  }
+
+  int steps() const { return steps_; }
+  const Vec<Scalar, N>& alpha() const { return alpha_; }
+
+ private:
+  Mat<Scalar, TMax, N> residual_;
+  Vec<Scalar, N> alpha_;  // R(0, i): segments ending now
+  Vec<Scalar, N> mass_;   // sum_r R(r, i): state i active now
+  int steps_ = 0;
+};
+
+}  // namespace incontact

@@ -1,0 +1,48 @@
+// Gaussian mixture regression of the commanded velocity, quaternion rate and force from the
+// pose (eq. 9-11), with the gains precomputed in PreparedModel.
+#pragma once
+
+#include <cstdint>
+
+#include "incontact/prepared_model.hpp"
+
+namespace incontact {
+
+// eq. 11 adds two separate conditionings (default); joint conditioning on [x; q] is the
+// textbook form (method.md, an option).
+enum class Conditioning : std::uint8_t { separate, joint };
+
+template <class Spec>
+struct GmrOutput {
+  Vec<typename Spec::Scalar, 3> velocity;                   // xdot*   (eq. 9)
+  Vec<typename Spec::Scalar, 4> orientation_rate;           // qdot*   (eq. 10)
+  Vec<typename Spec::Scalar, Spec::ForceDim> force;         // f*      (eq. 11)
+};
+
+template <class Spec>
+GmrOutput<Spec> regress(const PreparedModel<Spec>& p, const Vec<typename Spec::Scalar, Spec::N>& h,
+                        const Vec<typename Spec::Scalar, kPoseDim>& pose, Conditioning conditioning) {
+  using Scalar = typename Spec::Scalar;
+  GmrOutput<Spec> out;
+  out.velocity.setZero();
+  out.orientation_rate.setZero();
+  out.force.setZero();
+  for (int i = 0; i < Spec::N; ++i) {
+    const Vec<Scalar, kPoseDim> dz = pose - p.pose_mean.col(i);
+    const Vec<Scalar, 3> dx = dz.template head<3>();
+    const Vec<Scalar, 4> dq = dz.template tail<4>();
+    if (conditioning == Conditioning::separate) {
+      out.velocity += h(i) * (p.velocity_mean.col(i) + p.gain_velocity_position[i] * dx);          // (9)
+      out.orientation_rate += h(i) * (p.orientation_rate_mean.col(i) + p.gain_rate_orientation[i] * dq);  // (10)
+      out.force += h(i) * (p.force_mean.col(i) + p.gain_force_orientation[i] * dq +
+                           p.gain_force_position[i] * dx);                                         // (11)
+    } else {
+      out.velocity += h(i) * (p.velocity_mean.col(i) + p.joint_gain_velocity[i] * dz);
+      out.orientation_rate += h(i) * (p.orientation_rate_mean.col(i) + p.joint_gain_rate[i] * dz);
+      out.force += h(i) * (p.force_mean.col(i) + p.joint_gain_force[i] * dz);
+    }
+  }
+  return out;
+}
+
+}  // namespace incontact

@@ -1,0 +1,92 @@
+// Small fixed-size dense linear algebra written out as bounded loops: Cholesky, triangular
+// solves, log-determinant. No Eigen decomposition objects, so no hidden heap fallback on a
+// target (../shared/notes/embedded.md) and the same operation order on every platform.
+#pragma once
+
+#include <cmath>
+
+#include "incontact/types.hpp"
+
+namespace incontact {
+
+// Lower Cholesky factor L of a symmetric positive-definite A (A = L L^T). Returns false when
+// A is not positive definite (a pivot <= 0 or non-finite); L is then unspecified.
+template <typename Scalar, int M>
+bool cholesky_lower(const Mat<Scalar, M, M>& a, Mat<Scalar, M, M>& l) {
+  l.setZero();
+  for (int j = 0; j < M; ++j) {
+    Scalar d = a(j, j);
+    for (int k = 0; k < j; ++k) d -= l(j, k) * l(j, k);
+    if (!(d > Scalar(0)) || !std::isfinite(d)) return false;
+    const Scalar ljj = std::sqrt(d);
+    l(j, j) = ljj;
+    for (int i = j + 1; i < M; ++i) {
+      Scalar s = a(i, j);
+      for (int k = 0; k < j; ++k) s -= l(i, k) * l(j, k);
+      l(i, j) = s / ljj;
+    }
+  }
+  return true;
+}
+
+// Solves L y = b in place (forward substitution), L lower triangular.
+template <typename Scalar, int M>
+void solve_lower_in_place(const Mat<Scalar, M, M>& l, Vec<Scalar, M>& b) {
+  for (int i = 0; i < M; ++i) {
+    Scalar s = b(i);
+    for (int k = 0; k < i; ++k) s -= l(i, k) * b(k);
+    b(i) = s / l(i, i);
+  }
+}
+
+// Solves L^T y = b in place (back substitution), L lower triangular.
+template <typename Scalar, int M>
+void solve_lower_transposed_in_place(const Mat<Scalar, M, M>& l, Vec<Scalar, M>& b) {
+  for (int i = M - 1; i >= 0; --i) {
+    Scalar s = b(i);
+    for (int k = i + 1; k < M; ++k) s -= l(k, i) * b(k);
+    b(i) = s / l(i, i);
+  }
+}
+
+// log det(A) from its Cholesky factor.
+template <typename Scalar, int M>
+Scalar log_determinant_from_cholesky(const Mat<Scalar, M, M>& l) {
+  Scalar s = Scalar(0);
+  for (int i = 0; i < M; ++i) s += std::log(l(i, i));
+  return Scalar(2) * s;
+}
+
+// G = S_ab S_bb^-1 (a regression gain), from the Cholesky factor of S_bb, column by column of
+// G^T = S_bb^-1 S_ba (vector right-hand sides only: embedded.md).
+template <typename Scalar, int A, int B>
+Mat<Scalar, A, B> regression_gain(const Mat<Scalar, A, B>& s_ab, const Mat<Scalar, B, B>& l_bb) {
+  Mat<Scalar, A, B> g;
+  for (int r = 0; r < A; ++r) {
+    Vec<Scalar, B> col = s_ab.row(r).transpose();
+    solve_lower_in_place<Scalar, B>(l_bb, col);
+    solve_lower_transposed_in_place<Scalar, B>(l_bb, col);
+    g.row(r) = col.transpose();
+  }
+  return g;
+}
+
+// Squared Mahalanobis distance (z - m)^T S^-1 (z - m) from the Cholesky factor of S.
+template <typename Scalar, int M>
+Scalar mahalanobis_squared(const Mat<Scalar, M, M>& l, const Vec<Scalar, M>& z, const Vec<Scalar, M>& m) {
+  Vec<Scalar, M> y = z - m;
+  solve_lower_in_place<Scalar, M>(l, y);
+  return y.squaredNorm();
+}
+
+template <typename Derived>
+bool all_finite(const Eigen::MatrixBase<Derived>& m) {
+  for (int c = 0; c < m.cols(); ++c) {
+    for (int r = 0; r < m.rows(); ++r) {
+      if (!std::isfinite(m(r, c))) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace incontact
