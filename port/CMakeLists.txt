@@ -1,2 +1,19 @@
 # incontact::port: the FRI 1.0 wire protocol, the remote-side session, transports, the
-# board-side controller application.
+# board-side controller application. Codec, session and limits are pure (no heap, no
+# exceptions, no RTTI); the POSIX UDP transport is the only part that touches sockets.
+add_library(incontact_port STATIC
+  src/codec.cpp
+  src/udp_transport.cpp
+)
+add_library(incontact::port ALIAS incontact_port)
+set_target_properties(incontact_port PROPERTIES EXPORT_NAME port)
+target_include_directories(incontact_port PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(incontact_port PUBLIC incontact::core PRIVATE $<BUILD_INTERFACE:incontact_warnings>)
+target_compile_options(incontact_port PRIVATE -fno-exceptions -fno-rtti)
+
+include(GNUInstallDirs)
+install(TARGETS incontact_port EXPORT incontactTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/incontact DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

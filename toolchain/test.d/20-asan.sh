@@ -1,3 +1,3 @@
-# The same tests under AddressSanitizer + UndefinedBehaviorSanitizer (slow ones excluded).
+# The same tests under AddressSanitizer + UndefinedBehaviorSanitizer (slow, golden and heap-counting ones excluded).
 build asan
-record_ctest build/asan -LE "slow|golden"
+record_ctest build/asan -LE "slow|golden|heap"

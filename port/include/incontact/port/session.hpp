@@ -1,0 +1,256 @@
+// The remote side of FRI as one state machine: step(received bytes, now) -> reply bytes.
+// No sockets, no heap, no exceptions: a transport feeds it, tests feed it directly.
+//
+// Skill (a template parameter, so tests use a fake and the controller application wraps
+// incontact::SkillController) must provide:
+//   using Scalar = float or double;
+//   void seed(const Pose<Scalar>& mirrored);                   // on every entry into CMD
+//   CartesianCommand<Scalar> command(const Measurement<Scalar>&); // once per new msr in CMD
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "incontact/port/codec.hpp"
+#include "incontact/port/fri_types.hpp"
+#include "incontact/port/limits.hpp"
+#include "incontact/port/wire_map.hpp"
+
+namespace incontact::port {
+
+// One decoded measurement in project conventions (wire_map.hpp).
+template <typename Scalar>
+struct Measurement {
+  Pose<Scalar> pose{};        // msrCartPos
+  Pose<Scalar> commanded{};   // cmdCartPos: the KRC's current setpoint
+  Vec6<Scalar> wrench = Vec6<Scalar>::Zero();  // tool on environment, base frame
+  double time = 0;            // the session's clock, s
+  double krc_time = 0;        // intf.timestamp, s
+};
+
+enum class LinkState : std::uint8_t {
+  waiting,     // no valid measurement yet
+  monitoring,  // KRC in OFF/MON: mirroring its setpoint
+  commanding,  // KRC in CMD: the skill commands
+  lost,        // no valid measurement for watchdog_periods: re-seed before commanding again
+};
+
+inline const char* to_string(LinkState state) {
+  switch (state) {
+    case LinkState::waiting: return "waiting";
+    case LinkState::monitoring: return "monitoring";
+    case LinkState::commanding: return "commanding";
+    case LinkState::lost: return "lost";
+  }
+  return "unknown";
+}
+
+// What the remote tells the KRL program through $FRI_FRM_INT[1] (see port/krl/).
+enum class RemoteStatus : std::int32_t { not_ready = 0, ready = 1, commanding = 2 };
+
+template <typename Scalar>
+struct SessionConfig {
+  double default_period = 0.01;  // s, when msr.desiredMsrSampleTime is not usable
+  int watchdog_periods = 3;      // no valid msr for this many periods: link lost
+  // Sent in MON (and held on entry to CMD): safe, valid values for every flagged field.
+  Vec6<Scalar> safe_stiffness = (Vec6<Scalar>() << 1000, 1000, 1000, 100, 100, 100).finished();
+  Vec6<Scalar> safe_damping = Vec6<Scalar>::Constant(Scalar(0.7));
+  LimitsConfig<Scalar> limits{};
+  std::uint16_t first_send_seq = 0;
+  // A msr whose counter is behind the last one by less than this is a late (reordered) copy.
+  int stale_window = 100;
+};
+
+struct SessionCounters {
+  std::uint32_t received = 0;     // datagrams handed to step()
+  std::uint32_t accepted = 0;     // valid new measurements
+  std::uint32_t replies = 0;
+  std::uint32_t rejected_size = 0;
+  std::uint32_t rejected_packet_size = 0;
+  std::uint32_t rejected_id = 0;
+  std::uint32_t rejected_non_finite = 0;
+  std::uint32_t rejected_frame = 0;  // msrCartPos/cmdCartPos not a rigid transform in reach
+  std::uint32_t duplicates = 0;   // same sendSeqCount again: answered with the same command
+  std::uint32_t stale = 0;        // older sendSeqCount: dropped
+  std::uint32_t seeds = 0;        // skill re-seeded (entry into CMD)
+  std::uint32_t link_losses = 0;  // watchdog trips
+  std::uint32_t cycles_commanded = 0;
+};
+
+template <class Skill>
+class Session {
+ public:
+  using Scalar = typename Skill::Scalar;
+  using Command = CartesianCommand<Scalar>;
+
+  explicit Session(Skill& skill, const SessionConfig<Scalar>& config = {})
+      : skill_(skill), config_(config), limits_(config.limits), send_seq_(config.first_send_seq),
+        period_(config.default_period) {}
+
+  // Marks the skill ready; until then the remote only mirrors (RemoteStatus::not_ready).
+  void set_ready(bool ready) { ready_ = ready; }
+
+  // One cycle. `rx` may be null/0 (receive timeout): only the watchdog runs. Returns the number
+  // of reply bytes written to `tx` (kCmdSize) or 0 when nothing must be sent.
+  std::size_t step(const std::uint8_t* rx, std::size_t rx_size, double now, std::uint8_t* tx, std::size_t tx_capacity) {
+    run_watchdog(now);
+    if (rx == nullptr || rx_size == 0) return 0;
+    ++counters_.received;
+    fri::MsrDatagram msr;
+    const fri::DecodeResult decoded = fri::decode(rx, rx_size, msr);
+    if (!decoded.ok()) {
+      count_rejection(decoded.status);
+      return 0;  // never act on a bad datagram: the KRC holds its setpoint
+    }
+    if (!plausible_frame(msr.data.msr_cart_pos) || !plausible_frame(msr.data.cmd_cart_pos)) {
+      ++counters_.rejected_frame;
+      return 0;
+    }
+    if (have_msr_) {
+      const int behind = static_cast<std::int16_t>(static_cast<std::uint16_t>(last_msr_.head.send_seq - msr.head.send_seq));
+      if (behind == 0 && state_ != LinkState::lost) {
+        ++counters_.duplicates;
+        reply_.head.refl_seq = msr.head.send_seq;
+        return send(tx, tx_capacity);
+      }
+      if (behind > 0 && behind < config_.stale_window && state_ != LinkState::lost) {
+        ++counters_.stale;
+        return 0;
+      }
+    }
+    ++counters_.accepted;
+    if (have_msr_ && now - last_valid_time_ > watchdog_limit()) lose_link();  // a gap seen late
+    period_ = usable_period(msr.intf.desired_msr_sample_time) ? static_cast<double>(msr.intf.desired_msr_sample_time)
+                                                              : config_.default_period;
+    last_msr_ = msr;
+    have_msr_ = true;
+    last_valid_time_ = now;
+
+    const Measurement<Scalar> m = measurement(msr, now);
+    const Mat3<Scalar> r_tcp = rotation_of<Scalar>(msr.data.msr_cart_pos);
+    Command c;
+    if (msr.intf.state == fri::State::cmd && ready_) {
+      if (needs_seed_) enter_command(m);
+      c = skill_.command(m);
+      limits_.apply(c, static_cast<Scalar>(period_));
+      state_ = LinkState::commanding;
+      ++counters_.cycles_commanded;
+      fill_reply(c, r_tcp, RemoteStatus::commanding);
+      reply_.cmd.cart_pos = frame_from_pose(c.pose);
+    } else {
+      // OFF/MON (or CMD before the skill is ready): mirror the KRC's setpoint with safe values.
+      c = mirror(m);
+      needs_seed_ = true;
+      state_ = LinkState::monitoring;
+      fill_reply(c, r_tcp, ready_ ? RemoteStatus::ready : RemoteStatus::not_ready);
+      reply_.cmd.cart_pos = msr.data.cmd_cart_pos;  // bit-exact mirror: the setpoint cannot jump
+    }
+    reply_.head.refl_seq = msr.head.send_seq;
+    return send(tx, tx_capacity);
+  }
+
+  LinkState state() const { return state_; }
+  fri::Quality quality() const { return have_msr_ ? last_msr_.intf.quality : fri::Quality::unacceptable; }
+  fri::State krc_state() const { return have_msr_ ? last_msr_.intf.state : fri::State::off; }
+  const SessionCounters& counters() const { return counters_; }
+  const LimitCounters& limit_counters() const { return limits_.counters(); }
+  const fri::CmdDatagram& last_reply() const { return reply_; }
+  const fri::MsrDatagram& last_measurement() const { return last_msr_; }
+  bool needs_seed() const { return needs_seed_; }
+  double period() const { return period_; }
+
+ private:
+  // A rotation (orthonormal within 1e-3, det +1) and a translation within 10 m of the base.
+  static bool plausible_frame(const fri::FrameArray& frame) {
+    const Mat3<Scalar> r = rotation_of<Scalar>(frame);
+    const Scalar orthogonality = (r * r.transpose() - Mat3<Scalar>::Identity()).cwiseAbs().maxCoeff();
+    const Vec3<Scalar> t = translation_of<Scalar>(frame);
+    return orthogonality < Scalar(1e-3) && r.determinant() > Scalar(0) && t.cwiseAbs().maxCoeff() < Scalar(10);
+  }
+  static bool usable_period(float t) { return t >= 0.0005f && t <= 0.2f; }
+  double watchdog_limit() const { return config_.watchdog_periods * period_; }
+
+  void run_watchdog(double now) {
+    if (have_msr_ && state_ != LinkState::lost && now - last_valid_time_ > watchdog_limit()) lose_link();
+  }
+
+  void lose_link() {
+    if (state_ == LinkState::lost) return;
+    state_ = LinkState::lost;
+    needs_seed_ = true;
+    ++counters_.link_losses;
+  }
+
+  void enter_command(const Measurement<Scalar>& m) {
+    skill_.seed(m.commanded);  // from the mirrored setpoint, never stale targets
+    limits_.reset(mirror(m));
+    needs_seed_ = false;
+    ++counters_.seeds;
+  }
+
+  Command mirror(const Measurement<Scalar>& m) const {
+    Command c;
+    c.pose = m.commanded;
+    c.wrench.setZero();
+    c.stiffness = config_.safe_stiffness;
+    c.damping = config_.safe_damping;
+    return c;
+  }
+
+  static Measurement<Scalar> measurement(const fri::MsrDatagram& msr, double now) {
+    Measurement<Scalar> m;
+    m.pose = pose_from_frame<Scalar>(msr.data.msr_cart_pos);
+    m.commanded = pose_from_frame<Scalar>(msr.data.cmd_cart_pos);
+    m.wrench = wrench_from_est_ext_tcp_ft<Scalar>(msr.data.est_ext_tcp_ft, rotation_of<Scalar>(msr.data.msr_cart_pos));
+    m.time = now;
+    m.krc_time = static_cast<double>(msr.intf.timestamp);
+    return m;
+  }
+
+  // Every flagged field valid; cmdFlags is the same constant in every reply (never changes in CMD).
+  void fill_reply(const Command& c, const Mat3<Scalar>& r_tcp, RemoteStatus status) {
+    fri::CmdDatagram reply;
+    reply.cmd.cmd_flags = fri::flags::cart_impedance;
+    reply.cmd.add_tcp_ft = add_tcp_ft_from_wrench<Scalar>(c.wrench, r_tcp);
+    reply.cmd.cart_stiffness = tcp_gains_from_base<Scalar>(c.stiffness, r_tcp);
+    reply.cmd.cart_damping = tcp_gains_from_base<Scalar>(c.damping, r_tcp);
+    reply.cmd.jnt_pos = last_msr_.data.cmd_jnt_pos;  // not flagged; kept meaningful
+    reply.krl.integer[0] = static_cast<std::int32_t>(status);
+    reply_ = reply;
+  }
+
+  std::size_t send(std::uint8_t* tx, std::size_t capacity) {
+    reply_.head.send_seq = send_seq_;
+    const std::size_t n = fri::encode(reply_, tx, capacity);
+    if (n == 0) return 0;
+    send_seq_ = static_cast<std::uint16_t>(send_seq_ + 1u);  // wraps 65535 -> 0
+    ++counters_.replies;
+    return n;
+  }
+
+  void count_rejection(fri::DecodeStatus status) {
+    switch (status) {
+      case fri::DecodeStatus::wrong_size: ++counters_.rejected_size; break;
+      case fri::DecodeStatus::wrong_packet_size: ++counters_.rejected_packet_size; break;
+      case fri::DecodeStatus::wrong_id: ++counters_.rejected_id; break;
+      case fri::DecodeStatus::non_finite: ++counters_.rejected_non_finite; break;
+      case fri::DecodeStatus::ok: break;
+    }
+  }
+
+  Skill& skill_;
+  SessionConfig<Scalar> config_;
+  Limits<Scalar> limits_;
+  LinkState state_ = LinkState::waiting;
+  SessionCounters counters_{};
+  fri::MsrDatagram last_msr_{};
+  fri::CmdDatagram reply_{};
+  std::uint16_t send_seq_;
+  bool have_msr_ = false;
+  bool needs_seed_ = true;
+  bool ready_ = true;
+  double last_valid_time_ = 0;
+  double period_ = 0.01;
+};
+
+}  // namespace incontact::port

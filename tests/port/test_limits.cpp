@@ -1,0 +1,110 @@
+// The limits table: clamping, stiffness rate, wrench envelope, pose steps, non-finite hold.
+#include <gtest/gtest.h>
+
+#include <limits>
+
+#include "incontact/port/limits.hpp"
+
+namespace incontact::port {
+namespace {
+
+using Cmd = CartesianCommand<double>;
+using V6 = Vec6<double>;
+
+Cmd safe() {
+  Cmd c;
+  c.pose.position << 0.5, 0, 0.4;
+  c.stiffness = (V6() << 1000, 1000, 1000, 100, 100, 100).finished();
+  return c;
+}
+
+LimitsConfig<double> config() {
+  LimitsConfig<double> l;
+  l.wrench_min = (V6() << -1, -1, -10, 0, 0, 0).finished();
+  l.wrench_max = (V6() << 1, 1, 0, 0, 0, 0).finished();
+  return l;
+}
+
+TEST(Limits, ClampsStiffnessAndDampingToTheControllerRange) {
+  Limits<double> limits(config());
+  limits.reset(safe());
+  Cmd c = safe();
+  c.stiffness(3) = -5;
+  c.damping(1) = 3.0;
+  c.damping(2) = 0.0;
+  limits.apply(c, 1.0);
+  EXPECT_DOUBLE_EQ(c.stiffness(3), 0.01);
+  EXPECT_DOUBLE_EQ(c.damping(1), 1.0);
+  EXPECT_DOUBLE_EQ(c.damping(2), 0.1);
+  EXPECT_EQ(limits.counters().stiffness_clamped, 1u);
+  EXPECT_EQ(limits.counters().damping_clamped, 1u);
+  EXPECT_EQ(limits.counters().stiffness_rate_limited, 0u);
+}
+
+TEST(Limits, RateLimitsStiffnessChanges) {
+  Limits<double> limits(config());
+  limits.reset(safe());
+  Cmd c = safe();
+  c.stiffness(2) = 5000;  // +4000 N/m in one 10 ms cycle; allowed 200
+  c.stiffness(5) = 0.01;  // -99.99 Nm/rad; allowed 20
+  limits.apply(c, 0.01);
+  EXPECT_DOUBLE_EQ(c.stiffness(2), 1200);
+  EXPECT_DOUBLE_EQ(c.stiffness(5), 80);
+  EXPECT_EQ(limits.counters().stiffness_rate_limited, 1u);
+  Cmd next = c;
+  next.stiffness(2) = 5000;
+  limits.apply(next, 0.01);
+  EXPECT_DOUBLE_EQ(next.stiffness(2), 1400);
+  EXPECT_EQ(limits.counters().stiffness_rate_limited, 2u);
+}
+
+TEST(Limits, BoundsTheWrenchToTheEnvelopePlusMargin) {
+  Limits<double> limits(config());
+  limits.reset(safe());
+  Cmd c = safe();
+  c.wrench << 0.5, -4, -30, 1, 0, 0;
+  limits.apply(c, 0.01);
+  EXPECT_DOUBLE_EQ(c.wrench(0), 0.5);
+  EXPECT_DOUBLE_EQ(c.wrench(1), -3);   // -1 - 2
+  EXPECT_DOUBLE_EQ(c.wrench(2), -12);  // -10 - 2
+  EXPECT_DOUBLE_EQ(c.wrench(3), 0.2);
+  EXPECT_EQ(limits.counters().wrench_bounded, 1u);
+}
+
+TEST(Limits, NonFiniteCommandHoldsTheLastValidOne) {
+  Limits<double> limits(config());
+  limits.reset(safe());
+  Cmd good = safe();
+  good.pose.position(2) = 0.399;
+  limits.apply(good, 0.01);
+  for (int field = 0; field < 5; ++field) {
+    Cmd bad = good;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    if (field == 0) bad.pose.position(1) = nan;
+    if (field == 1) bad.pose.orientation(2) = std::numeric_limits<double>::infinity();
+    if (field == 2) bad.wrench(4) = nan;
+    if (field == 3) bad.stiffness(0) = nan;
+    if (field == 4) bad.damping(5) = nan;
+    limits.apply(bad, 0.01);
+    EXPECT_EQ(bad.pose.position, good.pose.position);
+    EXPECT_EQ(bad.stiffness, good.stiffness);
+    EXPECT_EQ(limits.counters().non_finite_held, static_cast<std::uint32_t>(field + 1));
+  }
+}
+
+TEST(Limits, TargetNeverJumps) {
+  Limits<double> limits(config());
+  limits.reset(safe());
+  Cmd c = safe();
+  c.pose.position(0) += 0.5;  // 50 m/s at 10 ms
+  Eigen::Quaterniond q(Eigen::AngleAxisd(1.0, Eigen::Vector3d::UnitX()));
+  c.pose.orientation << q.w(), q.x(), q.y(), q.z();
+  limits.apply(c, 0.01);
+  EXPECT_NEAR(c.pose.position(0) - 0.5, 0.25 * 0.01, 1e-12);
+  Eigen::Quaterniond out(c.pose.orientation(0), c.pose.orientation(1), c.pose.orientation(2), c.pose.orientation(3));
+  EXPECT_NEAR(out.angularDistance(Eigen::Quaterniond::Identity()), 0.01, 1e-9);
+  EXPECT_EQ(limits.counters().pose_step_limited, 1u);
+}
+
+}  // namespace
+}  // namespace incontact::port

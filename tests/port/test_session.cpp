@@ -1,0 +1,238 @@
+// The remote-side session: MON mirroring, entry into CMD, flag constancy, re-seeding,
+// watchdog, counters and their wrap, and what bad or odd datagrams do.
+#include <gtest/gtest.h>
+
+#include <limits>
+
+#include "fake_skill.hpp"
+#include "fri_test_util.hpp"
+#include "incontact/port/session.hpp"
+
+namespace incontact::port {
+namespace {
+
+using fri::State;
+using test::FakeSkill;
+using test::measurement;
+
+class SessionTest : public ::testing::Test {
+ protected:
+  // Feeds one measurement; returns whether a reply came, decoded into `reply`.
+  bool feed(const fri::MsrDatagram& m, double now) {
+    const auto bytes = test::bytes_of(m);
+    return feed_bytes(bytes.data(), bytes.size(), now);
+  }
+  bool feed_bytes(const std::uint8_t* data, std::size_t size, double now) {
+    std::array<std::uint8_t, 512> tx{};
+    const std::size_t n = session.step(data, size, now, tx.data(), tx.size());
+    if (n == 0) return false;
+    EXPECT_EQ(n, fri::kCmdSize);
+    EXPECT_TRUE(fri::decode(tx.data(), n, reply).ok());
+    return true;
+  }
+  FakeSkill skill;
+  Session<FakeSkill> session{skill};
+  fri::CmdDatagram reply;
+};
+
+TEST_F(SessionTest, MonitorModeMirrorsTheCommandedPoseWithTheFullFlagSet) {
+  fri::MsrDatagram m = measurement(State::mon, 10);
+  m.data.cmd_cart_pos = {0, -1, 0, 0.4f, 1, 0, 0, 0.1f, 0, 0, 1, 0.55f};  // 90 deg about z
+  m.data.msr_cart_pos = m.data.cmd_cart_pos;
+  m.data.msr_cart_pos[3] = 0.401f;  // measured a little off the setpoint
+  ASSERT_TRUE(feed(m, 0.0));
+  EXPECT_EQ(reply.cmd.cmd_flags, 0x3500u);
+  EXPECT_EQ(reply.cmd.cart_pos, m.data.cmd_cart_pos);  // bit-exact mirror of cmdCartPos
+  EXPECT_EQ(reply.cmd.add_tcp_ft, (fri::CartArray{0, 0, 0, 0, 0, 0}));
+  // Safe stiffness 1000 N/m, 100 Nm/rad: the same in any tool orientation.
+  EXPECT_EQ(reply.cmd.cart_stiffness, (fri::CartArray{1000, 1000, 1000, 100, 100, 100}));
+  EXPECT_EQ(reply.cmd.cart_damping, (fri::CartArray{0.7f, 0.7f, 0.7f, 0.7f, 0.7f, 0.7f}));
+  EXPECT_EQ(reply.head.refl_seq, 10);
+  EXPECT_EQ(reply.krl.integer[0], static_cast<std::int32_t>(RemoteStatus::ready));
+  EXPECT_EQ(session.state(), LinkState::monitoring);
+  EXPECT_EQ(skill.seeds, 0);
+  EXPECT_EQ(skill.commands, 0);
+}
+
+TEST_F(SessionTest, EntryIntoCommandModeSeedsFromTheMirroredPoseThenCommands) {
+  ASSERT_TRUE(feed(measurement(State::mon, 1, 0.5f, 0.0f, 0.4f), 0.00));
+  ASSERT_TRUE(feed(measurement(State::cmd, 2, 0.5f, 0.0f, 0.4f), 0.01));
+  EXPECT_EQ(skill.seeds, 1);
+  EXPECT_NEAR(skill.seeded.position(2), 0.4, 1e-7);
+  EXPECT_EQ(session.state(), LinkState::commanding);
+  EXPECT_EQ(reply.cmd.cmd_flags, 0x3500u);
+  EXPECT_NEAR(reply.cmd.cart_pos[11], 0.399f, 1e-6);  // the skill's first step
+  EXPECT_EQ(reply.krl.integer[0], static_cast<std::int32_t>(RemoteStatus::commanding));
+  for (std::uint16_t s = 3; s < 50; ++s) {
+    ASSERT_TRUE(feed(measurement(State::cmd, s), 0.01 * s));
+    EXPECT_EQ(reply.cmd.cmd_flags, 0x3500u) << "cmdFlags must never change in CMD";
+  }
+  EXPECT_EQ(skill.seeds, 1);
+  EXPECT_EQ(skill.commands, 48);
+  EXPECT_EQ(session.counters().cycles_commanded, 48u);
+}
+
+TEST_F(SessionTest, ReentryIntoCommandModeReseedsAndNeverResumesStaleTargets) {
+  feed(measurement(State::mon, 1, 0.5f, 0, 0.4f), 0.00);
+  for (std::uint16_t s = 2; s < 12; ++s) feed(measurement(State::cmd, s, 0.5f, 0, 0.4f), 0.01 * s);
+  EXPECT_NEAR(reply.cmd.cart_pos[11], 0.39f, 1e-6);
+  // The KRC drops to MON; its setpoint is now elsewhere (e.g. moved by the KRL program).
+  feed(measurement(State::mon, 12, 0.3f, 0.1f, 0.6f), 0.12);
+  EXPECT_EQ(reply.cmd.cart_pos[3], 0.3f);
+  EXPECT_EQ(reply.cmd.cart_pos[11], 0.6f);
+  feed(measurement(State::cmd, 13, 0.3f, 0.1f, 0.6f), 0.13);
+  EXPECT_EQ(skill.seeds, 2);
+  EXPECT_NEAR(skill.seeded.position(0), 0.3, 1e-7);
+  EXPECT_NEAR(reply.cmd.cart_pos[11], 0.599f, 1e-6);
+  EXPECT_NEAR(reply.cmd.cart_pos[3], 0.3f, 1e-7);
+}
+
+TEST_F(SessionTest, SequenceCountersReflectAndWrap) {
+  SessionConfig<double> config;
+  config.first_send_seq = 65534;
+  Session<FakeSkill> wrapping(skill, config);
+  std::array<std::uint8_t, fri::kCmdSize> tx{};
+  const std::uint16_t krc_seqs[4] = {65534, 65535, 0, 1};
+  const std::uint16_t own_seqs[4] = {65534, 65535, 0, 1};
+  for (int i = 0; i < 4; ++i) {
+    const auto bytes = test::bytes_of(measurement(State::cmd, krc_seqs[i]));
+    ASSERT_EQ(wrapping.step(bytes.data(), bytes.size(), 0.01 * i, tx.data(), tx.size()), fri::kCmdSize) << i;
+    EXPECT_EQ(test::peek_u16(tx.data(), 0), own_seqs[i]);
+    EXPECT_EQ(test::peek_u16(tx.data(), 2), krc_seqs[i]);
+  }
+  EXPECT_EQ(wrapping.counters().stale, 0u);
+  EXPECT_EQ(wrapping.counters().accepted, 4u);
+  EXPECT_EQ(skill.seeds, 1);
+}
+
+TEST_F(SessionTest, WatchdogDeclaresTheLinkLostAfterThreeMissedPeriods) {
+  feed(measurement(State::mon, 1), 0.00);
+  feed(measurement(State::cmd, 2), 0.01);
+  feed(measurement(State::cmd, 3), 0.02);
+  EXPECT_EQ(session.step(nullptr, 0, 0.049, nullptr, 0), 0u);  // 2.9 periods: still fine
+  EXPECT_EQ(session.state(), LinkState::commanding);
+  EXPECT_EQ(session.step(nullptr, 0, 0.0505, nullptr, 0), 0u);  // > 3 periods
+  EXPECT_EQ(session.state(), LinkState::lost);
+  EXPECT_EQ(session.counters().link_losses, 1u);
+  EXPECT_TRUE(session.needs_seed());
+  // The KRC is still in CMD (it bridged), its setpoint where the last command left it.
+  feed(measurement(State::cmd, 4, 0.5f, 0, 0.398f), 0.06);
+  EXPECT_EQ(skill.seeds, 2);  // re-seeded before commanding again
+  EXPECT_NEAR(skill.seeded.position(2), 0.398, 1e-7);
+  EXPECT_NEAR(reply.cmd.cart_pos[11], 0.397f, 1e-6);
+  EXPECT_EQ(session.state(), LinkState::commanding);
+}
+
+TEST_F(SessionTest, AGapSeenOnlyWhenTheNextDatagramArrivesAlsoReseeds) {
+  feed(measurement(State::cmd, 1), 0.00);
+  feed(measurement(State::cmd, 2), 0.01);
+  EXPECT_EQ(skill.seeds, 1);
+  feed(measurement(State::cmd, 3), 0.25);  // 240 ms without anything, no timeout call
+  EXPECT_EQ(session.counters().link_losses, 1u);
+  EXPECT_EQ(skill.seeds, 2);
+}
+
+TEST_F(SessionTest, WatchdogFollowsTheKrcPeriod) {
+  feed(measurement(State::cmd, 1, 0.5f, 0, 0.4f, fri::Quality::perfect, 0.001f), 0.0);
+  session.step(nullptr, 0, 0.0029, nullptr, 0);
+  EXPECT_EQ(session.state(), LinkState::commanding);
+  session.step(nullptr, 0, 0.0031, nullptr, 0);
+  EXPECT_EQ(session.state(), LinkState::lost);
+}
+
+TEST_F(SessionTest, MalformedDatagramsAreCountedAndChangeNothing) {
+  feed(measurement(State::cmd, 1), 0.00);
+  feed(measurement(State::cmd, 2), 0.01);
+  const fri::CmdDatagram before = session.last_reply();
+  const int commands = skill.commands;
+  auto bytes = test::bytes_of(measurement(State::mon, 3, 0.1f, 0.1f, 0.1f));
+  EXPECT_FALSE(feed_bytes(bytes.data(), 100, 0.02));
+  test::poke_u16(bytes.data(), 4, 900);
+  EXPECT_FALSE(feed_bytes(bytes.data(), bytes.size(), 0.02));
+  test::poke_u16(bytes.data(), 4, 916);
+  test::poke_u16(bytes.data(), 6, 0x1005);
+  EXPECT_FALSE(feed_bytes(bytes.data(), bytes.size(), 0.02));
+  test::poke_u16(bytes.data(), 6, 0x2006);
+  test::poke_f32(bytes.data(), 216 + 28, std::numeric_limits<float>::quiet_NaN());
+  EXPECT_FALSE(feed_bytes(bytes.data(), bytes.size(), 0.02));
+  fri::MsrDatagram skewed = measurement(State::mon, 3);
+  skewed.data.msr_cart_pos[0] = 2.0f;  // not a rotation
+  EXPECT_FALSE(feed(skewed, 0.02));
+  const SessionCounters& c = session.counters();
+  EXPECT_EQ(c.rejected_size, 1u);
+  EXPECT_EQ(c.rejected_packet_size, 1u);
+  EXPECT_EQ(c.rejected_id, 1u);
+  EXPECT_EQ(c.rejected_non_finite, 1u);
+  EXPECT_EQ(c.rejected_frame, 1u);
+  EXPECT_EQ(c.received, 7u);
+  EXPECT_EQ(c.replies, 2u);
+  EXPECT_EQ(skill.commands, commands);
+  EXPECT_EQ(session.state(), LinkState::commanding);
+  EXPECT_EQ(session.last_reply().cmd.cart_pos, before.cmd.cart_pos);
+  // The next good one continues from the same state, not seeded again.
+  ASSERT_TRUE(feed(measurement(State::cmd, 3), 0.02));
+  EXPECT_EQ(skill.seeds, 1);
+  EXPECT_EQ(reply.head.send_seq, 2);
+}
+
+TEST_F(SessionTest, DuplicateIsAnsweredWithTheSameCommandAndStaleIsDropped) {
+  feed(measurement(State::cmd, 100), 0.00);
+  feed(measurement(State::cmd, 101), 0.01);
+  const fri::FrameArray pose = reply.cmd.cart_pos;
+  ASSERT_TRUE(feed(measurement(State::cmd, 101), 0.011));
+  EXPECT_EQ(reply.cmd.cart_pos, pose);
+  EXPECT_EQ(reply.head.refl_seq, 101);
+  EXPECT_EQ(reply.head.send_seq, 2);
+  EXPECT_EQ(skill.commands, 2);
+  EXPECT_FALSE(feed(measurement(State::cmd, 99), 0.012));
+  EXPECT_EQ(session.counters().duplicates, 1u);
+  EXPECT_EQ(session.counters().stale, 1u);
+  EXPECT_EQ(skill.commands, 2);
+}
+
+TEST_F(SessionTest, NonFiniteSkillOutputHoldsTheLastValidCommand) {
+  feed(measurement(State::cmd, 1), 0.00);
+  feed(measurement(State::cmd, 2), 0.01);
+  const fri::FrameArray held = reply.cmd.cart_pos;
+  CartesianCommand<double> bad;
+  bad.pose.position << 0.5, std::numeric_limits<double>::quiet_NaN(), 0.4;
+  skill.next = bad;
+  ASSERT_TRUE(feed(measurement(State::cmd, 3), 0.02));
+  EXPECT_EQ(reply.cmd.cart_pos, held);
+  EXPECT_EQ(session.limit_counters().non_finite_held, 1u);
+  EXPECT_EQ(reply.cmd.cmd_flags, 0x3500u);
+}
+
+TEST_F(SessionTest, FirstCommandAfterEntryCannotJumpAwayFromTheSetpoint) {
+  CartesianCommand<double> far;
+  far.pose.position << 0.9, 0.3, 0.1;
+  far.stiffness << 5000, 5000, 5000, 300, 300, 300;
+  skill.next = far;
+  feed(measurement(State::mon, 1, 0.5f, 0, 0.4f), 0.0);
+  feed(measurement(State::cmd, 2, 0.5f, 0, 0.4f), 0.01);
+  const Vec3<double> sent(reply.cmd.cart_pos[3], reply.cmd.cart_pos[7], reply.cmd.cart_pos[11]);
+  EXPECT_NEAR((sent - Vec3<double>(0.5, 0, 0.4)).norm(), 0.25 * 0.01, 1e-6);
+  EXPECT_NEAR(reply.cmd.cart_stiffness[0], 1000 + 200, 1e-3);  // rate-limited from the safe value
+}
+
+TEST_F(SessionTest, NotReadyOnlyMirrorsEvenInCommandMode) {
+  session.set_ready(false);
+  fri::MsrDatagram m = measurement(State::cmd, 5, 0.2f, 0.2f, 0.2f);
+  ASSERT_TRUE(feed(m, 0.0));
+  EXPECT_EQ(reply.cmd.cart_pos, m.data.cmd_cart_pos);
+  EXPECT_EQ(reply.krl.integer[0], static_cast<std::int32_t>(RemoteStatus::not_ready));
+  EXPECT_EQ(skill.seeds, 0);
+  EXPECT_EQ(session.state(), LinkState::monitoring);
+}
+
+TEST_F(SessionTest, MeasuredWrenchReachesTheSkillInBaseFrameToolOnEnvironment) {
+  fri::MsrDatagram m = measurement(State::cmd, 1);
+  m.data.msr_cart_pos = {1, 0, 0, 0.5f, 0, -1, 0, 0, 0, 0, -1, 0.4f};  // tool pointing down
+  m.data.cmd_cart_pos = m.data.msr_cart_pos;
+  m.data.est_ext_tcp_ft = {0, 0, -4, 0, 0, 0};  // environment pushes the tool back along -z_tcp = +z base
+  feed(m, 0.0);
+  EXPECT_NEAR(skill.last_measurement.wrench(2), -4.0, 1e-6);  // tool pushes down on the button
+}
+
+}  // namespace
+}  // namespace incontact::port
