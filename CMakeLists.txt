@@ -28,6 +28,11 @@ if(INCONTACT_BUILD_TESTS OR INCONTACT_FUZZ OR INCONTACT_BUILD_BENCH)
   include(CTest)
   add_subdirectory(tests)
 endif()
+# Cross builds (toolchain/cross/, presets m4f, m7, aarch64): test firmware run under QEMU.
+if(CMAKE_CROSSCOMPILING)
+  enable_testing()
+  add_subdirectory(tests/target/firmware)
+endif()
 
 # Install and package config: find_package(incontact) from an install prefix.
 include(GNUInstallDirs)

@@ -1,0 +1,41 @@
+// What a test firmware needs from the board it runs on: a console, an exit code, host files
+// (golden data), an instruction counter and the stack high-water mark. Implemented for the
+// MPS2 boards over semihosting (platform_mps2.cpp) and for Linux (platform_linux.cpp).
+// No heap, no stdio, no exceptions anywhere below this interface.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+namespace incontact::target {
+
+void write(const char* text);                 // console (stdout of QEMU)
+[[noreturn]] void exit(int code);             // becomes QEMU's exit status
+int command_line(char* buf, int capacity);    // length, or -1; NUL-terminated
+
+// Host files. open() returns a handle >= 0 or -1; read() returns the bytes read, -1 on error.
+int open_read(const char* path);
+int open_write(const char* path);
+long read(int handle, void* buf, std::size_t bytes);
+bool write_file(int handle, const void* buf, std::size_t bytes);
+void close(int handle);
+
+// Guest instructions since an arbitrary origin; meaningful under QEMU -icount only
+// (instructions_available() says whether the platform counts at all).
+bool instructions_available();
+std::uint64_t instructions();
+
+// Bytes of stack ever used since reset (painted stack), 0 where not measured, and the
+// stack's size.
+std::size_t stack_high_water();
+std::size_t stack_size();
+
+// The command line split at spaces into a static buffer: argv[0] is the program.
+// Returns argc (at most `max`).
+int arguments(const char** argv, int max);
+
+// Defined by each firmware or program: its entry point, called by the platform's startup
+// (Reset_Handler on the boards, main() on Linux); the return value is the exit code.
+int firmware_main();
+
+}  // namespace incontact::target
