@@ -1,0 +1,145 @@
+// The fast residual-duration filter against eq. 8 evaluated literally (tests/core/literal_eq8.hpp).
+#include "incontact/forward_filter.hpp"
+
+#include <gtest/gtest.h>
+
+#include "incontact/pose_likelihood.hpp"
+#include "literal_eq8.hpp"
+#include "random_model.hpp"
+
+namespace incontact {
+namespace {
+
+template <class Spec>
+struct Case {
+  PreparedModel<Spec> prepared;
+  std::vector<std::vector<double>> log_q;
+  std::vector<Vec<typename Spec::Scalar, Spec::N>> log_q_native;
+};
+
+template <class Spec>
+Case<Spec> make_case(std::uint64_t seed, int t_max, int steps) {
+  test::Rng rng(seed);
+  const Model<Spec> m = test::random_model<Spec>(rng, t_max);
+  Case<Spec> c;
+  EXPECT_TRUE(prepare(m, c.prepared).ok());
+  for (const auto& pose : test::random_poses<Spec>(rng, m, steps)) {
+    const auto lik = pose_likelihood(c.prepared, pose);
+    c.log_q_native.push_back(lik.log_q);
+    std::vector<double> row(Spec::N);
+    for (int i = 0; i < Spec::N; ++i) row[i] = double(lik.log_q(i));
+    c.log_q.push_back(row);
+  }
+  return c;
+}
+
+template <class Spec>
+test::LiteralBelief reference(const Case<Spec>& c, InitialSegment initial) {
+  const auto& p = c.prepared;
+  std::vector<double> pi(Spec::N);
+  std::vector<std::vector<double>> a(Spec::N, std::vector<double>(Spec::N));
+  std::vector<std::vector<double>> pmf(p.t_max, std::vector<double>(Spec::N));
+  for (int i = 0; i < Spec::N; ++i) {
+    pi[i] = double(p.initial(i));
+    for (int j = 0; j < Spec::N; ++j) a[j][i] = double(p.transition(j, i));
+    for (int d = 0; d < p.t_max; ++d) pmf[d][i] = double(p.duration_pmf(d, i));
+  }
+  return test::literal_eq8(c.log_q, pi, a, pmf, p.t_max, initial);
+}
+
+// Largest relative error over all steps and states, entries below `floor` compared absolutely.
+template <class Spec>
+double worst_relative_error(const Case<Spec>& c, const test::LiteralBelief& ref, BeliefKind kind,
+                            InitialSegment initial, double floor) {
+  ForwardFilter<Spec> f;
+  f.reset();
+  double worst = 0;
+  for (std::size_t t = 0; t < c.log_q_native.size(); ++t) {
+    EXPECT_TRUE(f.update(c.prepared, c.log_q_native[t], initial));
+    Vec<typename Spec::Scalar, Spec::N> h = Vec<typename Spec::Scalar, Spec::N>::Zero();
+    EXPECT_TRUE(f.belief(kind, h));
+    const auto& want = kind == BeliefKind::segment_end ? ref.segment_end[t] : ref.occupancy[t];
+    for (int i = 0; i < Spec::N; ++i) {
+      const double err = std::fabs(double(h(i)) - want[i]) / std::max(want[i], floor);
+      worst = std::max(worst, err);
+    }
+  }
+  return worst;
+}
+
+using D5 = SkillSpec<double, 5, 25>;
+using D3 = SkillSpec<double, 3, 40, 6>;
+using F5 = SkillSpec<float, 5, 25>;
+
+TEST(ForwardFilter, MatchesLiteralEq8InDoubleForBothBeliefs) {
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    const auto c = make_case<D5>(seed, 12 + static_cast<int>(seed), 70);
+    for (InitialSegment initial : {InitialSegment::standard, InitialSegment::printed}) {
+      const auto ref = reference(c, initial);
+      EXPECT_LE(worst_relative_error(c, ref, BeliefKind::segment_end, initial, 1e-250), 1e-12) << "seed " << seed;
+      EXPECT_LE(worst_relative_error(c, ref, BeliefKind::occupancy, initial, 1e-250), 1e-12) << "seed " << seed;
+    }
+  }
+}
+
+TEST(ForwardFilter, MatchesLiteralEq8WithWrenchAndLongDurations) {
+  const auto c = make_case<D3>(42, 40, 90);
+  const auto ref = reference(c, InitialSegment::standard);
+  EXPECT_LE(worst_relative_error(c, ref, BeliefKind::segment_end, InitialSegment::standard, 1e-250), 1e-12);
+  EXPECT_LE(worst_relative_error(c, ref, BeliefKind::occupancy, InitialSegment::standard, 1e-250), 1e-12);
+}
+
+TEST(ForwardFilter, MatchesLiteralEq8InFloat) {
+  for (std::uint64_t seed = 11; seed <= 14; ++seed) {
+    const auto c = make_case<F5>(seed, 20, 70);
+    const auto ref = reference(c, InitialSegment::standard);
+    // Entries below 1e-30 are compared absolutely: float has no relative accuracy left there.
+    EXPECT_LE(worst_relative_error(c, ref, BeliefKind::segment_end, InitialSegment::standard, 1e-30), 1e-4);
+    EXPECT_LE(worst_relative_error(c, ref, BeliefKind::occupancy, InitialSegment::standard, 1e-30), 1e-4);
+  }
+}
+
+TEST(ForwardFilter, ComparisonDetectsTheWrongInitialSegment) {
+  // The comparison is sharp: the printed first segment (eq. 6) is a different filter, and
+  // checking one against the other's reference fails by far more than the tolerance.
+  const auto c = make_case<D5>(2, 15, 70);
+  const auto printed = reference(c, InitialSegment::printed);
+  EXPECT_GT(worst_relative_error(c, printed, BeliefKind::segment_end, InitialSegment::standard, 1e-250), 1e-3);
+}
+
+TEST(ForwardFilter, SegmentEndAndOccupancyAreDifferentQuantities) {
+  const auto c = make_case<D5>(3, 15, 70);
+  ForwardFilter<D5> f;
+  f.reset();
+  double largest = 0;
+  for (const auto& lq : c.log_q_native) {
+    ASSERT_TRUE(f.update(c.prepared, lq, InitialSegment::standard));
+    Vec<double, 5> ends = Vec<double, 5>::Zero(), active = Vec<double, 5>::Zero();
+    ASSERT_TRUE(f.belief(BeliefKind::segment_end, ends));
+    ASSERT_TRUE(f.belief(BeliefKind::occupancy, active));
+    EXPECT_NEAR(ends.sum(), 1.0, 1e-12);
+    EXPECT_NEAR(active.sum(), 1.0, 1e-12);
+    largest = std::max(largest, (ends - active).cwiseAbs().maxCoeff());
+  }
+  EXPECT_GT(largest, 0.02);
+}
+
+TEST(ForwardFilter, RefusesAnImpossibleObservationAndKeepsItsState) {
+  auto c = make_case<D5>(5, 15, 20);
+  c.prepared.initial.setZero();
+  c.prepared.initial(0) = 1.0;  // only state 0 can start
+  ForwardFilter<D5> f;
+  f.reset();
+  Vec<double, 5> lq = Vec<double, 5>::Zero();
+  lq(0) = -1e6;  // ... and the pose rules state 0 out entirely
+  EXPECT_FALSE(f.update(c.prepared, lq, InitialSegment::standard));
+  EXPECT_EQ(f.steps(), 0);
+  lq(0) = -3.0;
+  EXPECT_TRUE(f.update(c.prepared, lq, InitialSegment::standard));
+  Vec<double, 5> h = Vec<double, 5>::Zero();
+  ASSERT_TRUE(f.belief(BeliefKind::occupancy, h));
+  EXPECT_DOUBLE_EQ(h(0), 1.0);
+}
+
+}  // namespace
+}  // namespace incontact
