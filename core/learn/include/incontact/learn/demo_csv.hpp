@@ -1,0 +1,209 @@
+// Demonstration CSV files (docs/demo-format.md): parsed from a caller's memory buffer into
+// fixed-capacity storage, no heap, so the reader can be fuzzed. Every error names the file,
+// the line and the column.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+
+#include "incontact/learn/velocity_filter.hpp"
+#include "incontact/types.hpp"
+
+namespace incontact::learn {
+
+enum class DemoError : std::uint8_t {
+  none,
+  empty_file,
+  missing_column,
+  unknown_column,
+  field_count,
+  empty_field,
+  not_a_number,
+  non_finite,
+  field_too_long,
+  quaternion_not_unit,
+  time_not_increasing,
+  time_gap,
+  period_irregular,
+  too_few_samples,
+  too_many_samples,
+  too_many_demos,
+  period_mismatch,
+  empty_line,
+};
+
+const char* to_string(DemoError e);
+
+// What went wrong and where: line and column are 1-based (column counts characters); the
+// message reads "FILE:LINE:COLUMN: column NAME: WHAT".
+struct DemoDiagnostic {
+  DemoError error = DemoError::none;
+  int line = 0;
+  int column = 0;
+  char message[320] = {};
+  bool ok() const { return error == DemoError::none; }
+};
+
+struct DemoReadOptions {
+  // Every interval t_k - t_{k-1} must be within this fraction of the first interval, and the
+  // periods of all demonstrations within it of the first demonstration's.
+  double period_tolerance = 0.01;
+  // | |q| - 1 | above this is an error; below it q is normalised.
+  double quaternion_tolerance = 1e-3;
+  // Fewer samples than this in a file is an error (the per-state minimum is checked by
+  // check_demo_lengths once N is known).
+  int min_samples = 2;
+};
+
+// Receives each validated row: fields = t, x, y, z, qw, qx, qy, qz (normalised), forces
+// (force_dim of them).
+struct RawSampleSink {
+  void (*store)(void* context, int index, const double* fields);
+  void* context;
+  int capacity;  // rows beyond this are an error (too_many_samples)
+};
+
+// The format-level parser (header, numbers, quaternion norm, time). On success sets samples,
+// period (the mean interval) and last_line.
+DemoError parse_demo_csv(const char* file_name, const char* data, std::size_t size, int force_dim,
+                         const DemoReadOptions& options, const RawSampleSink& sink, int& samples,
+                         double& period, int& last_line, DemoDiagnostic& diagnostic);
+
+// Formats "FILE:LINE:COLUMN: TEXT" into the diagnostic (line/column 0 are left out).
+void set_diagnostic(DemoDiagnostic& diagnostic, DemoError error, const char* file_name, int line, int column,
+                    const char* text);
+
+// D demonstrations of up to MaxSamples samples each, as observations
+// z = [x; xdot; q; qdot; f] (ObservationLayout), velocities from velocity_filter.hpp, every q
+// on the hemisphere of the first demonstration's first quaternion.
+template <int ForceDim, int MaxDemos, int MaxSamples>
+struct DemoSet {
+  static_assert(MaxDemos >= 1 && MaxSamples >= 2, "capacity");
+  using Layout = ObservationLayout<ForceDim>;
+  static constexpr int kForceDim = ForceDim;
+  static constexpr int kMaxDemos = MaxDemos;
+  static constexpr int kMaxSamples = MaxSamples;
+  static constexpr int ObsDim = Layout::dim;
+  using Observation = Vec<double, ObsDim>;
+
+  int count = 0;
+  std::array<int, MaxDemos> length{};
+  std::array<double, MaxDemos> period{};
+  std::array<int, MaxDemos> last_line{};
+  std::array<std::array<char, 160>, MaxDemos> name{};
+  bool has_reference = false;
+  Vec<double, 4> reference_orientation = Vec<double, 4>(1, 0, 0, 0);
+  std::array<Observation, static_cast<std::size_t>(MaxDemos) * MaxSamples> z;
+
+  const Observation* sequence(int d) const { return &z[static_cast<std::size_t>(d) * MaxSamples]; }
+  Observation* sequence(int d) { return &z[static_cast<std::size_t>(d) * MaxSamples]; }
+  int max_length() const {
+    int m = 0;
+    for (int d = 0; d < count; ++d) m = length[d] > m ? length[d] : m;
+    return m;
+  }
+};
+
+namespace detail {
+
+template <class Set>
+struct StoreContext {
+  Set* set;
+  typename Set::Observation* out;
+};
+
+template <class Set>
+void store_raw(void* context, int index, const double* fields) {
+  auto* c = static_cast<StoreContext<Set>*>(context);
+  using L = typename Set::Layout;
+  auto& z = c->out[index];
+  z.setZero();
+  for (int k = 0; k < 3; ++k) z(L::position + k) = fields[1 + k];
+  for (int k = 0; k < 4; ++k) z(L::orientation + k) = fields[4 + k];
+  for (int k = 0; k < Set::kForceDim; ++k) z(L::force + k) = fields[8 + k];
+}
+
+void copy_name(char* out, std::size_t capacity, const char* name);
+
+}  // namespace detail
+
+// Parses one file into the next slot of the set and derives its velocities. On error the set
+// is unchanged (count not incremented) and the diagnostic says why.
+template <int ForceDim, int MaxDemos, int MaxSamples>
+DemoError add_demo_csv(DemoSet<ForceDim, MaxDemos, MaxSamples>& set, const char* file_name, const char* data,
+                       std::size_t size, const DemoReadOptions& options, DemoDiagnostic& diagnostic) {
+  using Set = DemoSet<ForceDim, MaxDemos, MaxSamples>;
+  using L = typename Set::Layout;
+  diagnostic = DemoDiagnostic{};
+  if (set.count >= MaxDemos) {
+    set_diagnostic(diagnostic, DemoError::too_many_demos, file_name, 0, 0,
+                   "more demonstrations than the capacity of this build");
+    return diagnostic.error;
+  }
+  const int d = set.count;
+  detail::StoreContext<Set> context{&set, set.sequence(d)};
+  const RawSampleSink sink{&detail::store_raw<Set>, &context, MaxSamples};
+  int samples = 0;
+  double period = 0;
+  int last_line = 0;
+  const DemoError e =
+      parse_demo_csv(file_name, data, size, ForceDim, options, sink, samples, period, last_line, diagnostic);
+  if (e != DemoError::none) return e;
+  if (set.count > 0) {
+    const double reference = set.period[0];
+    const double diff = period > reference ? period - reference : reference - period;
+    if (diff > options.period_tolerance * reference) {
+      char text[160];
+      std::snprintf(text, sizeof text, "column t: period %.9g s differs from %.9g s of the first demonstration",
+                    period, reference);
+      set_diagnostic(diagnostic, DemoError::period_mismatch, file_name, 3, 1, text);
+      return diagnostic.error;
+    }
+  }
+  auto* z = set.sequence(d);
+  if (!set.has_reference) {
+    set.reference_orientation = z[0].template segment<4>(L::orientation);
+    set.has_reference = true;
+  }
+  for (int t = 0; t < samples; ++t) {
+    const Vec<double, 4> q = z[t].template segment<4>(L::orientation);
+    z[t].template segment<4>(L::orientation) = incontact::on_hemisphere<double>(q, set.reference_orientation);
+  }
+  PoseDifferenceFilter<double> filter(period);
+  for (int t = 0; t < samples; ++t) {
+    Vec<double, 3> v;
+    Vec<double, 4> w;
+    filter.update(z[t].template segment<3>(L::position), z[t].template segment<4>(L::orientation), v, w);
+    z[t].template segment<3>(L::velocity) = v;
+    z[t].template segment<4>(L::orientation_rate) = w;
+  }
+  set.length[d] = samples;
+  set.period[d] = period;
+  set.last_line[d] = last_line;
+  detail::copy_name(set.name[d].data(), set.name[d].size(), file_name);
+  set.count = d + 1;
+  return DemoError::none;
+}
+
+// Every demonstration must have at least min_per_state samples per state for n_states
+// (k-bins needs them). The error names the file and its last line.
+template <int ForceDim, int MaxDemos, int MaxSamples>
+DemoError check_demo_lengths(const DemoSet<ForceDim, MaxDemos, MaxSamples>& set, int n_states,
+                             int min_per_state, DemoDiagnostic& diagnostic) {
+  diagnostic = DemoDiagnostic{};
+  for (int d = 0; d < set.count; ++d) {
+    if (set.length[d] < n_states * min_per_state) {
+      char text[160];
+      std::snprintf(text, sizeof text,
+                    "column t: demonstration has %d samples, fewer than %d per state for %d states",
+                    set.length[d], min_per_state, n_states);
+      set_diagnostic(diagnostic, DemoError::too_few_samples, set.name[d].data(), set.last_line[d], 1, text);
+      return diagnostic.error;
+    }
+  }
+  return DemoError::none;
+}
+
+}  // namespace incontact::learn
