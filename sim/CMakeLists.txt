@@ -1,4 +1,24 @@
 # incontact::sim: the ODE desktop simulator, and the desktop CLI `incontact` (sim/cli).
+# Debian's libode is double precision and links libccd (../shared/notes/sim-ode.md).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+
+add_library(incontact_sim STATIC
+  src/arm_model.cpp
+  src/scene.cpp
+  src/simulation.cpp
+  src/demonstrator.cpp
+  src/recording.cpp)
+add_library(incontact::sim ALIAS incontact_sim)
+set_target_properties(incontact_sim PROPERTIES EXPORT_NAME sim)
+target_include_directories(incontact_sim PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(incontact_sim PUBLIC incontact::core Eigen3::Eigen PkgConfig::ODE
+                      PRIVATE incontact_warnings)
+install(TARGETS incontact_sim EXPORT incontactTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/incontact/sim DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/incontact)
 
 # (the simulator library goes above this line)
 # The KRC side of FRI (the simulated robot controller) has its own folder.

@@ -1,0 +1,44 @@
+// The scripted kinesthetic demonstrator (`incontact teach`): the robot in gravity compensation
+// while a simulated hand applies a wrench at the flange (a spring-damper pulling the TCP along
+// a task script). The F/T sensor sits between flange and tool, so it records only the
+// tool-environment wrench, as in the paper's Fig. 2.
+//
+// Button: approach from start_tcp, press down until the click, hold, retreat.
+// Handle: approach the lever's grip from above, turn it down to the stop, hold, let it return,
+// retreat. Each demonstration draws (seeded) variations: timing per phase +-20%, path (contact
+// point and a lateral bulge of a few mm, a small tilt) and force (press speed / depth +-20%).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "incontact/sim/recording.hpp"
+#include "incontact/sim/simulation.hpp"
+
+namespace incontact::sim {
+
+struct TeachOptions {
+  double sample_period = 0.01;  // s: the demonstration rate, 100 Hz
+  SensorSettings sensor = default_sensor();
+  PhysicsSettings physics;
+  static SensorSettings default_sensor() {
+    SensorSettings s;
+    s.force_noise = 0.05;   // N
+    s.torque_noise = 0.002; // Nm
+    return s;
+  }
+};
+
+struct Demonstration {
+  std::vector<DemoSample> samples;  // at sample_period, t = k * sample_period
+  bool success = false;             // clicked and released / reached the stop and returned
+  std::string summary;              // one line: what happened (peak force, duration, ...)
+  std::string error;                // non-empty if the simulation stopped with an error
+};
+
+// One demonstration, number `index` (0-based) of a set drawn with `seed`.
+Demonstration demonstrate(const SceneConfig& scene, std::uint64_t seed, int index,
+                          const TeachOptions& options = TeachOptions());
+
+}  // namespace incontact::sim

@@ -1,0 +1,83 @@
+// Scene configuration: every scene parameter in one documented place (docs/simulator.md).
+// Units: m, kg, N, Nm, rad, s. Positions in the robot base frame.
+#pragma once
+
+#include <string>
+
+#include "incontact/sim/arm_model.hpp"
+
+namespace incontact::sim {
+
+enum class SceneKind { button, handle };
+
+// A push button on a slider along -z (travel s >= 0 downwards). Net spring force on the cap
+// (its weight is compensated, so this curve is the force that must be applied):
+//   s in [0, click_travel):               preload + stiffness * s        (rises to click_force)
+//   s in [click_travel, snap_end_travel): falls linearly to snap_force    (the snap-through)
+//   s in [snap_end_travel, stop_travel]:  snap_force + stiffness * (s - snap_end_travel)
+// and a joint stop at stop_travel. `clicked` turns on when s passes click_travel and off again
+// when s falls below release_travel.
+struct ButtonParams {
+  Vec3 cap_top = Vec3(0.55, 0.0, 0.20);  // centre of the cap's top surface at rest (no offset)
+  double z_offset = 0.0;   // m, moves the whole button along z (the paper moves it +-2 cm)
+  double cap_size = 0.03;  // m, square cap side
+  double cap_height = 0.012;
+  double cap_mass = 0.03;
+  double preload = 5.0;          // N at s = 0
+  double stiffness = 4000.0;     // N/m
+  double click_travel = 0.0025;  // m: click_force = preload + stiffness * click_travel = 15 N
+  double snap_end_travel = 0.003;
+  double snap_force = 7.0;       // N right after the snap
+  double stop_travel = 0.004;    // m, hard stop
+  double release_travel = 0.001;
+  double damping = 2.0;          // N s/m, viscous
+  double click_force() const { return preload + stiffness * click_travel; }
+  double spring_force(double s) const;  // the curve above
+  Vec3 top() const { return cap_top + Vec3(0, 0, z_offset); }
+};
+
+// A door-handle lever on a hinge along -x (angle >= 0 turns the free end down), resting on a
+// stop at 0 with a preloaded return spring, turning to a stop at stop_angle. The lever's weight
+// is compensated.
+struct HandleParams {
+  Vec3 pivot = Vec3(0.52, -0.08, 0.30);  // hinge point; the lever extends along +y
+  double z_offset = 0.0;
+  double length = 0.13;     // m
+  double width = 0.02;      // m (x)
+  double thickness = 0.02;  // m (z)
+  double mass = 0.2;
+  double grip = 0.10;       // m from the pivot to where the finger pushes
+  double preload = 0.6;     // Nm at angle 0
+  double stiffness = 1.5;   // Nm/rad
+  double damping = 0.01;    // Nm s/rad
+  double stop_angle = 0.6981317007977318;  // 40 deg
+  double at_stop_tolerance = 0.008726646259971648;  // 0.5 deg
+  double return_torque(double angle) const { return preload + stiffness * angle; }
+  Vec3 hinge() const { return pivot + Vec3(0, 0, z_offset); }
+};
+
+struct SceneConfig {
+  SceneKind kind = SceneKind::button;
+  ButtonParams button;
+  HandleParams handle;
+  ToolParams pen;   // the button tool: a pen with a soft tip
+  ToolParams hand = ToolParams{0.5, 0.06, 0.14, 0.012, 0.03};  // the handle tool: a fixed-finger hand
+  double start_height = 0.05;  // m, the start TCP is this far above the nominal contact point
+  // Contact for the tool tip (soft pen tip / finger pad): sim-ode.md's 2e5 N/m, 400 N s/m.
+  double contact_kp = 2e5;
+  double contact_kd = 400.0;
+  double friction = 0.5;
+
+  static SceneConfig button_scene(double z_offset = 0.0);
+  static SceneConfig handle_scene();
+  const ToolParams& tool() const { return kind == SceneKind::button ? pen : hand; }
+  // The nominal contact TCP (tip centre touching the cap top / the lever's grip at rest) and
+  // the start TCP above it, for the nominal (not offset) scene.
+  Vec3 nominal_contact_tcp() const;
+  Vec3 start_tcp() const { return nominal_contact_tcp() + Vec3(0, 0, start_height); }
+};
+
+bool parse_scene_kind(const std::string& name, SceneKind& kind);
+const char* scene_name(SceneKind kind);
+
+}  // namespace incontact::sim

@@ -1,0 +1,230 @@
+#include "incontact/sim/demonstrator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "incontact/sim/random.hpp"
+
+namespace incontact::sim {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+double min_jerk(double u) {
+  u = std::min(1.0, std::max(0.0, u));
+  return u * u * u * (10 - 15 * u + 6 * u * u);
+}
+
+
+// The simulated hand: a Cartesian spring-damper from the TCP to a moving target.
+struct Hand {
+  double k = 1000.0, d = 80.0;  // N/m, N s/m
+  double kr = 30.0, dr = 2.0;   // Nm/rad, Nm s/rad
+  Vec6 wrench(const Simulation& sim, const Vec3& target, const Vec3& target_vel, const Quat& orient) const {
+    const Pose<double> p = sim.tcp_pose();
+    const Vec6 v = sim.tcp_twist();
+    const Eigen::Vector4d& q = p.orientation;
+    Vec6 w;
+    w.head<3>() = k * (target - p.position) + d * (target_vel - v.head<3>());
+    w.tail<3>() = kr * rotation_error(orient, Quat(q[0], q[1], q[2], q[3])) - dr * v.tail<3>();
+    return w;
+  }
+};
+
+struct Variation {
+  std::array<double, 7> timing;  // per-phase factors in [0.8, 1.2]
+  double force;                  // in [0.8, 1.2]
+  Vec3 offset;                   // contact point offset
+  double bulge;                  // lateral bulge of the approach, m
+  Quat tilt;
+};
+
+Variation draw(std::uint64_t seed, int index) {
+  Random r(seed * 0x9e3779b97f4a7c15ULL + static_cast<std::uint64_t>(index) * 0xd1b54a32d192ed03ULL + 1);
+  Variation v;
+  for (double& t : v.timing) t = r.uniform(0.8, 1.2);
+  v.force = r.uniform(0.8, 1.2);
+  v.offset = Vec3(r.uniform(-0.003, 0.003), r.uniform(-0.003, 0.003), 0);
+  v.bulge = r.uniform(-0.004, 0.004);
+  double ax = r.uniform(-1.0, 1.0) * kPi / 180, ay = r.uniform(-1.0, 1.0) * kPi / 180;
+  v.tilt = Quat(Eigen::AngleAxisd(ax, Vec3::UnitX())) * Quat(Eigen::AngleAxisd(ay, Vec3::UnitY()));
+  return v;
+}
+
+// Runs the simulation with the hand following `script(t, target, orient)` (returns false when
+// the script has ended), recording every sample_period.
+template <typename Script>
+void run(Simulation& sim, const TeachOptions& opt, const Hand& hand, Script script, Demonstration& demo,
+         double max_time) {
+  const long every = std::max(1L, std::lround(opt.sample_period / sim.dt()));
+  Vec3 prev_target = sim.tcp_pose().position;
+  long k = 0;
+  while (sim.time() < max_time) {
+    Vec3 target;
+    Quat orient;
+    if (!script(sim.time(), target, orient)) break;
+    const Vec3 target_vel = (target - prev_target) / sim.dt();
+    prev_target = target;
+    if (sim.steps() % every == 0) {
+      DemoSample s;
+      s.t = static_cast<double>(k) * opt.sample_period;
+      s.pose = sim.tcp_pose();
+      s.wrench = sim.tool_wrench();
+      demo.samples.push_back(s);
+      ++k;
+    }
+    sim.set_hand_wrench(hand.wrench(sim, target, target_vel, orient));
+    if (!sim.step()) {
+      demo.error = sim.error();
+      return;
+    }
+  }
+}
+
+double peak_force(const Demonstration& d) {
+  double peak = 0;
+  for (const DemoSample& s : d.samples) peak = std::max(peak, s.wrench.head<3>().norm());
+  return peak;
+}
+
+Demonstration demonstrate_button(const SceneConfig& scene, const Variation& v, const TeachOptions& opt,
+                                 SimulationConfig cfg) {
+  Simulation sim(cfg);
+  Demonstration demo;
+  if (!sim.ok()) {
+    demo.error = sim.error();
+    return demo;
+  }
+  const Vec3 start = sim.tcp_pose().position;
+  const Vec3 above = scene.button.top() + Vec3(0, 0, scene.pen.tip_radius + 0.004) + v.offset;
+  const double t_dwell = 0.5 * v.timing[0], t_approach = 1.6 * v.timing[1];
+  const double press_speed = 0.012 * v.force;  // m/s of the hand target
+  const double t_hold = 0.3 * v.timing[2], t_retreat = 1.5 * v.timing[3], t_end = 0.4 * v.timing[4];
+  const Quat orient = v.tilt;
+  double t_click = -1, t_press_start = t_dwell + t_approach;
+  Vec3 press_target = above, retreat_from = above;
+  Hand hand;
+  auto script = [&](double t, Vec3& target, Quat& q) {
+    q = orient;
+    if (t < t_dwell) {
+      target = start;
+      return true;
+    }
+    if (t < t_press_start) {
+      double u = (t - t_dwell) / t_approach;
+      target = start + min_jerk(u) * (above - start) + Vec3(0, v.bulge * std::sin(kPi * u), 0);
+      return true;
+    }
+    if (t_click < 0) {
+      if (sim.scene_state().click_count > 0) {
+        t_click = t;
+        retreat_from = press_target;
+      } else {
+        press_target = above - Vec3(0, 0, press_speed * (t - t_press_start));
+        target = press_target;
+        return t - t_press_start < 6.0;  // gives up after 6 s
+      }
+    }
+    if (t < t_click + t_hold) {
+      target = retreat_from;
+      return true;
+    }
+    double u = (t - t_click - t_hold) / t_retreat;
+    target = retreat_from + min_jerk(u) * (start + v.offset - retreat_from);
+    return t < t_click + t_hold + t_retreat + t_end;
+  };
+  run(sim, opt, hand, script, demo, 30.0);
+  const SceneState& st = sim.scene_state();
+  demo.success = demo.error.empty() && st.click_count >= 1 && !st.clicked;
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "%s: clicks %d, peak force %.1f N, %zu samples (%.2f s)",
+                demo.success ? "clicked" : "FAILED", st.click_count, peak_force(demo),
+                demo.samples.size(), static_cast<double>(demo.samples.size()) * opt.sample_period);
+  demo.summary = buf;
+  return demo;
+}
+
+Demonstration demonstrate_handle(const SceneConfig& scene, const Variation& v, const TeachOptions& opt,
+                                 SimulationConfig cfg) {
+  Simulation sim(cfg);
+  Demonstration demo;
+  if (!sim.ok()) {
+    demo.error = sim.error();
+    return demo;
+  }
+  const HandleParams& h = scene.handle;
+  const Vec3 start = sim.tcp_pose().position;
+  const Vec3 hinge = h.hinge();
+  const double surface = 0.5 * h.thickness + scene.hand.tip_radius;
+  const double depth = 0.008 * v.force;              // hand target below the lever surface
+  const double overshoot = 6.0 * kPi / 180;          // target angle beyond the stop
+  const Vec3 grip(v.offset.x(), h.grip + 2 * v.offset.y(), 0);
+  auto on_lever = [&](double angle, double below) {  // hand target on the turned lever
+    Vec3 r = grip + Vec3(0, 0, surface - below);
+    return Vec3(hinge + Quat(Eigen::AngleAxisd(angle, -Vec3::UnitX())) * r);
+  };
+  const double t_dwell = 0.5 * v.timing[0], t_approach = 1.6 * v.timing[1], t_turn = 1.6 * v.timing[2];
+  const double t_hold = 0.4 * v.timing[3], t_return = 1.4 * v.timing[4], t_retreat = 1.3 * v.timing[5];
+  const double t_end = 0.4 * v.timing[6];
+  const double t1 = t_dwell + t_approach, t2 = t1 + t_turn, t3 = t2 + t_hold, t4 = t3 + t_return;
+  const double t5 = t4 + t_retreat, t6 = t5 + t_end;
+  const Vec3 above = on_lever(0, -0.004);
+  const double top = h.stop_angle + overshoot;
+  Hand hand;
+  hand.k = 1500;
+  hand.d = 100;
+  auto script = [&](double t, Vec3& target, Quat& q) {
+    double angle = 0, below = -0.004;
+    if (t < t_dwell) {
+      target = start;
+    } else if (t < t1) {
+      double u = (t - t_dwell) / t_approach;
+      target = start + min_jerk(u) * (above - start) + Vec3(v.bulge * std::sin(kPi * u), 0, 0);
+    } else {
+      if (t < t2) {
+        double u = (t - t1) / t_turn;
+        angle = top * min_jerk(u);
+        below = -0.004 + (depth + 0.004) * min_jerk(3 * u);
+      } else if (t < t3) {
+        angle = top;
+        below = depth;
+      } else if (t < t4) {
+        angle = top * (1 - min_jerk((t - t3) / t_return));
+        below = depth;
+      } else {
+        below = depth;
+      }
+      target = on_lever(angle, below);
+      if (t >= t4) target += min_jerk((t - t4) / t_retreat) * (start - target);
+    }
+    q = Quat(Eigen::AngleAxisd(angle, -Vec3::UnitX())) * v.tilt;
+    return t < t6;
+  };
+  run(sim, opt, hand, script, demo, 30.0);
+  const SceneState& st = sim.scene_state();
+  demo.success = demo.error.empty() && st.reached_stop && st.lever_angle < 2.0 * kPi / 180;
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "%s: lever %s, peak force %.1f N, %zu samples (%.2f s)",
+                demo.success ? "reached the stop" : "FAILED", st.reached_stop ? "reached its stop" : "never at its stop",
+                peak_force(demo), demo.samples.size(),
+                static_cast<double>(demo.samples.size()) * opt.sample_period);
+  demo.summary = buf;
+  return demo;
+}
+
+}  // namespace
+
+Demonstration demonstrate(const SceneConfig& scene, std::uint64_t seed, int index, const TeachOptions& options) {
+  SimulationConfig cfg;
+  cfg.scene = scene;
+  cfg.physics = options.physics;
+  cfg.sensor = options.sensor;
+  cfg.seed = seed * 0xbf58476d1ce4e5b9ULL + static_cast<std::uint64_t>(index) + 7;
+  const Variation v = draw(seed, index);
+  return scene.kind == SceneKind::button ? demonstrate_button(scene, v, options, cfg)
+                                         : demonstrate_handle(scene, v, options, cfg);
+}
+
+}  // namespace incontact::sim

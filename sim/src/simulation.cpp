@@ -1,0 +1,526 @@
+#include "incontact/sim/simulation.hpp"
+
+#include <ode/ode.h>
+
+#include <Eigen/Cholesky>
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <sstream>
+
+#include "incontact/sim/random.hpp"
+
+namespace incontact::sim {
+
+namespace {
+
+constexpr int kMaxContactJoints = 16;
+constexpr double kMaxJointSpeed = 10.0;  // rad/s; the LWR 4+ is far slower, beyond is a blow-up
+constexpr double kMaxBodyDistance = 5.0;  // m from the base
+
+void ensure_ode_initialised() {
+  static bool done = false;
+  if (!done) {
+    dInitODE2(0);
+    dAllocateODEDataForThread(dAllocateMaskAll);
+    done = true;
+  }
+}
+
+Vec3 to_vec(const dReal* v) { return Vec3(v[0], v[1], v[2]); }
+
+Mat3 to_mat(const dReal* r) {  // ODE dMatrix3: 3 rows of 4
+  Mat3 m;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) m(i, j) = r[i * 4 + j];
+  return m;
+}
+
+void set_body_pose(dBodyID b, const Vec3& p, const Mat3& R) {
+  dMatrix3 r;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) r[i * 4 + j] = R(i, j);
+    r[i * 4 + 3] = 0;
+  }
+  dBodySetPosition(b, p.x(), p.y(), p.z());
+  dBodySetRotation(b, r);
+  dBodySetLinearVel(b, 0, 0, 0);
+  dBodySetAngularVel(b, 0, 0, 0);
+}
+
+void set_mass(dBodyID b, const LinkParams& l) {
+  dMass m;
+  dMassSetZero(&m);
+  const Mat3& I = l.inertia;
+  dMassSetParameters(&m, l.mass, 0, 0, 0, I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2));
+  dBodySetMass(b, &m);
+}
+
+__attribute__((format(printf, 1, 2))) std::string fmt(const char* f, ...) {
+  char buf[256];
+  va_list args;
+  va_start(args, f);
+  std::vsnprintf(buf, sizeof buf, f, args);
+  va_end(args);
+  return buf;
+}
+
+bool finite(const Vec6& v) { return v.allFinite(); }
+
+}  // namespace
+
+struct Simulation::Ode {
+  dWorldID world = nullptr;
+  dSpaceID space = nullptr;
+  dJointGroupID contacts = nullptr;
+  std::array<dBodyID, kJoints> link{};
+  std::array<dJointID, kJoints> hinge{};
+  dBodyID tool = nullptr;
+  dJointID sensor = nullptr;
+  dJointFeedback sensor_feedback{};
+  dGeomID tip = nullptr;
+  dBodyID part = nullptr;  // button cap or lever
+  dJointID part_joint = nullptr;
+  dGeomID part_geom = nullptr;
+  std::array<dJointFeedback, kMaxContactJoints> contact_feedback{};
+  std::array<dJointID, kMaxContactJoints> contact_joint{};
+  int n_contacts = 0;
+  ~Ode() {
+    if (contacts) dJointGroupDestroy(contacts);
+    if (space) dSpaceDestroy(space);  // destroys the geoms it holds
+    if (world) dWorldDestroy(world);  // destroys bodies and joints
+  }
+};
+
+Vec7 start_posture(const SceneConfig& scene) {
+  ArmModel model(ArmParams::lwr4(), scene.tool());
+  Vec7 seed;
+  seed << 0.0, -0.56, 0.0, 1.54, 0.0, -1.05, 0.0;  // elbow up, arm in the x-z plane
+  Vec7 q;
+  model.inverse_kinematics(scene.start_tcp(), Quat::Identity(), seed, q);
+  return q;
+}
+
+Simulation::Simulation(const SimulationConfig& config)
+    : config_(config), model_(ArmParams::lwr4(), config.scene.tool()), ode_(new Ode) {
+  rng_state_ = config.seed;
+  build();
+}
+
+Simulation::~Simulation() = default;
+
+void Simulation::fail(const std::string& why) {
+  if (error_.empty()) {
+    std::ostringstream s;
+    s << "simulation stopped at t = " << time_ << " s: " << why;
+    error_ = s.str();
+  }
+}
+
+void Simulation::build() {
+  ensure_ode_initialised();
+  dRandSetSeed(config_.physics.ode_seed);
+  Ode& o = *ode_;
+  o.world = dWorldCreate();
+  dWorldSetGravity(o.world, 0, 0, config_.physics.gravity);
+  o.space = dSimpleSpaceCreate(nullptr);
+  o.contacts = dJointGroupCreate(0);
+  const ArmParams& arm = model_.arm();
+
+  // Build at q = 0 (hinge zero angles are taken here), then move to the start posture.
+  for (int i = 0; i < kJoints; ++i) {
+    o.link[i] = dBodyCreate(o.world);
+    set_mass(o.link[i], model_.body_link(i));
+    Vec3 c = model_.body_link(i).com;
+    dBodySetPosition(o.link[i], c.x(), c.y(), c.z());
+    o.hinge[i] = dJointCreateHinge(o.world, nullptr);
+    dJointAttach(o.hinge[i], o.link[i], i == 0 ? nullptr : o.link[i - 1]);
+    const Vec3& a = arm.joint_origin[i];
+    const Vec3& ax = arm.joint_axis[i];
+    dJointSetHingeAnchor(o.hinge[i], a.x(), a.y(), a.z());
+    dJointSetHingeAxis(o.hinge[i], ax.x(), ax.y(), ax.z());
+    dJointSetHingeParam(o.hinge[i], dParamLoStop, arm.q_min[i]);
+    dJointSetHingeParam(o.hinge[i], dParamHiStop, arm.q_max[i]);
+  }
+  const LinkParams tool = model_.tool_body();
+  o.tool = dBodyCreate(o.world);
+  set_mass(o.tool, tool);
+  dBodySetPosition(o.tool, tool.com.x(), tool.com.y(), tool.com.z());
+  o.sensor = dJointCreateFixed(o.world, nullptr);
+  dJointAttach(o.sensor, o.tool, o.link[kJoints - 1]);
+  dJointSetFixed(o.sensor);
+  dJointSetFeedback(o.sensor, &o.sensor_feedback);
+  o.tip = dCreateSphere(o.space, config_.scene.tool().tip_radius);
+  dGeomSetBody(o.tip, o.tool);
+  Vec3 tip_off = model_.tcp_at_zero() - tool.com;
+  dGeomSetOffsetPosition(o.tip, tip_off.x(), tip_off.y(), tip_off.z());
+
+  const SceneConfig& sc = config_.scene;
+  o.part = dBodyCreate(o.world);
+  dBodySetGravityMode(o.part, 0);  // weight compensated: the spring curves are net forces
+  dMass m;
+  if (sc.kind == SceneKind::button) {
+    const ButtonParams& b = sc.button;
+    Vec3 c = b.top() - Vec3(0, 0, 0.5 * b.cap_height);
+    dMassSetBoxTotal(&m, b.cap_mass, b.cap_size, b.cap_size, b.cap_height);
+    dBodySetMass(o.part, &m);
+    dBodySetPosition(o.part, c.x(), c.y(), c.z());
+    o.part_geom = dCreateBox(o.space, b.cap_size, b.cap_size, b.cap_height);
+    o.part_joint = dJointCreateSlider(o.world, nullptr);
+    dJointAttach(o.part_joint, o.part, nullptr);
+    dJointSetSliderAxis(o.part_joint, 0, 0, -1);
+    dJointSetSliderParam(o.part_joint, dParamLoStop, 0.0);
+    dJointSetSliderParam(o.part_joint, dParamHiStop, b.stop_travel);
+  } else {
+    const HandleParams& h = sc.handle;
+    Vec3 c = h.hinge() + Vec3(0, 0.5 * h.length, 0);
+    dMassSetBoxTotal(&m, h.mass, h.width, h.length, h.thickness);
+    dBodySetMass(o.part, &m);
+    dBodySetPosition(o.part, c.x(), c.y(), c.z());
+    o.part_geom = dCreateBox(o.space, h.width, h.length, h.thickness);
+    o.part_joint = dJointCreateHinge(o.world, nullptr);
+    dJointAttach(o.part_joint, o.part, nullptr);
+    Vec3 p = h.hinge();
+    dJointSetHingeAnchor(o.part_joint, p.x(), p.y(), p.z());
+    dJointSetHingeAxis(o.part_joint, -1, 0, 0);
+    dJointSetHingeParam(o.part_joint, dParamLoStop, 0.0);
+    dJointSetHingeParam(o.part_joint, dParamHiStop, h.stop_angle);
+  }
+  dGeomSetBody(o.part_geom, o.part);
+
+  // Move the arm to the scene's start posture.
+  q_rest_ = start_posture(sc);
+  model_.kinematics(q_rest_, kin_);
+  for (int i = 0; i < kJoints; ++i) {
+    Vec3 c = kin_.origin[i] + kin_.R[i] * (model_.body_link(i).com - arm.joint_origin[i]);
+    set_body_pose(o.link[i], c, kin_.R[i]);
+  }
+  set_body_pose(o.tool, kin_.flange_pos + kin_.flange_R * (tool.com - arm.flange), kin_.flange_R);
+  read_joint_state();
+  for (int i = 0; i < kJoints; ++i) {
+    if (std::abs(q_[i] - q_rest_[i]) > 1e-9) {
+      fail(fmt("internal: hinge %d reads %g rad after placement", i + 1, q_[i]));
+      return;
+    }
+  }
+  cmd_.pose = tcp_pose();
+  set_gravity_compensation();
+  // The sensor reads the tool at rest until the first step.
+  const Vec3 weight_s = kin_.flange_R.transpose() * Vec3(0, 0, tool.mass * config_.physics.gravity);
+  ft_raw_.head<3>() = weight_s;
+  ft_raw_.tail<3>() = Vec3(0, 0, model_.tool().com_offset).cross(weight_s);
+  ft_raw_ += config_.sensor.bias;
+
+  dContactGeom probe[8];
+  int n = dCollide(o.tip, o.part_geom, 8, probe, sizeof(dContactGeom));
+  for (int i = 0; i < n; ++i) {
+    if (probe[i].depth > 0) {
+      fail(std::string("initial interpenetration: the tool tip penetrates the ") +
+           scene_name(sc.kind) + " by " + fmt("%.3g mm", probe[i].depth * 1e3));
+      return;
+    }
+  }
+}
+
+void Simulation::read_joint_state() {
+  for (int i = 0; i < kJoints; ++i) {
+    q_[i] = dJointGetHingeAngle(ode_->hinge[i]);
+    qd_[i] = dJointGetHingeAngleRate(ode_->hinge[i]);
+  }
+  model_.kinematics(q_, kin_);
+}
+
+bool Simulation::check_state() {
+  for (int i = 0; i < kJoints; ++i) {
+    if (!std::isfinite(q_[i]) || !std::isfinite(qd_[i])) {
+      fail(fmt("blow-up: joint %d state is not finite", i + 1));
+      return false;
+    }
+    if (std::abs(qd_[i]) > kMaxJointSpeed) {
+      fail(fmt("blow-up: joint %d speed %.3g rad/s exceeds %g rad/s", i + 1, qd_[i], kMaxJointSpeed));
+      return false;
+    }
+  }
+  const dBodyID bodies[] = {ode_->link[0], ode_->link[1], ode_->link[2], ode_->link[3], ode_->link[4],
+                            ode_->link[5], ode_->link[6], ode_->tool, ode_->part};
+  for (dBodyID b : bodies) {
+    Vec3 p = to_vec(dBodyGetPosition(b));
+    Vec3 v = to_vec(dBodyGetLinearVel(b));
+    Vec3 w = to_vec(dBodyGetAngularVel(b));
+    if (!p.allFinite() || !v.allFinite() || !w.allFinite() || p.norm() > kMaxBodyDistance ||
+        v.norm() > 20.0 || w.norm() > 50.0) {
+      fail("blow-up: a body left the bounded state (position, velocity or spin)");
+      return false;
+    }
+  }
+  return true;
+}
+
+bool Simulation::set_command(const Pose<double>& pose, const Vec6& wrench, const Vec6& stiffness,
+                             const Vec6& damping) {
+  if (!ok()) return false;
+  const CommandLimits& L = config_.limits;
+  if (!pose.position.allFinite() || !pose.orientation.allFinite() || !finite(wrench) ||
+      !finite(stiffness) || !finite(damping)) {
+    fail("bad command: a value is not finite (NaN or infinity)");
+    return false;
+  }
+  double qn = pose.orientation.norm();
+  if (qn < 0.9 || qn > 1.1) {
+    fail(fmt("bad command: quaternion norm %.6g is not close to 1", qn));
+    return false;
+  }
+  for (int i = 0; i < 3; ++i) {
+    if (std::abs(pose.position[i]) > L.max_position) {
+      fail(fmt("bad command: position %.6g m out of range +-%g m", pose.position[i], L.max_position));
+      return false;
+    }
+    if (stiffness[i] < 0 || stiffness[i] > L.max_translational_stiffness ||
+        stiffness[i + 3] < 0 || stiffness[i + 3] > L.max_rotational_stiffness) {
+      fail(fmt("bad command: stiffness %.6g / %.6g out of range [0, 5000] N/m, [0, 300] Nm/rad",
+               stiffness[i], stiffness[i + 3]));
+      return false;
+    }
+    if (std::abs(wrench[i]) > L.max_force || std::abs(wrench[i + 3]) > L.max_torque) {
+      fail(fmt("bad command: feed-forward wrench %.6g N / %.6g Nm out of range", wrench[i], wrench[i + 3]));
+      return false;
+    }
+  }
+  for (int i = 0; i < 6; ++i) {
+    if (damping[i] < 0 || damping[i] > L.max_damping) {
+      fail(fmt("bad command: damping ratio %.6g out of range [0, %g]", damping[i], L.max_damping));
+      return false;
+    }
+  }
+  cmd_.pose.position = pose.position;
+  cmd_.pose.orientation = pose.orientation / qn;
+  cmd_.wrench = wrench;
+  cmd_.stiffness = stiffness;
+  cmd_.damping = damping;
+  return true;
+}
+
+void Simulation::set_gravity_compensation() {
+  cmd_.pose = tcp_pose();
+  cmd_.wrench.setZero();
+  cmd_.stiffness.setZero();
+  cmd_.damping.setZero();
+}
+
+void Simulation::set_hand_wrench(const Vec6& wrench_at_tcp) { hand_wrench_ = wrench_at_tcp; }
+
+Pose<double> Simulation::tcp_pose() const {
+  Pose<double> p;
+  p.position = kin_.tcp_pos;
+  Quat q(kin_.tcp_R);
+  q.normalize();
+  if (q.w() < 0) q.coeffs() = -q.coeffs();  // the qw >= 0 hemisphere
+  p.orientation = Eigen::Vector4d(q.w(), q.x(), q.y(), q.z());
+  return p;
+}
+
+Vec6 Simulation::tcp_twist() const { return jacobian() * qd_; }
+Mat67 Simulation::jacobian() const { return model_.jacobian(kin_); }
+Mat7 Simulation::mass_matrix() const { return model_.mass_matrix(kin_); }
+Vec7 Simulation::gravity_torque() const {
+  return model_.gravity_torque(kin_, Vec3(0, 0, config_.physics.gravity));
+}
+
+Vec7 Simulation::external_torque() const {
+  Mat67 J = jacobian();
+  Mat67 Jf = J;  // flange Jacobian: linear part about the flange point
+  for (int i = 0; i < kJoints; ++i) {
+    Jf.block<3, 1>(0, i) = kin_.axis[i].cross(kin_.flange_pos - kin_.origin[i]);
+  }
+  Vec6 hand_at_flange;
+  hand_at_flange.head<3>() = hand_wrench_.head<3>();
+  hand_at_flange.tail<3>() =
+      hand_wrench_.tail<3>() + (kin_.tcp_pos - kin_.flange_pos).cross(Vec3(hand_wrench_.head<3>()));
+  return J.transpose() * contact_wrench_on_tool_ + Jf.transpose() * hand_at_flange;
+}
+
+void Simulation::apply_controller() {
+  const Mat67 J = jacobian();
+  const Mat7 M = mass_matrix();
+  Eigen::LDLT<Mat7> Mf(M);
+  const Eigen::Matrix<double, 7, 6> MinvJt = Mf.solve(J.transpose());
+  const Mat6 Lambda = (J * MinvJt).ldlt().solve(Mat6::Identity());
+
+  Vec6 e;
+  e.head<3>() = cmd_.pose.position - kin_.tcp_pos;
+  const Eigen::Vector4d& c = cmd_.pose.orientation;
+  e.tail<3>() = rotation_error(Quat(c[0], c[1], c[2], c[3]), Quat(kin_.tcp_R));
+  const Vec6 xd = J * qd_;
+  Vec6 F;
+  for (int i = 0; i < 6; ++i) {
+    double K = cmd_.stiffness[i];
+    double D = 2.0 * cmd_.damping[i] * std::sqrt(K * std::max(0.0, Lambda(i, i)));  // sim-ode.md
+    F[i] = K * e[i] - D * xd[i] + cmd_.wrench[i];
+  }
+  Vec7 tau = J.transpose() * F;  // (eq. 14)
+  const ControllerSettings& cs = config_.controller;
+  Vec7 tau0 = cs.null_stiffness * (q_rest_ - q_) - cs.null_damping * qd_;
+  tau += tau0 - J.transpose() * (Lambda * (MinvJt.transpose() * tau0));  // dynamically consistent null space
+  const Vec3 g(0, 0, config_.physics.gravity);
+  if (cs.compensate_gravity && cs.compensate_coriolis) {
+    tau += model_.inverse_dynamics(kin_, qd_, Vec7::Zero(), g);
+  } else if (cs.compensate_gravity) {
+    tau += model_.gravity_torque(kin_, g);
+  } else if (cs.compensate_coriolis) {
+    tau += model_.inverse_dynamics(kin_, qd_, Vec7::Zero(), Vec3::Zero());
+  }
+  if (cs.saturate) {
+    const Vec7& lim = model_.arm().tau_max;
+    for (int i = 0; i < kJoints; ++i) tau[i] = std::min(lim[i], std::max(-lim[i], tau[i]));
+  }
+  tau_cmd_ = tau;
+}
+
+void Simulation::apply_scene_forces() {
+  Ode& o = *ode_;
+  const SceneConfig& sc = config_.scene;
+  if (sc.kind == SceneKind::button) {
+    double s = dJointGetSliderPosition(o.part_joint);
+    double v = dJointGetSliderPositionRate(o.part_joint);
+    dJointAddSliderForce(o.part_joint, -(sc.button.spring_force(s) + sc.button.damping * v));
+  } else {
+    double a = dJointGetHingeAngle(o.part_joint);
+    double w = dJointGetHingeAngleRate(o.part_joint);
+    dJointAddHingeTorque(o.part_joint, -(sc.handle.return_torque(a) + sc.handle.damping * w));
+  }
+}
+
+void Simulation::collide() {
+  Ode& o = *ode_;
+  o.n_contacts = 0;
+  dContact contact[8];
+  const int max = std::min(8, config_.physics.max_contacts);
+  int n = dCollide(o.tip, o.part_geom, max, &contact[0].geom, sizeof(dContact));
+  const SceneConfig& sc = config_.scene;
+  const double h = config_.physics.dt;
+  for (int i = 0; i < n && o.n_contacts < kMaxContactJoints; ++i) {
+    dContact& ct = contact[i];
+    ct.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
+    ct.surface.mu = sc.friction;
+    ct.surface.soft_erp = h * sc.contact_kp / (h * sc.contact_kp + sc.contact_kd);
+    ct.surface.soft_cfm = 1.0 / (h * sc.contact_kp + sc.contact_kd);
+    dJointID j = dJointCreateContact(o.world, o.contacts, &ct);
+    dJointAttach(j, dGeomGetBody(ct.geom.g1), dGeomGetBody(ct.geom.g2));
+    dJointSetFeedback(j, &o.contact_feedback[o.n_contacts]);
+    o.contact_joint[o.n_contacts] = j;
+    ++o.n_contacts;
+  }
+}
+
+void Simulation::read_feedback() {
+  Ode& o = *ode_;
+  const Vec3 tool_com = to_vec(dBodyGetPosition(o.tool));
+  const Mat3 Rs = to_mat(dBodyGetRotation(o.tool));
+  const ArmParams& arm = model_.arm();
+  const Vec3 flange = tool_com + Rs * (arm.flange - model_.tool_body().com);
+  const Vec3 tcp = tool_com + Rs * (model_.tcp_at_zero() - model_.tool_body().com);
+
+  // Contacts: the force each contact joint applies on the tool.
+  contact_force_sum_.setZero();
+  Vec3 torque_tcp = Vec3::Zero();
+  for (int i = 0; i < o.n_contacts; ++i) {
+    const dJointFeedback& fb = o.contact_feedback[i];
+    bool tool_first = dJointGetBody(o.contact_joint[i], 0) == o.tool;
+    Vec3 f = to_vec(tool_first ? fb.f1 : fb.f2);
+    Vec3 t = to_vec(tool_first ? fb.t1 : fb.t2);
+    contact_force_sum_ += f;
+    torque_tcp += t + (tool_com - tcp).cross(f);
+  }
+  contact_count_ = o.n_contacts;
+  contact_wrench_on_tool_.head<3>() = contact_force_sum_;
+  contact_wrench_on_tool_.tail<3>() = torque_tcp;
+
+  // Sensor: the tool's load on the flange = minus the joint's wrench on the tool, about the flange.
+  const dJointFeedback& fb = o.sensor_feedback;
+  Vec3 f1 = to_vec(fb.f1);
+  Vec3 t1 = to_vec(fb.t1) + (tool_com - flange).cross(f1);
+  Random rng(rng_state_);
+  Vec6 raw;
+  raw.head<3>() = Rs.transpose() * (-f1);
+  raw.tail<3>() = Rs.transpose() * (-t1);
+  const SensorSettings& ss = config_.sensor;
+  for (int i = 0; i < 6; ++i) {
+    double sigma = i < 3 ? ss.force_noise : ss.torque_noise;
+    if (sigma > 0) raw[i] += sigma * rng.normal();
+  }
+  rng_state_ = rng.next();
+  ft_raw_ = raw + ss.bias;
+}
+
+Vec6 Simulation::ft_compensated() const {
+  const Mat3 Rs = to_mat(dBodyGetRotation(ode_->tool));
+  const double m = model_.tool().mass;
+  Vec3 weight_s = Rs.transpose() * Vec3(0, 0, m * config_.physics.gravity);
+  Vec3 com_s(0, 0, model_.tool().com_offset);
+  Vec6 w;
+  w.head<3>() = ft_raw_.head<3>() - weight_s;
+  w.tail<3>() = ft_raw_.tail<3>() - com_s.cross(weight_s);
+  return w;
+}
+
+Vec6 Simulation::tool_wrench() const {
+  const Mat3 Rs = to_mat(dBodyGetRotation(ode_->tool));
+  const Vec6 c = ft_compensated();
+  const Vec3 f_env_on_tool = Rs * c.head<3>();
+  const Vec3 tcp_from_flange = Rs * Vec3(0, 0, model_.tool().length);
+  const Vec3 t_tcp = Rs * c.tail<3>() - tcp_from_flange.cross(f_env_on_tool);
+  Vec6 w;
+  w.head<3>() = -f_env_on_tool;
+  w.tail<3>() = -t_tcp;
+  return w;
+}
+
+void Simulation::update_scene_state() {
+  const SceneConfig& sc = config_.scene;
+  if (sc.kind == SceneKind::button) {
+    double s = dJointGetSliderPosition(ode_->part_joint);
+    scene_.button_travel = s;
+    if (!scene_.clicked && s >= sc.button.click_travel) {
+      scene_.clicked = true;
+      ++scene_.click_count;
+    } else if (scene_.clicked && s < sc.button.release_travel) {
+      scene_.clicked = false;
+    }
+  } else {
+    double a = dJointGetHingeAngle(ode_->part_joint);
+    scene_.lever_angle = a;
+    scene_.at_stop = a >= sc.handle.stop_angle - sc.handle.at_stop_tolerance;
+    scene_.reached_stop = scene_.reached_stop || scene_.at_stop;
+  }
+}
+
+bool Simulation::step() {
+  if (!ok()) return false;
+  if (!check_state()) return false;
+  Ode& o = *ode_;
+  apply_controller();
+  if (!tau_cmd_.allFinite()) {
+    fail("blow-up: the controller torque is not finite");
+    return false;
+  }
+  for (int i = 0; i < kJoints; ++i) dJointAddHingeTorque(o.hinge[i], tau_cmd_[i]);
+  if (hand_wrench_.squaredNorm() > 0) {
+    Vec3 F = hand_wrench_.head<3>();
+    Vec3 T = hand_wrench_.tail<3>() + (kin_.tcp_pos - kin_.flange_pos).cross(F);
+    dBodyAddForceAtPos(o.link[kJoints - 1], F.x(), F.y(), F.z(), kin_.flange_pos.x(),
+                       kin_.flange_pos.y(), kin_.flange_pos.z());
+    dBodyAddTorque(o.link[kJoints - 1], T.x(), T.y(), T.z());
+  }
+  apply_scene_forces();
+  collide();
+  dWorldStep(o.world, config_.physics.dt);
+  read_feedback();
+  dJointGroupEmpty(o.contacts);
+  ++steps_;
+  time_ = static_cast<double>(steps_) * config_.physics.dt;
+  read_joint_state();
+  update_scene_state();
+  return check_state();
+}
+
+}  // namespace incontact::sim
