@@ -1,0 +1,185 @@
+// GMR (eq. 9-11), pose integration (eq. 12-13), contact model (eq. 18-19), stiffness (eq. 20).
+#include <gtest/gtest.h>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Dense>
+
+#include "incontact/contact.hpp"
+#include "incontact/gmr.hpp"
+#include "incontact/quaternion.hpp"
+#include "incontact/stiffness.hpp"
+#include "random_model.hpp"
+
+namespace incontact {
+namespace {
+
+using D4 = SkillSpec<double, 4, 30>;
+using W3 = SkillSpec<double, 3, 30, 6>;
+using L = D4::Layout;
+
+// The conditional mean of b given a from the full joint Gaussian, by Eigen's dynamic solver.
+Eigen::VectorXd conditional_mean(const Eigen::VectorXd& mu, const Eigen::MatrixXd& s, const std::vector<int>& out,
+                                 const std::vector<int>& in, const Eigen::VectorXd& given) {
+  Eigen::MatrixXd s_oi(out.size(), in.size()), s_ii(in.size(), in.size());
+  Eigen::VectorXd mu_o(out.size()), mu_i(in.size());
+  for (std::size_t r = 0; r < out.size(); ++r) {
+    mu_o(r) = mu(out[r]);
+    for (std::size_t c = 0; c < in.size(); ++c) s_oi(r, c) = s(out[r], in[c]);
+  }
+  for (std::size_t r = 0; r < in.size(); ++r) {
+    mu_i(r) = mu(in[r]);
+    for (std::size_t c = 0; c < in.size(); ++c) s_ii(r, c) = s(in[r], in[c]);
+  }
+  return mu_o + s_oi * s_ii.ldlt().solve(given - mu_i);
+}
+
+std::vector<int> range(int from, int n) {
+  std::vector<int> v;
+  for (int k = 0; k < n; ++k) v.push_back(from + k);
+  return v;
+}
+
+template <class Spec>
+void check_gmr_against_conditionals(std::uint64_t seed) {
+  constexpr int F = Spec::ForceDim;
+  using Lay = typename Spec::Layout;
+  test::Rng rng(seed);
+  const Model<Spec> m = test::random_model<Spec>(rng, 30);
+  PreparedModel<Spec> p;
+  ASSERT_TRUE(prepare(m, p).ok());
+  Vec<double, Spec::N> h;
+  for (int i = 0; i < Spec::N; ++i) h(i) = rng.uniform(0.1, 1.0);
+  h /= h.sum();
+  Vec<double, kPoseDim> pose;
+  pose << 0.52, 0.01, 0.38, 0.99, 0.05, -0.03, 0.08;
+  const Eigen::VectorXd x = pose.head<3>(), q = pose.tail<4>(), xq = pose;
+
+  Eigen::VectorXd v_sep = Eigen::VectorXd::Zero(3), r_sep = Eigen::VectorXd::Zero(4), f_sep = Eigen::VectorXd::Zero(F);
+  Eigen::VectorXd v_joint = v_sep, r_joint = r_sep, f_joint = f_sep;
+  std::vector<int> pose_in = range(Lay::position, 3);
+  for (int k : range(Lay::orientation, 4)) pose_in.push_back(k);
+  for (int i = 0; i < Spec::N; ++i) {
+    const Eigen::VectorXd mu = m.mean.col(i);
+    const Eigen::MatrixXd s = m.covariance[i];
+    v_sep += h(i) * conditional_mean(mu, s, range(Lay::velocity, 3), range(Lay::position, 3), x);        // (9)
+    r_sep += h(i) * conditional_mean(mu, s, range(Lay::orientation_rate, 4), range(Lay::orientation, 4), q);  // (10)
+    // (11): two separate conditionings added, each around its own mean.
+    const Eigen::VectorXd mu_f = mu.segment(Lay::force, F);
+    f_sep += h(i) * (conditional_mean(mu, s, range(Lay::force, F), range(Lay::orientation, 4), q) - mu_f +
+                     conditional_mean(mu, s, range(Lay::force, F), range(Lay::position, 3), x));
+    v_joint += h(i) * conditional_mean(mu, s, range(Lay::velocity, 3), pose_in, xq);
+    r_joint += h(i) * conditional_mean(mu, s, range(Lay::orientation_rate, 4), pose_in, xq);
+    f_joint += h(i) * conditional_mean(mu, s, range(Lay::force, F), pose_in, xq);
+  }
+  const GmrOutput<Spec> sep = regress(p, h, pose, Conditioning::separate);
+  const GmrOutput<Spec> joint = regress(p, h, pose, Conditioning::joint);
+  EXPECT_LE((sep.velocity - v_sep).norm(), 1e-10 * (1 + v_sep.norm()));
+  EXPECT_LE((sep.orientation_rate - r_sep).norm(), 1e-10 * (1 + r_sep.norm()));
+  EXPECT_LE((sep.force - f_sep).norm(), 1e-10 * (1 + f_sep.norm()));
+  EXPECT_LE((joint.velocity - v_joint).norm(), 1e-10 * (1 + v_joint.norm()));
+  EXPECT_LE((joint.orientation_rate - r_joint).norm(), 1e-10 * (1 + r_joint.norm()));
+  EXPECT_LE((joint.force - f_joint).norm(), 1e-10 * (1 + f_joint.norm()));
+  // The two forms are different regressions: the test above could not pass with one for both.
+  EXPECT_GT((sep.force - joint.force).norm(), 1e-6);
+}
+
+TEST(Gmr, MatchesTheConditionalGaussianFormula) {
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) check_gmr_against_conditionals<D4>(seed);
+  check_gmr_against_conditionals<W3>(9);
+}
+
+TEST(PoseIntegration, ConstantRotationMatchesTheClosedForm) {
+  // qdot = 1/2 omega (x) q for a constant omega: after n steps q = exp(n tau omega / 2) (x) q0.
+  const Vec<double, 3> omega(0.3, -0.2, 0.5);
+  const double tau = 0.01;
+  Quat<double> q0(0.9, 0.1, 0.3, -0.2);
+  q0.normalize();
+  Quat<double> q = q0;
+  for (int n = 0; n < 500; ++n) {
+    const Quat<double> qdot = 0.5 * quat_multiply<double>(Quat<double>(0, omega(0), omega(1), omega(2)), q);
+    q = integrate_orientation<double>(q, angular_velocity<double>(qdot, q), tau, q0);
+  }
+  Quat<double> expected = quat_multiply<double>(quat_exp_pure<double>(0.5 * 500 * tau * omega), q0);
+  expected = on_hemisphere<double>(expected, q0);
+  EXPECT_LE((q - expected).norm(), 1e-12);
+  EXPECT_NEAR(q.norm(), 1.0, 1e-14);
+}
+
+TEST(PoseIntegration, StaysOnTheReferenceHemisphere) {
+  const Quat<double> ref(1, 0, 0, 0);
+  Quat<double> q(0.2, 0.97979589711327, 0, 0);  // near 180 degrees about x
+  for (int n = 0; n < 100; ++n) {
+    q = integrate_orientation<double>(q, Vec<double, 3>(2.0, 0, 0), 0.01, ref);
+    EXPECT_GE(q.dot(ref), 0.0);
+  }
+}
+
+TEST(Contact, ProbabilityMatchesHandComputedMixture) {
+  // phi 0.3, lambda 0.5 /N, mu 10 N, sigma 2 N at F = 9 N:
+  // P(F|C) = exp(-0.125) / (2 sqrt(2 pi)) = 0.17603266; P(F|NC) = 0.5 exp(-4.5) = 0.0055545
+  // P(C|F) = 0.3*0.17603266 / (0.3*0.17603266 + 0.7*0.0055545) = 0.93143
+  const ContactMixture<double> c{0.3, 0.5, 10.0, 2.0};
+  const double pc = 0.3 * std::exp(-0.125) / (2.0 * std::sqrt(2.0 * M_PI));
+  const double pnc = 0.7 * 0.5 * std::exp(-4.5);
+  EXPECT_NEAR(c.contact_probability(9.0), pc / (pc + pnc), 1e-14);
+  EXPECT_NEAR(c.contact_probability(9.0), 0.9314, 1e-4);
+  EXPECT_NEAR(c.contact_probability(-9.0), c.contact_probability(9.0), 0.0);  // |f| (eq. 19)
+  EXPECT_LT(c.contact_probability(0.1), 0.01);
+  // No contact ever seen on the axis: phi = 0 gives eta = 0 (method.md).
+  EXPECT_EQ((ContactMixture<double>{0.0, 3.0, 1.0, 1.0}).contact_probability(50.0), 0.0);
+  // Far in the tail neither density underflows into 0/0.
+  EXPECT_NEAR(c.contact_probability(1e4), 0.0, 1e-300);
+  EXPECT_TRUE(std::isfinite(c.contact_probability(1e4)));
+  const ContactMixture<float> cf{0.3f, 0.5f, 10.0f, 2.0f};
+  EXPECT_NEAR(cf.contact_probability(9.0f), 0.93143f, 1e-4f);
+}
+
+TEST(Stiffness, FollowsContactProbabilityWithinBounds) {
+  test::Rng rng(4);
+  Model<D4> m = test::random_model<D4>(rng, 30);
+  m.stiffness_min << 100, 50, 10, 5, 5, 5;
+  m.contact_probability.setZero();
+  m.contact_probability(2, 1) = 1.0;  // state 1 is in contact along z
+  m.contact_probability(0, 1) = 0.5;
+  PreparedModel<D4> p;
+  ASSERT_TRUE(prepare(m, p).ok());
+  Vec<double, 4> h(0.0, 1.0, 0.0, 0.0);
+  Vec<double, 6> k = modulated_stiffness(p, h);
+  EXPECT_DOUBLE_EQ(k(2), 10.0);                     // in contact: k_min
+  EXPECT_DOUBLE_EQ(k(0), 2000.0 - 0.5 * 1900.0);    // half: halfway
+  EXPECT_DOUBLE_EQ(k(1), 2000.0);                   // free: k_max
+  EXPECT_DOUBLE_EQ(k(3), 200.0);                    // rotations keep k_max (3-force model)
+  h << 0.25, 0.25, 0.25, 0.25;
+  k = modulated_stiffness(p, h);
+  EXPECT_DOUBLE_EQ(k(2), 2000.0 - 0.25 * 1990.0);
+  const Vec<double, 6> printed = modulated_stiffness(p, h, StiffnessLaw::printed);
+  EXPECT_DOUBLE_EQ(printed(2), 10.0 + 0.25 * 1990.0);
+  // Any belief, even an unnormalised one, stays within [k_min, k_max].
+  for (int trial = 0; trial < 200; ++trial) {
+    for (int i = 0; i < 4; ++i) h(i) = rng.uniform(0.0, 3.0);
+    m.contact_probability(rng.integer(0, 2), rng.integer(0, 3)) = rng.uniform();
+    ASSERT_TRUE(prepare(m, p).ok());
+    for (StiffnessLaw law : {StiffnessLaw::compliant_in_contact, StiffnessLaw::printed}) {
+      k = modulated_stiffness(p, h, law);
+      for (int a = 0; a < 6; ++a) {
+        EXPECT_GE(k(a), m.stiffness_min(a));
+        EXPECT_LE(k(a), m.stiffness_max(a));
+      }
+    }
+  }
+}
+
+TEST(Stiffness, WrenchModelModulatesRotationsToo) {
+  test::Rng rng(8);
+  Model<W3> m = test::random_model<W3>(rng, 30);
+  m.contact_probability.setZero();
+  m.contact_probability(4, 0) = 1.0;  // torque about y in contact in state 0
+  PreparedModel<W3> p;
+  ASSERT_TRUE(prepare(m, p).ok());
+  const Vec<double, 6> k = modulated_stiffness(p, Vec<double, 3>(1, 0, 0));
+  EXPECT_DOUBLE_EQ(k(4), 0.0);
+  EXPECT_DOUBLE_EQ(k(3), 200.0);
+}
+
+}  // namespace
+}  // namespace incontact
