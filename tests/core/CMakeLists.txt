@@ -6,3 +6,7 @@ incontact_add_test(core_regression_test SOURCES regression_test.cpp LIBS inconta
 target_include_directories(core_regression_test PRIVATE ${core_test_includes})
 incontact_add_test(core_model_file_test SOURCES model_file_test.cpp LIBS incontact::core LABELS core)
 target_include_directories(core_model_file_test PRIVATE ${core_test_includes})
+incontact_add_test(core_skill_controller_test SOURCES skill_controller_test.cpp LIBS incontact::core LABELS core)
+target_include_directories(core_skill_controller_test PRIVATE ${core_test_includes})
+incontact_add_test(core_zero_heap_test SOURCES zero_heap_test.cpp LIBS incontact::core incontact_heap_counter LABELS "core;heap")
+target_include_directories(core_zero_heap_test PRIVATE ${core_test_includes})

@@ -1,0 +1,131 @@
+// SkillController: the per-cycle step end to end, lost track, bad measurements.
+#include "incontact/skill_controller.hpp"
+
+#include <gtest/gtest.h>
+
+#include "random_model.hpp"
+
+namespace incontact {
+namespace {
+
+using D4 = SkillSpec<double, 4, 30>;
+using F4 = SkillSpec<float, 4, 30>;
+
+template <class Spec>
+Pose<typename Spec::Scalar> pose_of(const Vec<typename Spec::Scalar, kPoseDim>& z) {
+  Pose<typename Spec::Scalar> p;
+  p.position = z.template head<3>();
+  p.orientation = z.template tail<4>().normalized();
+  return p;
+}
+
+template <class Spec>
+bool command_finite(const Command<Spec>& c) {
+  return all_finite(c.position) && all_finite(c.orientation) && all_finite(c.wrench) && all_finite(c.stiffness) &&
+         all_finite(c.damping) && all_finite(c.belief);
+}
+
+template <class Spec>
+void tracks_then_loses_track() {
+  using Scalar = typename Spec::Scalar;
+  test::Rng rng(21);
+  const Model<Spec> m = test::random_model<Spec>(rng, 30);
+  SkillController<Spec> c;
+  ASSERT_TRUE(c.load(m).ok());
+  const auto poses = test::random_poses<Spec>(rng, m, 60);
+  ASSERT_TRUE(c.reset(pose_of<Spec>(poses[0])));
+  Command<Spec> cmd;
+  for (const auto& z : poses) {
+    cmd = c.step(pose_of<Spec>(z));
+    ASSERT_EQ(cmd.status & step_status::lost_track, 0);
+    ASSERT_TRUE(command_finite(cmd));
+    EXPECT_NEAR(double(cmd.belief.sum()), 1.0, 1e-5);
+    EXPECT_NEAR(double(cmd.orientation.norm()), 1.0, 1e-5);
+  }
+  // eq. 12: the commanded position is one period of the regressed velocity from the measured one.
+  const Pose<Scalar> last = pose_of<Spec>(poses.back());
+  EXPECT_LT((cmd.position - last.position).norm(), Scalar(0.01));
+
+  // A pose 1 m from every state: lost track, everything finite, held still, no wrench.
+  Pose<Scalar> far = last;
+  far.position += Vec<Scalar, 3>(Scalar(1), Scalar(0), Scalar(0));
+  const Command<Spec> lost = c.step(far);
+  EXPECT_NE(lost.status & step_status::lost_track, 0);
+  EXPECT_TRUE(command_finite(lost));
+  EXPECT_EQ(lost.position, far.position);
+  EXPECT_EQ(lost.orientation, cmd.orientation);
+  EXPECT_EQ(lost.wrench, (Vec<Scalar, 6>::Zero()));
+  EXPECT_EQ(lost.belief, cmd.belief);
+  for (int a = 0; a < 6; ++a) {
+    EXPECT_GE(lost.stiffness(a), m.stiffness_min(a));
+    EXPECT_LE(lost.stiffness(a), m.stiffness_max(a));
+  }
+  // Back near the states it tracks again.
+  const Command<Spec> again = c.step(last);
+  EXPECT_EQ(again.status & step_status::lost_track, 0);
+}
+
+TEST(SkillController, TracksThenLosesTrackWithFiniteOutputsDouble) { tracks_then_loses_track<D4>(); }
+TEST(SkillController, TracksThenLosesTrackWithFiniteOutputsFloat) { tracks_then_loses_track<F4>(); }
+
+TEST(SkillController, RefusesBadMeasurementsAndHolds) {
+  test::Rng rng(5);
+  const Model<D4> m = test::random_model<D4>(rng, 30);
+  SkillController<D4> c;
+  ASSERT_TRUE(c.load(m).ok());
+  const auto poses = test::random_poses<D4>(rng, m, 10);
+  EXPECT_EQ(c.step(pose_of<D4>(poses[0])).status, step_status::not_ready);  // before reset
+  ASSERT_TRUE(c.reset(pose_of<D4>(poses[0])));
+  Command<D4> good;
+  for (const auto& z : poses) good = c.step(pose_of<D4>(z));
+  Pose<double> nan_pose = pose_of<D4>(poses.back());
+  nan_pose.position(1) = std::numeric_limits<double>::quiet_NaN();
+  Command<D4> held = c.step(nan_pose);
+  EXPECT_EQ(held.status, step_status::bad_measurement);
+  EXPECT_EQ(held.position, good.position);
+  EXPECT_TRUE(command_finite(held));
+  Pose<double> not_unit = pose_of<D4>(poses.back());
+  not_unit.orientation *= 1.1;
+  held = c.step(not_unit);
+  EXPECT_EQ(held.status, step_status::bad_measurement);
+  EXPECT_TRUE(command_finite(held));
+  EXPECT_FALSE(c.reset(nan_pose));
+}
+
+TEST(SkillController, RefusesAnInvalidModelWithItsReason) {
+  test::Rng rng(5);
+  Model<D4> m = test::random_model<D4>(rng, 30);
+  m.transition(2, 2) = 0.1;
+  SkillController<D4> c;
+  const ModelCheck check = c.load(m);
+  EXPECT_EQ(check.error, ModelError::transition_self_loop);
+  EXPECT_EQ(check.index, 2);
+  EXPECT_FALSE(c.reset(Pose<double>{}));
+  m = test::random_model<D4>(rng, 30);
+  m.t_max = 31;
+  EXPECT_EQ(c.load(m).error, ModelError::t_max_out_of_range);
+}
+
+TEST(SkillController, FlipsMeasuredQuaternionsOntoTheModelHemisphere) {
+  test::Rng rng(6);
+  const Model<D4> m = test::random_model<D4>(rng, 30);
+  SkillController<D4> a, b;
+  ASSERT_TRUE(a.load(m).ok());
+  ASSERT_TRUE(b.load(m).ok());
+  const auto poses = test::random_poses<D4>(rng, m, 30);
+  ASSERT_TRUE(a.reset(pose_of<D4>(poses[0])));
+  Pose<double> flipped0 = pose_of<D4>(poses[0]);
+  flipped0.orientation = -flipped0.orientation;
+  ASSERT_TRUE(b.reset(flipped0));
+  for (const auto& z : poses) {
+    Pose<double> p = pose_of<D4>(z), q = p;
+    q.orientation = -q.orientation;  // the same rotation
+    const auto ca = a.step(p), cb = b.step(q);
+    EXPECT_EQ(ca.position, cb.position);
+    EXPECT_EQ(ca.orientation, cb.orientation);
+    EXPECT_EQ(ca.belief, cb.belief);
+  }
+}
+
+}  // namespace
+}  // namespace incontact
