@@ -1,0 +1,79 @@
+// The "client" role: incontact::SkillController behind the Session's skill interface
+// (seed on entry into CMD, one command per new measurement). Pure, no heap.
+#pragma once
+
+#include <cstdint>
+
+#include "incontact/port/limits.hpp"
+#include "incontact/port/session.hpp"
+#include "incontact/skill_controller.hpp"
+
+namespace incontact::port {
+
+template <class Spec>
+class SkillClient {
+ public:
+  using Scalar = typename Spec::Scalar;
+
+  explicit SkillClient(SkillController<Spec>& skill) : skill_(skill) {}
+
+  void seed(const Pose<Scalar>& mirrored) {
+    seeded_ = skill_.reset(mirrored);
+    hold_.pose = mirrored;
+    hold_.wrench.setZero();
+    hold_.stiffness = skill_.model().stiffness_max;
+    hold_.damping = skill_.model().damping;
+  }
+
+  CartesianCommand<Scalar> command(const Measurement<Scalar>& m) {
+    const Command<Spec> c = skill_.step(m.pose);
+    last_status_ = c.status;
+    last_belief_ = c.belief;
+    if (!seeded_ || (c.status & step_status::not_ready) != 0) return hold_;  // never the zero pose
+    CartesianCommand<Scalar> out;
+    out.pose.position = c.position;
+    out.pose.orientation = c.orientation;
+    out.wrench = c.wrench;
+    out.stiffness = c.stiffness;
+    out.damping = c.damping;
+    return out;
+  }
+
+  std::uint8_t last_status() const { return last_status_; }
+  int belief_argmax() const {
+    int best = 0;
+    for (int i = 1; i < Spec::N; ++i)
+      if (last_belief_(i) > last_belief_(best)) best = i;
+    return best;
+  }
+
+ private:
+  SkillController<Spec>& skill_;
+  CartesianCommand<Scalar> hold_{};
+  Vec<Scalar, Spec::N> last_belief_ = Vec<Scalar, Spec::N>::Zero();
+  std::uint8_t last_status_ = step_status::not_ready;
+  bool seeded_ = false;
+};
+
+// The feed-forward envelope the skill demonstrated: per axis, the extremes of the states'
+// mean force (and torque when ForceDim is 6) (eq. 11 blends these means).
+template <class Spec>
+void demonstrated_wrench_envelope(const Model<Spec>& model, Vec6<typename Spec::Scalar>& low,
+                                  Vec6<typename Spec::Scalar>& high) {
+  using Scalar = typename Spec::Scalar;
+  constexpr int F = Spec::ForceDim;
+  constexpr int row = Spec::Layout::force;
+  low.setZero();
+  high.setZero();
+  for (int a = 0; a < F; ++a) {
+    low(a) = model.mean(row + a, 0);
+    high(a) = low(a);
+    for (int i = 1; i < Spec::N; ++i) {
+      const Scalar v = model.mean(row + a, i);
+      low(a) = v < low(a) ? v : low(a);
+      high(a) = v > high(a) ? v : high(a);
+    }
+  }
+}
+
+}  // namespace incontact::port
