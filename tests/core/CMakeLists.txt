@@ -10,3 +10,16 @@ incontact_add_test(core_skill_controller_test SOURCES skill_controller_test.cpp 
 target_include_directories(core_skill_controller_test PRIVATE ${core_test_includes})
 incontact_add_test(core_zero_heap_test SOURCES zero_heap_test.cpp LIBS incontact::core incontact_heap_counter LABELS "core;heap")
 target_include_directories(core_zero_heap_test PRIVATE ${core_test_includes})
+if(INCONTACT_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_executable(bench_step bench_step.cpp)
+  target_include_directories(bench_step PRIVATE ${core_test_includes})
+  target_link_libraries(bench_step PRIVATE incontact::core benchmark::benchmark incontact_warnings)
+endif()
+# Seeds of the model-file fuzzer (tests/fuzz/corpus/model_file): make_model_seeds DIR
+add_executable(make_model_seeds make_model_seeds.cpp)
+target_include_directories(make_model_seeds PRIVATE ${core_test_includes})
+target_link_libraries(make_model_seeds PRIVATE incontact::core)
+# The demo's hand-made press skill (fixtures/models/synthetic_press.model, fixtures/poses/).
+add_executable(make_synthetic_fixture make_synthetic_fixture.cpp)
+target_link_libraries(make_synthetic_fixture PRIVATE incontact::core)

@@ -143,3 +143,21 @@ TEST(ForwardFilter, RefusesAnImpossibleObservationAndKeepsItsState) {
 
 }  // namespace
 }  // namespace incontact
+
+#include "literal_eq8_stream.hpp"
+
+namespace incontact {
+namespace {
+
+TEST(ForwardFilter, StreamingLiteralEq8UsedByTheBenchmarkAgrees) {
+  const auto c = make_case<D5>(7, 20, 80);
+  const auto ref = reference(c, InitialSegment::standard);
+  test::LiteralEq8<D5> literal(c.prepared);
+  for (std::size_t t = 0; t < c.log_q_native.size(); ++t) {
+    const auto& h = literal.step(c.log_q_native[t]);
+    for (int i = 0; i < 5; ++i) EXPECT_NEAR(h[i], ref.segment_end[t][i], 1e-12 * std::max(ref.segment_end[t][i], 1e-250));
+  }
+}
+
+}  // namespace
+}  // namespace incontact

@@ -116,6 +116,30 @@ inline bool expect_integer(Reader& rd, Line& ln, const char* key, long expected,
 
 }  // namespace model_file_detail
 
+// The shape a model file declares (its first three fields), so that a host tool can pick the
+// compile-time SkillSpec to load it with.
+struct ModelShape {
+  long states = 0;
+  long force_dim = 0;
+  long t_max = 0;
+};
+
+inline bool peek_model_shape(const char* text, std::size_t size, ModelShape& shape, ModelFileError& err) {
+  using namespace model_file_detail;
+  err = ModelFileError{};
+  Reader rd(text, size);
+  Line ln;
+  long version = 0;
+  if (!expect(rd, ln, "incontact-model", 1, err) || !integer(ln, "incontact-model", version, err)) return false;
+  if (version != kModelFormatVersion) {
+    fail(err, ln.number, "incontact-model", "unsupported format version (this build reads version 1)");
+    return false;
+  }
+  return expect(rd, ln, "states", 1, err) && integer(ln, "states", shape.states, err) &&
+         expect(rd, ln, "force_dim", 1, err) && integer(ln, "force_dim", shape.force_dim, err) &&
+         expect(rd, ln, "t_max", 1, err) && integer(ln, "t_max", shape.t_max, err);
+}
+
 // Parses a model file held in text[0..size). On failure returns false, err says why and
 // where, and out is unspecified.
 template <class Spec>

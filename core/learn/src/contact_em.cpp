@@ -72,16 +72,29 @@ ContactFitResult fit_contact_mixture(const ScalarSeries& x, const ContactFitOpti
 
   double previous = -kInfinity;
   for (int iteration = 0; iteration < o.max_iterations; ++iteration) {
-    // E-step: responsibilities of contact; sufficient statistics.
+    // E-step: responsibilities of contact; sufficient statistics. Per-iteration constants
+    // hoisted so each sample costs one exp and one log1p.
+    const double log_c0 = m.phi > 0 ? std::log(m.phi) - std::log(m.stddev) - 0.91893853320467274178 : -kInfinity;
+    const double log_nc0 = m.phi < 1 ? std::log(1 - m.phi) + std::log(m.rate) : -kInfinity;
+    const double inv_stddev = 1 / m.stddev;
     double ll = 0, w = 0, wf = 0, wff = 0, v = 0, vf = 0;
     for (int s = 0; s < x.count; ++s) {
       for (int t = 0; t < x.lengths[s]; ++t) {
         const double f = std::fabs(x.starts[s][t * x.stride + x.offset]);
-        const double lc = m.phi > 0 ? std::log(m.phi) + m.log_contact(f) : -kInfinity;
-        const double lnc = m.phi < 1 ? std::log(1 - m.phi) + m.log_no_contact(f) : -kInfinity;
-        const double total = log_sum(lc, lnc);
+        const double u = (f - m.mean) * inv_stddev;
+        const double lc = log_c0 - 0.5 * u * u;
+        const double lnc = log_nc0 - m.rate * f;
+        double resp, total;
+        if (lc >= lnc) {
+          const double e = std::exp(lnc - lc);
+          resp = 1 / (1 + e);
+          total = lc + std::log1p(e);
+        } else {
+          const double e = std::exp(lc - lnc);
+          resp = e / (1 + e);
+          total = lnc + std::log1p(e);
+        }
         ll += total;
-        const double resp = std::exp(lc - total);
         w += resp, wf += resp * f, wff += resp * f * f;
         v += 1 - resp, vf += (1 - resp) * f;
       }

@@ -29,6 +29,7 @@ const char* to_string(DemoError e) {
     case DemoError::too_many_demos: return "too many demonstrations";
     case DemoError::period_mismatch: return "period differs between demonstrations";
     case DemoError::empty_line: return "empty line";
+    case DemoError::out_of_range: return "value out of range";
   }
   return "unknown";
 }
@@ -59,6 +60,9 @@ constexpr int kMaxColumns = 14;
 constexpr const char* kColumns[kMaxColumns] = {"t",  "x",  "y",  "z",  "qw", "qx", "qy",
                                                "qz", "fx", "fy", "fz", "tx", "ty", "tz"};
 constexpr int kFieldCapacity = 64;
+// Bounds that keep every derived velocity finite: |value| <= 1e12 and a period >= 1 us.
+constexpr double kMaxMagnitude = 1e12;
+constexpr double kMinPeriod = 1e-6;
 
 // A field of a line: [begin, end) in the buffer, and its 1-based character column.
 struct Field {
@@ -179,6 +183,11 @@ class Parser {
       std::snprintf(message, sizeof message, "column %s: NaN or infinite value '%s'", column_name, text);
       return fail(DemoError::non_finite, line, f.column, message);
     }
+    if (std::fabs(out) > kMaxMagnitude) {
+      std::snprintf(message, sizeof message, "column %s: value '%s' out of range (|v| <= %g)", column_name, text,
+                    kMaxMagnitude);
+      return fail(DemoError::out_of_range, line, f.column, message);
+    }
     return DemoError::none;
   }
 
@@ -286,7 +295,13 @@ DemoError parse_demo_csv(const char* file_name, const char* data, std::size_t si
                       previous_time);
         return p.fail(DemoError::time_not_increasing, line, fields[0].column, message);
       }
-      if (samples == 1) first_interval = dt;
+      if (samples == 1) {
+        first_interval = dt;
+        if (dt < kMinPeriod) {
+          std::snprintf(message, sizeof message, "column t: period %.9g s below %g s", dt, kMinPeriod);
+          return p.fail(DemoError::period_irregular, line, fields[0].column, message);
+        }
+      }
       const double tolerance = options.period_tolerance * first_interval;
       if (dt > first_interval + tolerance) {
         std::snprintf(message, sizeof message, "column t: gap in time: interval %.9g s, period %.9g s", dt,

@@ -32,6 +32,7 @@ enum class DemoError : std::uint8_t {
   too_many_demos,
   period_mismatch,
   empty_line,
+  out_of_range,
 };
 
 const char* to_string(DemoError e);

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# cli_contract.sh INCONTACT SOURCE_DIR WORK_DIR
+set -uo pipefail
+cli=$1 src=$2 work=$3
+rm -rf "$work"; mkdir -p "$work"
+failures=0
+expect() {  # expect NAME EXIT_CODE PATTERN COMMAND...
+  local name=$1 code=$2 pattern=$3; shift 3
+  local out rc
+  out=$("$@" 2>&1); rc=$?
+  if [ "$rc" -ne "$code" ] || ! grep -qE -- "$pattern" <<<"$out"; then
+    echo "FAIL $name: exit $rc (want $code), output:"; echo "$out" | head -5
+    failures=$((failures + 1))
+  else
+    echo "ok   $name"
+  fi
+}
+expect "no subcommand" 2 "usage: incontact SUBCOMMAND" "$cli"
+expect "unknown subcommand" 2 "unknown subcommand 'fly'" "$cli" fly
+expect "overview" 0 "replay" "$cli" --help
+for sub in $("$cli" --help | awk '/^  [a-z]/ { print $1 }'); do
+  expect "$sub --help" 0 "usage: incontact $sub" "$cli" "$sub" --help
+  expect "$sub bad option" 2 "unknown option '--no-such-option'" "$cli" "$sub" --no-such-option
+done
+model=$src/fixtures/models/synthetic_press.model
+poses=$src/fixtures/poses/synthetic_press.csv
+expect "replay missing option" 2 "missing required option '--out'" "$cli" replay --model "$model" --input "$poses"
+expect "replay bad belief" 2 "--belief takes ends or occupancy" "$cli" replay --model "$model" --input "$poses" --out "$work/o.csv" --belief maybe
+expect "replay missing model" 1 "cannot open" "$cli" replay --model "$work/none.model" --input "$poses" --out "$work/o.csv"
+sed 's/^period .*/period -1/' "$model" >"$work/bad.model"
+expect "replay invalid model" 1 "bad.model: line 6: field 'period': invalid model: period is not positive" \
+  "$cli" replay --model "$work/bad.model" --input "$poses" --out "$work/o.csv"
+printf 't,x,y,z,qw,qx,qy\n0,1,2,3,1,0,0\n' >"$work/p.csv"
+expect "replay missing column" 1 "p.csv:1: missing column 'qz'" "$cli" replay --model "$model" --input "$work/p.csv" --out "$work/o.csv"
+printf 't,x,y,z,qw,qx,qy,qz\n0,0.5,0,abc,0,1,0,0\n' >"$work/p.csv"
+expect "replay non-number" 1 "p.csv:2: column z: 'abc' is not a finite number" "$cli" replay --model "$model" --input "$work/p.csv" --out "$work/o.csv"
+expect "replay occupancy" 0 "replayed 200 steps" "$cli" replay --model "$model" --input "$poses" --out "$work/o.csv" --belief occupancy
+echo "$failures failures"
+[ "$failures" -eq 0 ]
