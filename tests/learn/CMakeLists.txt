@@ -2,3 +2,11 @@
 incontact_add_test(test_learn_hsmm SOURCES test_hsmm_train.cpp LIBS incontact::learn LABELS learn)
 incontact_add_test(test_learn_demo_csv SOURCES test_demo_csv.cpp LIBS incontact::learn LABELS learn)
 incontact_add_test(test_learn_contact_duration SOURCES test_contact_duration.cpp LIBS incontact::learn LABELS learn)
+incontact_add_test(test_learn_golden SOURCES test_train_golden.cpp LIBS incontact::learn LABELS "learn;golden")
+incontact_add_test(test_learn_heap SOURCES test_train_heap.cpp LIBS incontact::learn incontact_heap_counter LABELS "learn;heap")
+
+if(INCONTACT_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_executable(bench_train bench_train.cpp)
+  target_link_libraries(bench_train PRIVATE incontact::learn benchmark::benchmark incontact_warnings)
+endif()

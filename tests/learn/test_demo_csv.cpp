@@ -124,6 +124,16 @@ TEST(DemoCsv, NaNAndInfinity) {
   EXPECT_EQ(r.message, "demo.csv:2:3: column x: NaN or infinite value '1e999'");
 }
 
+// Values beyond 1e12 and periods below 1 us are refused: derived velocities stay finite.
+TEST(DemoCsv, OutOfRangeValuesAndPeriod) {
+  Read r = read(std::string(kHeader) + "0,0,1e13,0,1,0,0,0,0,0,0\n");
+  EXPECT_EQ(r.error, DemoError::out_of_range);
+  EXPECT_EQ(r.message, "demo.csv:2:5: column y: value '1e13' out of range (|v| <= 1e+12)");
+  r = read(std::string(kHeader) + "0,0,0,0,1,0,0,0,0,0,0\n1e-9,0,0,0,1,0,0,0,0,0,0\n");
+  EXPECT_EQ(r.error, DemoError::period_irregular);
+  EXPECT_EQ(r.message, "demo.csv:3:1: column t: period 1e-09 s below 1e-06 s");
+}
+
 TEST(DemoCsv, EmptyFieldAndWrongFieldCount) {
   Read r = read(std::string(kHeader) + "0,0,,0,1,0,0,0,0,0,0\n");
   EXPECT_EQ(r.error, DemoError::empty_field);
