@@ -8,7 +8,8 @@ add_library(incontact_sim STATIC
   src/scene.cpp
   src/simulation.cpp
   src/demonstrator.cpp
-  src/recording.cpp)
+  src/recording.cpp
+  src/playback.cpp)
 add_library(incontact::sim ALIAS incontact_sim)
 set_target_properties(incontact_sim PROPERTIES EXPORT_NAME sim)
 target_include_directories(incontact_sim PUBLIC
@@ -19,6 +20,8 @@ target_link_libraries(incontact_sim PUBLIC incontact::core Eigen3::Eigen PkgConf
 install(TARGETS incontact_sim EXPORT incontactTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/incontact/sim DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/incontact)
+# Tells toolchain/cmake/incontactConfig.cmake.in to look for ODE (the root configures it).
+set(INCONTACT_WITH_SIM ON PARENT_SCOPE)
 
 # (the simulator library goes above this line)
 # The KRC side of FRI (the simulated robot controller) has its own folder.

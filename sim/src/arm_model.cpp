@@ -219,7 +219,7 @@ double ArmModel::inverse_kinematics(const Vec3& pos, const Quat& orient, const V
     Vec7 dq = J.transpose() * JJt.ldlt().solve(e);
     // Redundancy: pull towards the seed in the null space.
     Mat7 Nproj = Mat7::Identity() - J.transpose() * JJt.ldlt().solve(J);
-    dq += Nproj * (0.1 * (q_seed - q));
+    if (it < 200) dq += Nproj * (0.1 * (q_seed - q));  // the last iterations converge freely
     q += dq;
     for (int i = 0; i < kJoints; ++i) q[i] = std::min(arm_.q_max[i], std::max(arm_.q_min[i], q[i]));
   }

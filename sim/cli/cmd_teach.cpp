@@ -1,0 +1,93 @@
+// `incontact teach`: scripted kinesthetic demonstrations in the simulator (docs/simulator.md),
+// written as demo_01.csv, demo_02.csv, ... in the learning format.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "args.hpp"
+#include "incontact/sim/demonstrator.hpp"
+
+namespace {
+
+using incontact::cli::Args;
+using incontact::cli::Command;
+using incontact::cli::usage_error;
+namespace sim = incontact::sim;
+
+extern const Command& self();
+
+int run(int argc, char** argv) {
+  Args args;
+  if (!args.parse(self(), argc, argv,
+                  {{"scene", true}, {"count", true}, {"seed", true}, {"out", true}, {"wrench", false},
+                   {"z-offset", true}, {"noise", true}}))
+    return incontact::cli::kExitUsage;
+  if (args.help()) return 0;
+  if (!args.require(self(), "scene") || !args.require(self(), "out")) return incontact::cli::kExitUsage;
+  sim::SceneKind kind;
+  if (!sim::parse_scene_kind(args.get("scene"), kind)) return usage_error(self(), "--scene must be button or handle");
+  long count = 0, seed = 0;
+  double z_offset = 0, noise = 0;
+  if (!args.get_int(self(), "count", 4, count) || !args.get_int(self(), "seed", 1, seed) ||
+      !args.get_double(self(), "z-offset", 0.0, z_offset) ||
+      !args.get_double(self(), "noise", sim::TeachOptions::default_sensor().force_noise, noise))
+    return incontact::cli::kExitUsage;
+  if (count < 1 || count > 99) return usage_error(self(), "--count must be 1..99");
+  if (seed < 0) return usage_error(self(), "--seed must be >= 0");
+  if (std::abs(z_offset) > 0.03) return usage_error(self(), "--z-offset must be within +-0.03 m");
+  if (noise < 0 || noise > 5) return usage_error(self(), "--noise must be 0..5 N");
+  if (kind == sim::SceneKind::handle && z_offset != 0) return usage_error(self(), "--z-offset is for the button scene");
+
+  sim::SceneConfig scene = kind == sim::SceneKind::button ? sim::SceneConfig::button_scene(z_offset)
+                                                          : sim::SceneConfig::handle_scene();
+  sim::TeachOptions options;
+  options.sensor.force_noise = noise;
+  options.sensor.torque_noise = noise * (options.sensor.torque_noise / sim::TeachOptions::default_sensor().force_noise);
+  const std::string out = args.get("out");
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  if (ec) {
+    std::fprintf(stderr, "incontact teach: cannot create %s: %s\n", out.c_str(), ec.message().c_str());
+    return 1;
+  }
+  int failures = 0;
+  for (long i = 0; i < count; ++i) {
+    sim::Demonstration demo = sim::demonstrate(scene, static_cast<std::uint64_t>(seed), static_cast<int>(i), options);
+    char name[32];
+    std::snprintf(name, sizeof name, "demo_%02ld.csv", i + 1);
+    if (!demo.error.empty()) {
+      std::fprintf(stderr, "incontact teach: %s: %s\n", name, demo.error.c_str());
+      ++failures;
+      continue;
+    }
+    std::string error;
+    if (!sim::write_demonstration_csv(out + "/" + name, demo.samples, args.has("wrench"), error)) {
+      std::fprintf(stderr, "incontact teach: %s\n", error.c_str());
+      return 1;
+    }
+    std::printf("%s: %s\n", name, demo.summary.c_str());
+    if (!demo.success) ++failures;
+  }
+  if (failures) std::fprintf(stderr, "incontact teach: %d of %ld demonstrations failed\n", failures, count);
+  return failures ? 1 : 0;
+}
+
+}  // namespace
+
+extern const incontact::cli::Command incontact_cmd_teach = {
+    "teach", "record simulated kinesthetic demonstrations (button or handle)",
+    "usage: incontact teach --scene button|handle --out DIR [options]\n"
+    "  --scene S       button (press until the click) or handle (turn the lever to its stop)\n"
+    "  --out DIR       directory for demo_01.csv, demo_02.csv, ... (created)\n"
+    "  --count D       number of demonstrations (default 4)\n"
+    "  --seed S        seed of the per-demonstration variations and sensor noise (default 1)\n"
+    "  --wrench        also record torques tx,ty,tz (the 6-wrench extension)\n"
+    "  --z-offset M    move the button along z by M metres (default 0)\n"
+    "  --noise N       F/T force noise standard deviation in N (default 0.05)\n"
+    "Prints per demonstration whether the task succeeded; exit code 1 if any failed.\n",
+    run};
+
+namespace {
+const Command& self() { return incontact_cmd_teach; }
+}  // namespace
