@@ -17,6 +17,11 @@ target_include_directories(incontact_sim PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(incontact_sim PUBLIC incontact::core Eigen3::Eigen PkgConfig::ODE
                       PRIVATE incontact_warnings)
+# Eigen's vectorisation changes the layout of the fixed-size members of Simulation & co.:
+# a consumer of an installed golden build must compile with the same setting.
+if(CMAKE_CXX_FLAGS MATCHES "EIGEN_DONT_VECTORIZE")
+  target_compile_definitions(incontact_sim INTERFACE EIGEN_DONT_VECTORIZE)
+endif()
 install(TARGETS incontact_sim EXPORT incontactTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/incontact/sim DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/incontact)
