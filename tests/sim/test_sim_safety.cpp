@@ -149,3 +149,32 @@ TEST(SimDeterminism, PlaybackIsBitwiseRepeatable) {
 
 }  // namespace
 }  // namespace incontact::sim
+
+namespace incontact::sim {
+namespace {
+
+TEST(SimPlayback, CommandsAtOneKilohertzAreHeldOneStepEach) {
+  SimulationConfig cfg;
+  Simulation probe(cfg);
+  std::vector<TimedCommand> cmds;
+  for (int k = 0; k < 500; ++k) {
+    TimedCommand c;
+    c.t = k * 0.001;
+    c.command = hold_here(probe);
+    c.command.pose.position.x() += 0.02 * k / 500.0;  // a 2 cm slide in 0.5 s
+    cmds.push_back(c);
+  }
+  std::vector<RecordRow> rows;
+  std::string error;
+  ASSERT_TRUE(play_commands(cfg, cmds, rows, error)) << error;
+  ASSERT_EQ(rows.size(), 500u);
+  EXPECT_NEAR(rows[1].t, 0.001, 1e-15);
+  EXPECT_NEAR(rows.back().t, 0.499, 1e-12);
+  // The TCP follows the moving set point with a small lag (stiffness 2000 N/m, zeta 0.7).
+  const double followed = rows.back().pose.position.x() - rows.front().pose.position.x();
+  EXPECT_GT(followed, 0.015);
+  EXPECT_LT(followed, 0.02);
+}
+
+}  // namespace
+}  // namespace incontact::sim
