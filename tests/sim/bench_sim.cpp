@@ -2,6 +2,8 @@
 // controller, commands at 100 Hz (a press-and-retreat cycle). Prints figures, asserts nothing.
 #include <benchmark/benchmark.h>
 
+#include <chrono>
+#include <ctime>
 #include <cmath>
 #include <memory>
 
@@ -37,7 +39,7 @@ Command cycle_command(const SceneConfig& scene, double t) {
 void BM_ButtonSceneImpedance(benchmark::State& state) {
   SimulationConfig cfg;
   auto sim = std::make_unique<Simulation>(cfg);
-  double simulated = 0;
+  double simulated = 0, wall = 0, cpu = 0;
   for (auto _ : state) {
     if (sim->time() >= 6.0) {
       state.PauseTiming();
@@ -45,18 +47,22 @@ void BM_ButtonSceneImpedance(benchmark::State& state) {
       state.ResumeTiming();
     }
     // 100 ms of simulated time per iteration: 10 commands, 100 physics steps.
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t c0 = std::clock();
     for (int c = 0; c < 10; ++c) {
       sim->set_command(cycle_command(cfg.scene, sim->time()));
       for (int i = 0; i < 10; ++i) sim->step();
     }
+    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    cpu += static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
     simulated += 0.1;
     if (!sim->ok()) state.SkipWithError(sim->error().c_str());
   }
-  // Simulated seconds per second of (CPU) time: the real-time factor.
-  state.counters["real_time_factor"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
-  state.counters["us_per_physics_step"] =
-      benchmark::Counter(simulated * 1000.0, benchmark::Counter::kIsRate | benchmark::Counter::kInvert,
-                         benchmark::Counter::OneK::kIs1000);
+  // Simulated seconds per second of stepping: the real-time factor, by wall clock and by the
+  // process's CPU time (what one core delivers when the machine is shared).
+  state.counters["real_time_factor"] = simulated / wall;
+  state.counters["cpu_real_time_factor"] = simulated / cpu;
+  state.counters["cpu_us_per_physics_step"] = 1e6 * cpu / (simulated * 1000.0);
 }
 BENCHMARK(BM_ButtonSceneImpedance)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
