@@ -29,6 +29,9 @@ std::uint64_t instructions();
 // stack's size.
 std::size_t stack_high_water();
 std::size_t stack_size();
+// Paints the free stack below the caller again, so that a later stack_high_water() minus
+// the returned depth (bytes in use at the call) is what the code run in between used.
+std::size_t repaint_stack();
 
 // The command line split at spaces into a static buffer: argv[0] is the program.
 // Returns argc (at most `max`).

@@ -70,5 +70,6 @@ bool instructions_available() { return false; }
 std::uint64_t instructions() { return 0; }
 std::size_t stack_high_water() { return 0; }
 std::size_t stack_size() { return 0; }
+std::size_t repaint_stack() { return 0; }
 
 }  // namespace incontact::target

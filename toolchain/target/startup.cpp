@@ -92,6 +92,15 @@ std::size_t stack_high_water() {
                                   reinterpret_cast<std::uintptr_t>(word));
 }
 
+std::size_t repaint_stack() {
+  std::uint32_t* const here = static_cast<std::uint32_t*>(__builtin_frame_address(0)) - 32;
+  for (std::uint32_t* word = __stack_bottom + kStackGuardBytes / sizeof(std::uint32_t); word < here;) {
+    *word++ = kStackPaint;
+  }
+  return static_cast<std::size_t>(reinterpret_cast<std::uintptr_t>(__stack_top) -
+                                  reinterpret_cast<std::uintptr_t>(here));
+}
+
 }  // namespace incontact::target
 
 extern "C" void Reset_Handler() {

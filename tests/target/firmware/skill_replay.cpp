@@ -1,0 +1,232 @@
+// On-target golden test of the skill: the exported model (incontact export, compiled into
+// flash) drives a SkillController that replays the host's golden pose sequence and compares
+// every Command with the host's within Tolerance<Scalar> (golden_format.hpp); the golden file
+// streams in over semihosting one step at a time, so it costs no RAM.
+//   skill_<cfg> GOLDEN.bin [fri=GOLDEN.fri] [max_instructions=N] [max_step_stack=BYTES]
+// With fri=, the same poses then go through the FRI codec and session on target
+// (fri_golden.hpp): the target's encoded measurements must equal the host's bytes, and the
+// decoded replies of its Session<SkillClient> must match the host's within tolerance.
+// Prints PROOF lines (toolchain/target/proof_table.py) and exits non-zero on any mismatch or
+// exceeded budget. Built once per configuration by skill.cmake with
+// INCONTACT_EXPORTED_HEADER and INCONTACT_EXPORTED_NAME.
+#include <cstdint>
+#include <cstring>
+
+#include "fri_golden.hpp"
+#include "golden_format.hpp"
+#include "incontact/skill_controller.hpp"
+#include "platform.hpp"
+#include "tiny_format.hpp"
+#include INCONTACT_EXPORTED_HEADER
+
+namespace t = incontact::target;
+namespace golden = incontact::target_golden;
+namespace exported = incontact::exported::INCONTACT_EXPORTED_NAME;
+
+namespace {
+
+using Spec = exported::Spec;
+using Scalar = Spec::Scalar;
+constexpr int kOutputs = golden::output_values<Spec>();
+#define INCONTACT_STRINGIFY2(x) #x
+#define INCONTACT_STRINGIFY(x) INCONTACT_STRINGIFY2(x)
+constexpr const char* kConfig = INCONTACT_STRINGIFY(INCONTACT_EXPORTED_NAME);
+
+incontact::SkillController<Spec> g_controller;  // the controller's whole memory (.bss)
+incontact::port::SkillClient<Spec> g_client(g_controller);
+incontact::port::Session<incontact::port::SkillClient<Spec>> g_session(g_client);
+
+// The measured unit: one control step, kept out of line so its stack is a node of its own in
+// the -fcallgraph-info graph (toolchain/target/stack_report.py, root "control_step").
+[[gnu::noinline]] incontact::Command<Spec> control_step(const incontact::Pose<Scalar>& measured) {
+  return g_controller.step(measured);
+}
+
+// Boot: the flash copy of the prepared model goes through the stack once, then lives in the
+// controller only.
+[[gnu::noinline]] void load_from_flash() {
+  incontact::PreparedModel<Spec> prepared;
+  exported::fill(prepared);
+  g_controller.load_prepared(prepared);
+}
+
+unsigned long parse_unsigned(const char* s) {
+  unsigned long v = 0;
+  for (; *s >= '0' && *s <= '9'; ++s) v = v * 10 + static_cast<unsigned long>(*s - '0');
+  return v;
+}
+
+bool read_exactly(int handle, void* buf, std::size_t bytes) {
+  return t::read(handle, buf, bytes) == static_cast<long>(bytes);
+}
+
+int fail(const char* why) {
+  t::Line().str(kConfig).str(": ").str(why).endl();
+  return 2;
+}
+
+// The FRI phase: returns the number of mismatching datagrams, or -1 on a file error.
+int replay_fri(const char* golden_path, const char* fri_path, std::uint64_t& instructions_max) {
+  namespace fri = incontact::port::fri;
+  const int poses = t::open_read(golden_path);
+  const int file = t::open_read(fri_path);
+  golden::Header h;
+  golden::FriHeader fh;
+  if (poses < 0 || file < 0 || !read_exactly(poses, &h, sizeof h) || !read_exactly(file, &fh, sizeof fh) ||
+      std::memcmp(fh.magic, golden::kFriMagic, sizeof fh.magic) != 0 || fh.steps != h.steps ||
+      fh.msr_bytes != fri::kMsrSize || fh.cmd_bytes != fri::kCmdSize) {
+    return -1;
+  }
+  g_session.set_ready(true);
+  int mismatches = 0;
+  static std::uint8_t host_msr[fri::kMsrSize], own_msr[fri::kMsrSize];
+  static std::uint8_t host_cmd[fri::kCmdSize], own_cmd[fri::kCmdSize];
+  for (std::uint32_t k = 0; k < fh.steps; ++k) {
+    Scalar in[golden::kInputValues];
+    Scalar skip[kOutputs];
+    std::uint32_t host_size = 0;
+    if (!read_exactly(poses, in, sizeof in) || !read_exactly(poses, skip, sizeof skip) ||
+        !read_exactly(file, host_msr, sizeof host_msr) || !read_exactly(file, &host_size, sizeof host_size) ||
+        !read_exactly(file, host_cmd, sizeof host_cmd)) {
+      return -1;
+    }
+    const fri::MsrDatagram m = golden::fri_measurement(k, golden::unpack_pose(in));
+    const bool encoded = fri::encode(m, own_msr, sizeof own_msr) == sizeof own_msr &&
+                         std::memcmp(own_msr, host_msr, sizeof own_msr) == 0;
+
+    std::memset(own_cmd, 0, sizeof own_cmd);
+    const std::uint64_t start = t::instructions();
+    const std::size_t size = g_session.step(host_msr, sizeof host_msr, golden::fri_time(k), own_cmd, sizeof own_cmd);
+    const std::uint64_t spent = t::instructions() - start;
+    if (spent > instructions_max) instructions_max = spent;
+
+    const char* field = "";
+    int differences = 0;
+    if (size != host_size) {
+      field = "reply size";
+      differences = 1;
+    } else if (size > 0) {
+      fri::CmdDatagram got, want;
+      if (!fri::decode(own_cmd, size, got).ok() || !fri::decode(host_cmd, size, want).ok()) {
+        field = "reply does not decode";
+        differences = 1;
+      } else {
+        differences = golden::fri_reply_differences(got, want, field);
+      }
+    }
+    if (!encoded || differences > 0) {
+      if (++mismatches <= 10) {
+        t::Line().str("FRI MISMATCH datagram ").unum(k).str(encoded ? "" : " (measurement encoding differs)")
+            .str(differences ? " reply: " : "").str(field).endl();
+      }
+    }
+  }
+  t::close(poses);
+  t::close(file);
+  return mismatches;
+}
+
+}  // namespace
+
+int t::firmware_main() {
+  const char* argv[6];
+  const int argc = t::arguments(argv, 6);
+  if (argc < 2) return fail("usage: skill GOLDEN.bin [max_instructions=N] [max_step_stack=BYTES]");
+  unsigned long max_instructions = 0, max_step_stack = 0;
+  const char* fri_path = nullptr;
+  for (int i = 2; i < argc; ++i) {
+    if (!std::strncmp(argv[i], "fri=", 4)) fri_path = argv[i] + 4;
+    if (!std::strncmp(argv[i], "max_instructions=", 17)) max_instructions = parse_unsigned(argv[i] + 17);
+    if (!std::strncmp(argv[i], "max_step_stack=", 15)) max_step_stack = parse_unsigned(argv[i] + 15);
+  }
+
+  const int file = t::open_read(argv[1]);
+  if (file < 0) return fail("cannot open the golden file");
+  golden::Header h;
+  if (!read_exactly(file, &h, sizeof h) || std::memcmp(h.magic, golden::kMagic, sizeof h.magic) != 0) {
+    return fail("not a golden file");
+  }
+  if (h.scalar_bytes != sizeof(Scalar) || h.states != Spec::N || h.force_dim != Spec::ForceDim ||
+      h.input_values != golden::kInputValues || h.output_values != kOutputs) {
+    return fail("golden file is for another configuration");
+  }
+
+  load_from_flash();
+  const std::size_t boot_stack = t::stack_high_water();  // includes the flash copy's trip
+  const std::size_t depth_before_steps = t::repaint_stack();
+
+  int mismatches = 0;
+  double worst_relative = 0;  // max |got - expected| / max(|expected|, tiny), for the report
+  std::uint64_t instructions_total = 0, instructions_max = 0;
+  for (std::uint32_t k = 0; k < h.steps; ++k) {
+    Scalar in[golden::kInputValues];
+    Scalar expected[kOutputs];
+    if (!read_exactly(file, in, sizeof in) || !read_exactly(file, expected, sizeof expected)) {
+      return fail("golden file truncated");
+    }
+    const incontact::Pose<Scalar> pose = golden::unpack_pose(in);
+    if (k == 0 && !g_controller.reset(pose)) return fail("reset refused the first golden pose");
+
+    const std::uint64_t start = t::instructions();
+    const incontact::Command<Spec> cmd = control_step(pose);
+    const std::uint64_t spent = t::instructions() - start;
+    instructions_total += spent;
+    if (spent > instructions_max) instructions_max = spent;
+
+    Scalar got[kOutputs];
+    golden::pack(cmd, got);
+    for (int v = 0; v < kOutputs; ++v) {
+      const bool is_status = v == kOutputs - 1;
+      const bool ok = is_status ? got[v] == expected[v] : golden::within_tolerance(got[v], expected[v]);
+      const double magnitude = static_cast<double>(expected[v] < 0 ? -expected[v] : expected[v]);
+      const double diff = static_cast<double>(got[v] > expected[v] ? got[v] - expected[v] : expected[v] - got[v]);
+      const double relative = diff / (magnitude > 1e-3 ? magnitude : 1e-3);
+      if (relative > worst_relative) worst_relative = relative;
+      if (!ok && ++mismatches <= 10) {
+        t::Line().str("MISMATCH step ").unum(k).str(" value ").num(v).str(" (").str(golden::output_name(v))
+            .str(") target ").sci(got[v], 9).str(" host ").sci(expected[v], 9).str(" bits ").bits(got[v])
+            .str(" vs ").bits(expected[v]).endl();
+      }
+    }
+  }
+  t::close(file);
+  const std::size_t step_stack = t::stack_high_water() - depth_before_steps;
+
+  bool within_budget = true;
+  if (max_instructions > 0 && t::instructions_available() && instructions_max > max_instructions) {
+    t::Line().str("BUDGET instructions per step ").unum(instructions_max).str(" > ").unum(max_instructions).endl();
+    within_budget = false;
+  }
+  if (max_step_stack > 0 && t::stack_size() > 0 && step_stack > max_step_stack) {
+    t::Line().str("BUDGET painted step stack ").unum(step_stack).str(" > ").unum(max_step_stack).endl();
+    within_budget = false;
+  }
+
+  int fri_mismatches = 0;
+  std::uint64_t fri_instructions_max = 0;
+  if (fri_path != nullptr) {
+    fri_mismatches = replay_fri(argv[1], fri_path, fri_instructions_max);
+    if (fri_mismatches < 0) return fail("cannot read the FRI golden file");
+  }
+
+  t::Line line;
+  line.str("PROOF config=").str(kConfig).str(" steps=").unum(h.steps).str(" mismatches=").num(mismatches)
+      .str(" worst_relative=").sci(worst_relative, 2).str(" controller_bytes=").unum(sizeof(g_controller))
+      .str(" prepared_model_bytes=").unum(sizeof(incontact::PreparedModel<Spec>));
+  if (t::instructions_available()) {
+    line.str(" instructions_mean=").unum(instructions_total / (h.steps ? h.steps : 1))
+        .str(" instructions_max=").unum(instructions_max);
+  }
+  if (t::stack_size() > 0) {
+    line.str(" step_stack_painted=").unum(step_stack).str(" boot_stack_high_water=").unum(boot_stack)
+        .str(" stack_size=").unum(t::stack_size());
+  }
+  if (fri_path != nullptr) {
+    line.str(" fri_mismatches=").num(fri_mismatches);
+    if (t::instructions_available()) line.str(" fri_cycle_instructions_max=").unum(fri_instructions_max);
+  }
+  line.endl();
+  const bool pass = mismatches == 0 && fri_mismatches == 0 && within_budget;
+  t::Line().str(kConfig).str(pass ? ": golden replay passed" : ": golden replay FAILED").endl();
+  return pass ? 0 : 1;
+}

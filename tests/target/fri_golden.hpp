@@ -1,0 +1,79 @@
+// The on-target FRI golden files (skill_<cfg>.fri): the measurement datagrams of the golden
+// pose sequence as the KRC would send them, and the reply datagrams the host's
+// Session<SkillClient> answered. Shared by the host generator and the firmware: both build
+// the same measurements here, the firmware checks that its encoder gives the host's bytes,
+// decodes them, runs its own session and compares the decoded replies field by field.
+#pragma once
+
+#include <cstdint>
+
+#include "golden_format.hpp"
+#include "incontact/port/codec.hpp"
+#include "incontact/port/session.hpp"
+#include "incontact/port/skill_client.hpp"
+#include "incontact/port/wire_map.hpp"
+
+namespace incontact::target_golden {
+
+namespace fri = incontact::port::fri;
+
+inline constexpr char kFriMagic[8] = {'I', 'C', 'F', 'R', 'I', '1', '\0', '\0'};
+inline constexpr std::uint32_t kFriMonitorSteps = 5;  // MON first, then CMD
+inline constexpr double kFriPeriod = 0.01;             // s, the fixtures' period
+
+struct FriHeader {
+  char magic[8];
+  std::uint32_t steps;
+  std::uint32_t msr_bytes;
+  std::uint32_t cmd_bytes;
+  std::uint32_t reserved;
+};
+static_assert(sizeof(FriHeader) == 24, "no padding: the header is read as bytes");
+
+// Step k's measurement: both frames at the golden pose, MON for the first steps, then CMD.
+template <typename Scalar>
+fri::MsrDatagram fri_measurement(std::uint32_t k, const Pose<Scalar>& pose) {
+  fri::MsrDatagram m;
+  m.head.send_seq = static_cast<std::uint16_t>(k + 1);
+  m.intf.timestamp = static_cast<float>(kFriPeriod * k);
+  m.intf.state = k < kFriMonitorSteps ? fri::State::mon : fri::State::cmd;
+  m.intf.quality = fri::Quality::perfect;
+  m.intf.desired_msr_sample_time = static_cast<float>(kFriPeriod);
+  m.intf.desired_cmd_sample_time = static_cast<float>(kFriPeriod);
+  m.robot.power = 0x7F;
+  m.robot.control = fri::Control::cart_impedance;
+  m.data.msr_cart_pos = port::frame_from_pose(pose);
+  m.data.cmd_cart_pos = m.data.msr_cart_pos;
+  return m;
+}
+
+inline double fri_time(std::uint32_t k) { return kFriPeriod * k; }
+
+// Reply fields that differ beyond Tolerance<float> (wire values are float32) or, for the
+// integer fields, at all. Returns the count; `first` names the first one.
+inline int fri_reply_differences(const fri::CmdDatagram& got, const fri::CmdDatagram& want, const char*& first) {
+  int count = 0;
+  first = "";
+  auto exact = [&](bool same, const char* name) {
+    if (!same && count++ == 0) first = name;
+  };
+  auto floats = [&](const float* a, const float* b, int n, const char* name) {
+    for (int i = 0; i < n; ++i) exact(within_tolerance(a[i], b[i]), name);
+  };
+  exact(got.head.send_seq == want.head.send_seq && got.head.refl_seq == want.head.refl_seq, "head");
+  for (int i = 0; i < fri::kKrlValues; ++i) exact(got.krl.integer[i] == want.krl.integer[i], "krl.integer");
+  exact(got.krl.boolean == want.krl.boolean, "krl.boolean");
+  floats(got.krl.real.data(), want.krl.real.data(), fri::kKrlValues, "krl.real");
+  exact(got.cmd.cmd_flags == want.cmd.cmd_flags, "cmd_flags");
+  floats(got.cmd.jnt_pos.data(), want.cmd.jnt_pos.data(), fri::kJoints, "jnt_pos");
+  floats(got.cmd.cart_pos.data(), want.cmd.cart_pos.data(), fri::kFrame, "cart_pos");
+  floats(got.cmd.add_jnt_trq.data(), want.cmd.add_jnt_trq.data(), fri::kJoints, "add_jnt_trq");
+  floats(got.cmd.add_tcp_ft.data(), want.cmd.add_tcp_ft.data(), fri::kCartDof, "add_tcp_ft");
+  floats(got.cmd.jnt_stiffness.data(), want.cmd.jnt_stiffness.data(), fri::kJoints, "jnt_stiffness");
+  floats(got.cmd.jnt_damping.data(), want.cmd.jnt_damping.data(), fri::kJoints, "jnt_damping");
+  floats(got.cmd.cart_stiffness.data(), want.cmd.cart_stiffness.data(), fri::kCartDof, "cart_stiffness");
+  floats(got.cmd.cart_damping.data(), want.cmd.cart_damping.data(), fri::kCartDof, "cart_damping");
+  return count;
+}
+
+}  // namespace incontact::target_golden

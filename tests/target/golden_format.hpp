@@ -1,0 +1,89 @@
+// The on-target golden files (fixtures/golden/target/*.bin): a header, then per step the
+// measured pose fed to SkillController::step and the Command the host computed, all in the
+// Spec's Scalar, little-endian. Shared by the host generator (golden_tool.cpp) and the
+// firmware (firmware/skill_replay.cpp); no heap, so both can include it.
+#pragma once
+
+#include <cstdint>
+
+#include "incontact/skill_controller.hpp"
+
+namespace incontact::target_golden {
+
+inline constexpr char kMagic[8] = {'I', 'C', 'G', 'O', 'L', 'D', '1', '\0'};
+inline constexpr int kFixtureTMax = 100;  // t_max of the fixture models: the firmware's TMax
+inline constexpr int kInputValues = kPoseDim;  // [x; q]
+
+struct Header {
+  char magic[8];
+  std::uint32_t scalar_bytes;
+  std::uint32_t states;
+  std::uint32_t force_dim;
+  std::uint32_t steps;
+  std::uint32_t input_values;
+  std::uint32_t output_values;
+};
+static_assert(sizeof(Header) == 32, "no padding: the header is read as bytes");
+
+// x*, q*, wrench, stiffness, damping, belief, status.
+template <class Spec>
+constexpr int output_values() {
+  return 3 + 4 + 6 + 6 + 6 + Spec::N + 1;
+}
+
+// Where each output value comes from (one place for the layout), and its name for messages.
+template <class Spec>
+void pack(const Command<Spec>& c, typename Spec::Scalar* out) {
+  using Scalar = typename Spec::Scalar;
+  int k = 0;
+  for (int i = 0; i < 3; ++i) out[k++] = c.position(i);
+  for (int i = 0; i < 4; ++i) out[k++] = c.orientation(i);
+  for (int i = 0; i < 6; ++i) out[k++] = c.wrench(i);
+  for (int i = 0; i < 6; ++i) out[k++] = c.stiffness(i);
+  for (int i = 0; i < 6; ++i) out[k++] = c.damping(i);
+  for (int i = 0; i < Spec::N; ++i) out[k++] = c.belief(i);
+  out[k++] = static_cast<Scalar>(c.status);
+}
+
+inline const char* output_name(int k) {
+  if (k < 3) return "position";
+  if (k < 7) return "orientation";
+  if (k < 13) return "wrench";
+  if (k < 19) return "stiffness";
+  if (k < 25) return "damping";
+  return "belief/status";
+}
+
+// Agreement of a target's value `got` with the host's `expected` (docs/porting.md, Golden
+// tests): |got - expected| <= relative * |expected| + absolute. Bitwise agreement is not
+// expected across libm implementations (exp/log differ by a few ULP); the status byte must
+// match exactly.
+template <typename Scalar>
+struct Tolerance;
+template <>
+struct Tolerance<float> {
+  static constexpr float relative = 1e-5f;
+  static constexpr float absolute = 1e-6f;
+};
+template <>
+struct Tolerance<double> {
+  static constexpr double relative = 1e-12;
+  static constexpr double absolute = 1e-14;
+};
+
+template <typename Scalar>
+bool within_tolerance(Scalar got, Scalar expected) {
+  const Scalar diff = got > expected ? got - expected : expected - got;
+  const Scalar magnitude = expected < Scalar(0) ? -expected : expected;
+  return diff <= Tolerance<Scalar>::relative * magnitude + Tolerance<Scalar>::absolute;
+}
+
+template <typename Scalar>
+Pose<Scalar> unpack_pose(const Scalar* in) {
+  Pose<Scalar> p;
+  for (int i = 0; i < 3; ++i) p.position(i) = in[i];
+  for (int i = 0; i < 4; ++i) p.orientation(i) = in[3 + i];
+  return p;
+}
+
+}  // namespace incontact::target_golden

@@ -1,0 +1,152 @@
+#!/usr/bin/env python3
+"""The proof table of the cross builds (issue 3): per target and configuration, size
+(text/data/bss), static RAM, worst-case stack of the control step (-fcallgraph-info=su) and
+the painted high-water mark under QEMU, guest instructions per step under -icount, and the
+golden replay's verdict. Exits 1 when a budget is exceeded or a replay fails.
+
+    proof_table.py BUILD_DIR...      (cross build dirs: build/m4f build/m7 build/aarch64)
+
+Budgets: <= 50k instructions per step at N = 15, float, on the M4F; <= 32 KiB static RAM
+(.data + .bss without the stacks) for the float controller firmware on the M4F; step stack
+(static worst case + LIBM_MARGIN for the libm leaves, and painted) <= STEP_STACK_BUDGET.
+"""
+import os
+import re
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+INSTRUCTION_BUDGET = 50000
+STATIC_RAM_BUDGET = 32 * 1024
+STEP_STACK_BUDGET = 4096
+LIBM_MARGIN = 256  # expf/logf/sinf/cosf leaves have no .ci node (stack_report.py)
+FLASH_SECTIONS = {".isr_vector", ".text", ".rodata", ".ARM.extab", ".ARM.exidx", ".init_array"}
+STACK_SECTIONS = {".stack", ".handler_stack"}
+
+
+def cache(build):
+    values = {}
+    with open(os.path.join(build, "CMakeCache.txt")) as fh:
+        for line in fh:
+            m = re.match(r"^([A-Za-z_0-9]+):[A-Z]+=(.*)$", line.strip())
+            if m:
+                values[m.group(1)] = m.group(2)
+    return values
+
+
+def sizes(size_tool, elf, baremetal):
+    if not baremetal:
+        out = subprocess.run([size_tool, elf], capture_output=True, text=True, check=True).stdout
+        text, data, bss = (int(v) for v in out.splitlines()[1].split()[:3])
+        return {"text": text, "data": data, "bss": bss, "stack": 0}
+    out = subprocess.run([size_tool, "-A", elf], capture_output=True, text=True, check=True).stdout
+    s = {"text": 0, "data": 0, "bss": 0, "stack": 0}
+    for line in out.splitlines():
+        parts = line.split()
+        if len(parts) < 2 or not parts[1].isdigit():
+            continue
+        name, size = parts[0], int(parts[1])
+        if name in FLASH_SECTIONS:
+            s["text"] += size
+        elif name == ".data":
+            s["data"] += size
+        elif name == ".bss":
+            s["bss"] += size
+        elif name in STACK_SECTIONS:
+            s["stack"] += size
+    return s
+
+
+def run_replay(machine, elf, golden):
+    cmd = [os.path.join(HERE, "run-qemu.sh"), "--machine", machine, "--icount", elf, golden + ".bin",
+           "fri=" + golden + ".fri"]
+    p = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+    out = p.stdout + p.stderr
+    proof = {}
+    for line in out.splitlines():
+        if line.startswith("PROOF "):
+            for field in line.split()[1:]:
+                k, _, v = field.partition("=")
+                proof[k] = v
+    return p.returncode, proof, out
+
+
+def static_stack(build, firmware):
+    dirs = [os.path.join(build, "tests/target/firmware/CMakeFiles", firmware + ".dir"),
+            os.path.join(build, "tests/target/firmware/CMakeFiles/incontact_target_platform.dir")]
+    p = subprocess.run([sys.executable, os.path.join(HERE, "stack_report.py"), "control_step"] + dirs,
+                       capture_output=True, text=True)
+    m = re.search(r"worst-case stack (\d+) bytes", p.stdout)
+    return (int(m.group(1)) if m else None), p.returncode == 0
+
+
+def main(builds):
+    rows, failures = [], []
+    for build in builds:
+        c = cache(build)
+        baremetal = c.get("INCONTACT_TARGET_KIND") == "baremetal"
+        machine = c.get("INCONTACT_BOARD") if baremetal else "linux-aarch64"
+        golden_dir = c.get("INCONTACT_TARGET_GOLDEN_DIR", "")
+        fw_dir = os.path.join(build, "tests/target/firmware")
+        elves = sorted(f for f in os.listdir(fw_dir) if f.startswith("fw_skill_") and f.endswith(".elf"))
+        if not elves:
+            failures.append("%s: no skill firmware built" % build)
+        for elf in elves:
+            firmware = elf[:-4]
+            cfg = firmware[len("fw_skill_"):]
+            s = sizes(c["CMAKE_SIZE"], os.path.join(fw_dir, elf), baremetal)
+            rc, proof, out = run_replay(machine, os.path.join(fw_dir, elf),
+                                        os.path.join(golden_dir, "skill_%s" % cfg))
+            worst, stack_ok = static_stack(build, firmware)
+            row = {"target": machine, "config": cfg, "size": s, "proof": proof, "rc": rc,
+                   "static_stack": worst}
+            rows.append(row)
+            name = "%s %s" % (machine, cfg)
+            if rc != 0 or proof.get("mismatches") != "0" or proof.get("fri_mismatches") != "0":
+                failures.append("%s: golden replay failed (exit %d)\n%s" % (name, rc, out[-2000:]))
+            if not stack_ok or worst is None:
+                failures.append("%s: static stack analysis failed" % name)
+            elif worst + LIBM_MARGIN > STEP_STACK_BUDGET:
+                failures.append("%s: step stack %d + %d > %d" % (name, worst, LIBM_MARGIN, STEP_STACK_BUDGET))
+            painted = int(proof.get("step_stack_painted", "0"))
+            if painted > STEP_STACK_BUDGET:
+                failures.append("%s: painted step stack %d > %d" % (name, painted, STEP_STACK_BUDGET))
+            if machine == "mps2-an386" and cfg == "n15_float":
+                if int(proof.get("instructions_max", "0")) > INSTRUCTION_BUDGET or "instructions_max" not in proof:
+                    failures.append("%s: instructions per step %s > %d" % (name, proof.get("instructions_max"),
+                                                                         INSTRUCTION_BUDGET))
+            if machine == "mps2-an386" and cfg.endswith("_float"):
+                if s["data"] + s["bss"] > STATIC_RAM_BUDGET:
+                    failures.append("%s: static RAM %d > %d" % (name, s["data"] + s["bss"], STATIC_RAM_BUDGET))
+
+    header = ("target", "config", "text", "data", "bss", "static RAM", "controller", "stack (st+libm/painted)",
+              "boot stack", "instr/step mean", "max", "FRI cycle max", "replay (skill + FRI)")
+    table = []
+    for r in rows:
+        s, p = r["size"], r["proof"]
+        st = "%s+%d / %s" % (r["static_stack"], LIBM_MARGIN, p.get("step_stack_painted", "n/a")) \
+            if r["target"] != "linux-aarch64" else "%s+%d / n/a" % (r["static_stack"], LIBM_MARGIN)
+        table.append((r["target"], r["config"], str(s["text"]), str(s["data"]), str(s["bss"]),
+                      str(s["data"] + s["bss"]), p.get("controller_bytes", "?"), st,
+                      p.get("boot_stack_high_water", "n/a"), p.get("instructions_mean", "n/a"),
+                      p.get("instructions_max", "n/a"), p.get("fri_cycle_instructions_max", "n/a"),
+                      "ok (%s steps, worst rel %s)" % (p.get("steps"), p.get("worst_relative"))
+                      if r["rc"] == 0 else "FAILED"))
+    widths = [max(len(h), *(len(t[i]) for t in table)) if table else len(h) for i, h in enumerate(header)]
+    print("  ".join(h.ljust(w) for h, w in zip(header, widths)))
+    for t in table:
+        print("  ".join(v.ljust(w) for v, w in zip(t, widths)))
+    print("budgets: instructions/step <= %d (N=15 float, M4F); static RAM <= %d B (float, M4F); "
+          "step stack <= %d B" % (INSTRUCTION_BUDGET, STATIC_RAM_BUDGET, STEP_STACK_BUDGET))
+    print("bytes; static RAM = .data + .bss without the stacks; text = flash (code, rodata, model); "
+          "aarch64 sizes are a static glibc program")
+    for f in failures:
+        print("FAIL: " + f)
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    if len(sys.argv) < 2:
+        sys.stderr.write(__doc__)
+        sys.exit(2)
+    sys.exit(main(sys.argv[1:]))
