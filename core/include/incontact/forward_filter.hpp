@@ -14,6 +14,13 @@
 
 #include "incontact/prepared_model.hpp"
 
+// The table pass reads the duration table and writes the residual table: they never alias.
+#if defined(__GNUC__) || defined(__clang__)
+#define INCONTACT_RESTRICT __restrict__
+#else
+#define INCONTACT_RESTRICT
+#endif
+
 namespace incontact {
 
 // What the belief h means (method.md): the paper's "segment of i ends at t" (eq. 8,
@@ -62,28 +69,15 @@ class ForwardFilter {
     for (int i = 0; i < N; ++i) total += q_scaled(i) * (entry(i) + mass_(i) - alpha_(i));
     if (!(total > std::numeric_limits<Scalar>::min()) || !std::isfinite(total)) return false;
 
-    const int t_max = p.t_max;
     if (first && initial == InitialSegment::printed) {
       // alpha_i,1 = pi_i Q_i(1) (eq. 6 as printed): the first segment ends at t = 1.
       for (int i = 0; i < N; ++i) {
         residual_.col(i).setZero();
         residual_(0, i) = entry(i) * q_scaled(i) / total;
+        alpha_(i) = mass_(i) = residual_(0, i);
       }
     } else {
-      for (int i = 0; i < N; ++i) {
-        const Scalar scale = q_scaled(i) / total;
-        const Scalar b = entry(i);
-        for (int r = 0; r + 1 < t_max; ++r) {
-          residual_(r, i) = scale * (b * p.duration_pmf(r, i) + residual_(r + 1, i));
-        }
-        residual_(t_max - 1, i) = scale * b * p.duration_pmf(t_max - 1, i);
-      }
-    }
-    for (int i = 0; i < N; ++i) {
-      alpha_(i) = residual_(0, i);
-      Scalar m = Scalar(0);
-      for (int r = 0; r < t_max; ++r) m += residual_(r, i);
-      mass_(i) = m;
+      for (int i = 0; i < N; ++i) shift_state(p, i, q_scaled(i) / total, entry(i));
     }
     ++steps_;
     return true;
@@ -103,6 +97,35 @@ class ForwardFilter {
   const Vec<Scalar, N>& alpha() const { return alpha_; }
 
  private:
+  // One state's column of the recursion, R(r) = scale (b pD(r) + R(r + 1)), in one pass that
+  // also sums the new column. Four partial sums, in a fixed order, keep the pass from being
+  // bound by one addition chain (the same order on every platform: results stay bitwise).
+  void shift_state(const PreparedModel<Spec>& p, int i, Scalar scale, Scalar b) {
+    const int t_max = p.t_max;
+    Scalar* INCONTACT_RESTRICT r = residual_.col(i).data();
+    const Scalar* INCONTACT_RESTRICT pmf = p.duration_pmf.col(i).data();
+    Scalar m0 = Scalar(0), m1 = Scalar(0), m2 = Scalar(0), m3 = Scalar(0);
+    int k = 0;
+    for (; k + 4 < t_max; k += 4) {
+      r[k] = scale * (b * pmf[k] + r[k + 1]);
+      r[k + 1] = scale * (b * pmf[k + 1] + r[k + 2]);
+      r[k + 2] = scale * (b * pmf[k + 2] + r[k + 3]);
+      r[k + 3] = scale * (b * pmf[k + 3] + r[k + 4]);
+      m0 += r[k];
+      m1 += r[k + 1];
+      m2 += r[k + 2];
+      m3 += r[k + 3];
+    }
+    for (; k + 1 < t_max; ++k) {
+      r[k] = scale * (b * pmf[k] + r[k + 1]);
+      m0 += r[k];
+    }
+    r[t_max - 1] = scale * b * pmf[t_max - 1];
+    m0 += r[t_max - 1];
+    alpha_(i) = r[0];
+    mass_(i) = (m0 + m1) + (m2 + m3);
+  }
+
   Mat<Scalar, TMax, N> residual_;
   Vec<Scalar, N> alpha_;  // R(0, i): segments ending now
   Vec<Scalar, N> mass_;   // sum_r R(r, i): state i active now

@@ -79,6 +79,29 @@ Scalar mahalanobis_squared(const Mat<Scalar, M, M>& l, const Vec<Scalar, M>& z, 
   return y.squaredNorm();
 }
 
+// The same from L with its diagonal replaced by the reciprocals (inverse_diagonal_cholesky):
+// the control step multiplies where a solve would divide.
+template <typename Scalar, int M, typename Mean>
+Scalar mahalanobis_squared_inverse_diagonal(const Mat<Scalar, M, M>& l_inv_diag, const Vec<Scalar, M>& z,
+                                            const Mean& m) {
+  Scalar y[M];
+  Scalar sum = Scalar(0);
+  for (int i = 0; i < M; ++i) {
+    Scalar s = z(i) - m(i);
+    for (int k = 0; k < i; ++k) s -= l_inv_diag(i, k) * y[k];
+    y[i] = s * l_inv_diag(i, i);
+    sum += y[i] * y[i];
+  }
+  return sum;
+}
+
+// L with 1 / L(i, i) on the diagonal, the form mahalanobis_squared_inverse_diagonal takes.
+template <typename Scalar, int M>
+Mat<Scalar, M, M> inverse_diagonal_cholesky(Mat<Scalar, M, M> l) {
+  for (int i = 0; i < M; ++i) l(i, i) = Scalar(1) / l(i, i);
+  return l;
+}
+
 template <typename Derived>
 bool all_finite(const Eigen::MatrixBase<Derived>& m) {
   for (int c = 0; c < m.cols(); ++c) {

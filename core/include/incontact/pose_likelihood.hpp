@@ -20,8 +20,7 @@ PoseLikelihood<Spec> pose_likelihood(const PreparedModel<Spec>& p, const Vec<typ
   PoseLikelihood<Spec> out;
   out.min_mahalanobis_squared = std::numeric_limits<Scalar>::infinity();
   for (int i = 0; i < Spec::N; ++i) {
-    const Vec<Scalar, kPoseDim> mean = p.pose_mean.col(i);
-    const Scalar m2 = mahalanobis_squared<Scalar, kPoseDim>(p.pose_cholesky[i], pose, mean);
+    const Scalar m2 = mahalanobis_squared_inverse_diagonal<Scalar, kPoseDim>(p.pose_cholesky[i], pose, p.pose_mean.col(i));
     out.log_q(i) = p.pose_log_normaliser(i) - Scalar(0.5) * m2;
     if (m2 < out.min_mahalanobis_squared) out.min_mahalanobis_squared = m2;
   }

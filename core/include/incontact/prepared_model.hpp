@@ -32,8 +32,8 @@ struct PreparedModel {
   Vec<Scalar, N> initial;
   Mat<Scalar, N, N> transition;
 
-  // Pose marginal Q_i (eq. 7): mean, lower Cholesky factor, log normaliser
-  // -1/2 (7 log 2 pi + log det S_i).
+  // Pose marginal Q_i (eq. 7): mean, lower Cholesky factor with its diagonal inverted
+  // (inverse_diagonal_cholesky), log normaliser -1/2 (7 log 2 pi + log det S_i).
   Mat<Scalar, kPoseDim, N> pose_mean;
   std::array<Mat<Scalar, kPoseDim, kPoseDim>, N> pose_cholesky;
   Vec<Scalar, N> pose_log_normaliser;
@@ -165,7 +165,7 @@ ModelCheck prepare(const Model<Spec>& m, PreparedModel<Spec>& p) {
   for (int i = 0; i < N; ++i) {
     const auto& s = m.covariance[i];
     const auto& mu = m.mean.col(i);
-    p.pose_cholesky[i] = pose_chol[i];
+    p.pose_cholesky[i] = inverse_diagonal_cholesky<Scalar, kPoseDim>(pose_chol[i]);
     for (int k = 0; k < kPoseDim; ++k) p.pose_mean(k, i) = mu(pose_index<F>(k));
     p.pose_log_normaliser(i) =
         -Scalar(0.5) * (Scalar(kPoseDim) * log_2pi + log_determinant_from_cholesky<Scalar, kPoseDim>(pose_chol[i]));

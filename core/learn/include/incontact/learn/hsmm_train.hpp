@@ -400,11 +400,12 @@ class Trainer {
 
   // alpha(j, d): state j at t with d steps left including t (d = 1: its segment ends at t).
   // Stores the per-step scale c_t, alpha(j, 1) and the segment-start mass S_t(j).
+  // Rows known to be all zero (a state unreachable so far, or whose emission underflowed to
+  // exactly 0) are skipped: adding exact zeros changes no sum, so this is bit-identical to the
+  // full loops and much faster on left-to-right models.
   bool hsmm_forward(int length, const Params& p, double& log_likelihood) {
     const int n = p.states;
-    for (int j = 0; j < n; ++j) {
-      for (int d = 0; d < support_[j]; ++d) alpha_[j * MaxDuration + d] = 0;
-    }
+    for (int j = 0; j < n; ++j) live_[j] = false;
     double log_sum = 0;
     for (int t = 0; t < length; ++t) {
       const double* b = &emission_[static_cast<std::size_t>(t) * MaxStates];
@@ -426,6 +427,18 @@ class Trainer {
         const int last = support_[j];
         const double bj = b[j];
         const double sj = start[j];
+        if (bj == 0 || (!live_[j] && sj == 0)) {
+          live_[j] = false;
+          continue;
+        }
+        if (!live_[j]) {
+          for (int d = 0; d < last; ++d) {
+            a[d] = sj * pd[d] * bj;
+            total += a[d];
+          }
+          live_[j] = true;
+          continue;
+        }
         for (int d = 0; d + 1 < last; ++d) {
           a[d] = (sj * pd[d] + a[d + 1]) * bj;
           total += a[d];
@@ -437,6 +450,10 @@ class Trainer {
       const double inv = 1 / total;
       double* end = &alpha_end_[static_cast<std::size_t>(t) * MaxStates];
       for (int j = 0; j < n; ++j) {
+        if (!live_[j]) {
+          end[j] = 0;
+          continue;
+        }
         double* a = &alpha_[j * MaxDuration];
         for (int d = 0; d < support_[j]; ++d) a[d] *= inv;
         end[j] = a[0];
@@ -461,6 +478,7 @@ class Trainer {
       double* bt = &beta_[j * MaxDuration];
       for (int d = 0; d < support_[j]; ++d) bt[d] = 0;
       bt[0] = 1;
+      beta_live_[j] = true;
       end_post_[static_cast<std::size_t>(length - 1) * MaxStates + j] =
           alpha_end_[static_cast<std::size_t>(length - 1) * MaxStates + j] * inv_z;
     }
@@ -477,10 +495,16 @@ class Trainer {
         double* counts = &duration_weight_[j * MaxDuration];
         const double w = start[j] * bj * inv_z;
         double sum = 0;
-        for (int d = 0; d < support_[j]; ++d) {
-          const double term = pd[d] * bt[d];
-          sum += term;
-          counts[d] += w * term;
+        if (!beta_live_[j] || bj == 0) {
+          // the row is zero: sum = 0, no counts
+        } else if (w == 0) {
+          for (int d = 0; d < support_[j]; ++d) sum += pd[d] * bt[d];
+        } else {
+          for (int d = 0; d < support_[j]; ++d) {
+            const double term = pd[d] * bt[d];
+            sum += term;
+            counts[d] += w * term;
+          }
         }
         segment[j] = bj * sum;
         start_post[j] = start[j] * segment[j] * inv_z;
@@ -498,9 +522,14 @@ class Trainer {
       for (int j = 0; j < n; ++j) {
         const double bj = b[j] * inv_c;
         double* bt = &beta_[j * MaxDuration];
-        for (int d = support_[j] - 1; d >= 1; --d) bt[d] = bt[d - 1] * bj;
         double s = 0;
         for (int i = 0; i < n; ++i) s += p.transition(j, i) * segment[i];
+        if (beta_live_[j] && bj != 0) {
+          for (int d = support_[j] - 1; d >= 1; --d) bt[d] = bt[d - 1] * bj;
+        } else if (s != 0) {
+          for (int d = support_[j] - 1; d >= 1; --d) bt[d] = 0;
+        }
+        beta_live_[j] = (beta_live_[j] && bj != 0) || s != 0;
         bt[0] = s;
         end_post[j] = end_prev[j] * s * inv_z;
       }
@@ -798,6 +827,8 @@ class Trainer {
   std::array<Obs, MaxStates> mean_{};
   std::array<Obs, MaxStates> reference_{};
   std::array<int, MaxStates> support_{};
+  std::array<bool, MaxStates> live_{};
+  std::array<bool, MaxStates> beta_live_{};
   std::array<double, MaxStates * MaxDuration> duration_{};
   std::array<double, MaxStates * MaxDuration> alpha_{};
   std::array<double, MaxStates * MaxDuration> beta_{};
