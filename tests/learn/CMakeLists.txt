@@ -10,3 +10,11 @@ if(INCONTACT_BUILD_BENCH)
   add_executable(bench_train bench_train.cpp)
   target_link_libraries(bench_train PRIVATE incontact::learn benchmark::benchmark incontact_warnings)
 endif()
+
+# The fixture models retrained from the fixture demonstrations, compared bytewise (golden).
+if(TARGET incontact AND EXISTS ${CMAKE_SOURCE_DIR}/fixtures/models/button.model)
+  add_test(NAME learn_fixture_models
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fixture_models.sh $<TARGET_FILE:incontact> ${CMAKE_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/fixture_models)
+  set_tests_properties(learn_fixture_models PROPERTIES LABELS "learn;golden")
+endif()
