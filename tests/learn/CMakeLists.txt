@@ -18,3 +18,11 @@ if(TARGET incontact AND EXISTS ${CMAKE_SOURCE_DIR}/fixtures/models/button.model)
                    ${CMAKE_CURRENT_BINARY_DIR}/fixture_models)
   set_tests_properties(learn_fixture_models PROPERTIES LABELS "learn;golden")
 endif()
+
+# incontact train end to end (BIC table, progress, errors with file/line/column, usage errors).
+if(TARGET incontact AND EXISTS ${CMAKE_SOURCE_DIR}/fixtures/demos/button)
+  add_test(NAME learn_train_cli
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/train_cli.sh $<TARGET_FILE:incontact> ${CMAKE_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/train_cli)
+  set_tests_properties(learn_train_cli PROPERTIES LABELS "learn;cli")
+endif()
