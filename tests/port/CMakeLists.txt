@@ -11,3 +11,16 @@ if(INCONTACT_BUILD_BENCH)
   add_executable(bench_fri bench_fri.cpp)
   target_link_libraries(bench_fri PRIVATE incontact::port benchmark::benchmark incontact_warnings)
 endif()
+
+# The simulated KRC side (sim/krc) and the end-to-end runs, when the simulator is built.
+if(TARGET incontact_krc)
+  incontact_add_test(test_port_krc SOURCES test_krc.cpp LIBS incontact_krc LABELS port)
+endif()
+if(TARGET incontact_krc AND TARGET incontact)
+  # Two real processes over loopback UDP (`incontact robot` and `incontact controller`).
+  incontact_add_test(test_port_end_to_end SOURCES test_end_to_end.cpp LABELS "port;slow")
+  target_compile_definitions(test_port_end_to_end PRIVATE
+    INCONTACT_CLI="$<TARGET_FILE:incontact>"
+    INCONTACT_FIXTURE_MODEL="${CMAKE_CURRENT_SOURCE_DIR}/fixtures/button.model")
+  add_dependencies(test_port_end_to_end incontact)
+endif()

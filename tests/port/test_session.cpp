@@ -109,9 +109,9 @@ TEST_F(SessionTest, WatchdogDeclaresTheLinkLostAfterThreeMissedPeriods) {
   feed(measurement(State::mon, 1), 0.00);
   feed(measurement(State::cmd, 2), 0.01);
   feed(measurement(State::cmd, 3), 0.02);
-  EXPECT_EQ(session.step(nullptr, 0, 0.049, nullptr, 0), 0u);  // 2.9 periods: still fine
+  EXPECT_EQ(session.step(nullptr, 0, 0.054, nullptr, 0), 0u);  // 3 measurements late, within jitter
   EXPECT_EQ(session.state(), LinkState::commanding);
-  EXPECT_EQ(session.step(nullptr, 0, 0.0505, nullptr, 0), 0u);  // > 3 periods
+  EXPECT_EQ(session.step(nullptr, 0, 0.0555, nullptr, 0), 0u);  // 3 missed periods + half a period
   EXPECT_EQ(session.state(), LinkState::lost);
   EXPECT_EQ(session.counters().link_losses, 1u);
   EXPECT_TRUE(session.needs_seed());
@@ -134,9 +134,9 @@ TEST_F(SessionTest, AGapSeenOnlyWhenTheNextDatagramArrivesAlsoReseeds) {
 
 TEST_F(SessionTest, WatchdogFollowsTheKrcPeriod) {
   feed(measurement(State::cmd, 1, 0.5f, 0, 0.4f, fri::Quality::perfect, 0.001f), 0.0);
-  session.step(nullptr, 0, 0.0029, nullptr, 0);
+  session.step(nullptr, 0, 0.0034, nullptr, 0);
   EXPECT_EQ(session.state(), LinkState::commanding);
-  session.step(nullptr, 0, 0.0031, nullptr, 0);
+  session.step(nullptr, 0, 0.0036, nullptr, 0);
   EXPECT_EQ(session.state(), LinkState::lost);
 }
 

@@ -168,7 +168,9 @@ class Session {
     return orthogonality < Scalar(1e-3) && r.determinant() > Scalar(0) && t.cwiseAbs().maxCoeff() < Scalar(10);
   }
   static bool usable_period(float t) { return t >= 0.0005f && t <= 0.2f; }
-  double watchdog_limit() const { return config_.watchdog_periods * period_; }
+  // Link lost when the measurements of `watchdog_periods` consecutive periods are all missing:
+  // more than (watchdog_periods + 0.5) periods since the last valid one (half a period of jitter).
+  double watchdog_limit() const { return (config_.watchdog_periods + 0.5) * period_; }
 
   void run_watchdog(double now) {
     if (have_msr_ && state_ != LinkState::lost && now - last_valid_time_ > watchdog_limit()) lose_link();

@@ -1,0 +1,138 @@
+// `incontact robot --scene button [--period-ms 10] [--port ...]`: the simulated robot (the
+// KRC side of FRI over the ODE arm) as its own real-time process: runs the KRL program of
+// port/krl/ against a remote (`incontact controller`), prints status lines and a summary.
+#include <cstdio>
+#include <string>
+
+#include <arpa/inet.h>
+
+#include "args.hpp"
+#include "incontact/krc/simulated_robot.hpp"
+#include "incontact/sim/scene.hpp"
+
+namespace {
+
+using incontact::cli::Args;
+using incontact::cli::Command;
+using incontact::cli::usage_error;
+namespace krc = incontact::krc;
+namespace port = incontact::port;
+
+extern const Command& self();
+
+bool get_probability(const Args& args, const char* name, double& out) {
+  if (!args.get_double(self(), name, 0.0, out)) return false;
+  if (out < 0 || out > 1) {
+    usage_error(self(), std::string("--") + name + " must be a probability in [0, 1]");
+    return false;
+  }
+  return true;
+}
+
+int run(int argc, char** argv) {
+  Args args;
+  if (!args.parse(self(), argc, argv,
+                  {{"scene", true}, {"period-ms", true}, {"port", true}, {"remote", true}, {"local-port", true},
+                   {"run-time", true}, {"ready-timeout", true}, {"max-starts", true}, {"z-offset", true},
+                   {"drop", true}, {"delay", true}, {"delay-ms", true}, {"duplicate", true}, {"reorder", true},
+                   {"drop-answers", true}, {"outage-at", true}, {"outage-ms", true}, {"seed", true},
+                   {"status-period", true}})) {
+    return incontact::cli::kExitUsage;
+  }
+  if (args.help()) return 0;
+  krc::RobotConfig config;
+  incontact::sim::SceneKind kind;
+  const std::string scene = args.get("scene", "button");
+  if (!incontact::sim::parse_scene_kind(scene, kind)) return usage_error(self(), "unknown --scene '" + scene + "'");
+  double z_offset = 0;
+  if (!args.get_double(self(), "z-offset", 0.0, z_offset)) return incontact::cli::kExitUsage;
+  if (kind == incontact::sim::SceneKind::button) {
+    config.sim.scene = incontact::sim::SceneConfig::button_scene(z_offset);
+  } else {
+    config.sim.scene = incontact::sim::SceneConfig::handle_scene();
+  }
+  long period_ms = 10, port_number = port::fri::kDefaultRemotePort, local_port = 0, max_starts = 3, seed = 1;
+  double outage_ms = 0, delay_ms = 5;
+  if (!args.get_int(self(), "period-ms", 10, period_ms) ||
+      !args.get_int(self(), "port", port::fri::kDefaultRemotePort, port_number) ||
+      !args.get_int(self(), "local-port", 0, local_port) || !args.get_int(self(), "max-starts", 3, max_starts) ||
+      !args.get_int(self(), "seed", 1, seed) || !args.get_double(self(), "run-time", 10.0, config.run_time) ||
+      !args.get_double(self(), "ready-timeout", 10.0, config.ready_timeout) ||
+      !args.get_double(self(), "outage-at", -1.0, config.faults.outage_start) ||
+      !args.get_double(self(), "outage-ms", 0.0, outage_ms) || !args.get_double(self(), "delay-ms", 5.0, delay_ms) ||
+      !args.get_double(self(), "status-period", 1.0, config.status_period)) {
+    return incontact::cli::kExitUsage;
+  }
+  if (period_ms < 1 || period_ms > 100) return usage_error(self(), "--period-ms must be 1..100 (friOpen)");
+  if (port_number < 1 || port_number > 65535 || local_port < 0 || local_port > 65535) {
+    return usage_error(self(), "ports must be 1..65535");
+  }
+  if (max_starts < 1) return usage_error(self(), "--max-starts must be at least 1");
+  if (config.run_time <= 0 || config.ready_timeout <= 0 || outage_ms < 0 || delay_ms < 0) {
+    return usage_error(self(), "times must be positive");
+  }
+  if (!get_probability(args, "drop", config.faults.drop) || !get_probability(args, "delay", config.faults.delay) ||
+      !get_probability(args, "duplicate", config.faults.duplicate) ||
+      !get_probability(args, "reorder", config.faults.reorder) ||
+      !get_probability(args, "drop-answers", config.faults.drop_answers)) {
+    return incontact::cli::kExitUsage;
+  }
+  config.period = static_cast<double>(period_ms) * 1e-3;
+  config.max_starts = static_cast<int>(max_starts);
+  config.faults.outage_duration = outage_ms * 1e-3;
+  config.faults.delay_s = delay_ms * 1e-3;
+  config.faults.seed = static_cast<std::uint64_t>(seed);
+  const std::string remote = args.get("remote", "127.0.0.1");
+  in_addr addr{};
+  if (inet_pton(AF_INET, remote.c_str(), &addr) != 1) return usage_error(self(), "--remote '" + remote + "' is not an IPv4 address");
+  config.remote = {ntohl(addr.s_addr), static_cast<std::uint16_t>(port_number)};
+
+  port::UdpTransport link;
+  port::UdpConfig udp;
+  udp.port = static_cast<std::uint16_t>(local_port);
+  if (!link.open(udp)) {
+    std::fprintf(stderr, "incontact robot: cannot open the UDP socket\n");
+    return 1;
+  }
+  std::printf("robot: scene %s, friOpen(%ld ms), remote %s:%ld\n", scene.c_str(), period_ms, remote.c_str(),
+              port_number);
+  const krc::RobotReport r = krc::run_simulated_robot(config, link, [](const std::string& line) {
+    std::printf("robot: %s\n", line.c_str());
+    std::fflush(stdout);
+  });
+  std::printf("robot summary: completed=%d fri_starts=%d fallbacks=%u refused=%u clicks=%d max_travel_mm=%.3f "
+              "max_setpoint_step_mm=%.3f max_tcp_speed=%.4f cmd_time=%.2f sent=%u answered=%u late=%u misses=%u "
+              "dropped=%u delayed=%u duplicated=%u reordered=%u outage=%u sim_error=\"%s\"\n",
+              r.completed ? 1 : 0, r.fri_starts, r.events.fallbacks, r.events.fri_start_refused, r.clicks,
+              r.max_travel * 1e3, r.max_setpoint_step * 1e3, r.max_tcp_speed, r.cmd_time, r.events.sent,
+              r.events.answered, r.events.late, r.misses, r.faults.dropped, r.faults.delayed, r.faults.duplicated,
+              r.faults.reordered, r.faults.outage, r.sim_error.c_str());
+  return r.completed ? 0 : 1;
+}
+
+}  // namespace
+
+extern const Command incontact_cmd_robot = {
+    "robot", "the simulated robot: KRC side of FRI over the ODE arm, in real time",
+    "usage: incontact robot [--scene button|handle] [--period-ms T] [--port P] [--remote ADDR] [options]\n"
+    "  --scene S          button (default) or handle\n"
+    "  --z-offset M       move the button along z by M metres (default 0)\n"
+    "  --period-ms T      friOpen period, 1..100 ms (default 10)\n"
+    "  --port P           the remote's UDP port (default 49938)\n"
+    "  --remote ADDR      the remote's IPv4 address (default 127.0.0.1)\n"
+    "  --local-port P     this side's UDP port (default 0: any)\n"
+    "  --run-time S       seconds in CMD before friStop (default 10)\n"
+    "  --ready-timeout S  seconds to wait for quality PERFECT and the remote's ready flag (default 10)\n"
+    "  --max-starts N     friStart attempts incl. restarts after a fallback (default 3)\n"
+    "  fault injection (seeded, per datagram):\n"
+    "  --drop P --delay P --duplicate P --reorder P   on measurements (probabilities)\n"
+    "  --delay-ms D       delay of a delayed measurement (default 5)\n"
+    "  --drop-answers P   on commands from the remote\n"
+    "  --outage-at S --outage-ms D   nothing passes either way for D ms from S s after friOpen\n"
+    "  --seed N           fault injection seed (default 1)\n"
+    "  --status-period S  status line every S seconds (default 1; 0: none)\n",
+    run};
+
+namespace {
+const Command& self() { return incontact_cmd_robot; }
+}  // namespace

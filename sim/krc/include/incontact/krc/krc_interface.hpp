@@ -1,0 +1,100 @@
+// The KRC's side of FRI as a state machine without sockets or physics: it stamps outgoing
+// measurements, matches answers to them, keeps the statistics and quality, and implements the
+// KRL calls friOpen / friStart / friStop / friClose with refusals and fallbacks modelled on a
+// real KRC's (docs/fri-port.md). The simulated robot (simulated_robot.hpp) drives it.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "incontact/krc/link_statistics.hpp"
+#include "incontact/port/codec.hpp"
+#include "incontact/port/fri_types.hpp"
+
+namespace incontact::krc {
+
+namespace fri = port::fri;
+
+// Ranges a commanded value must lie in (else friStart refuses / CMD falls back to MON).
+struct CommandRanges {
+  float translational_stiffness_max = 5000.0f;  // N/m
+  float rotational_stiffness_max = 300.0f;      // Nm/rad
+  float damping_max = 1.0f;
+  float force_max = 150.0f;                     // N per axis
+  float torque_max = 30.0f;                     // Nm per axis
+  float start_position_tolerance = 0.005f;      // m: friStart's cartPos vs the current setpoint
+  float start_rotation_tolerance = 0.05f;       // rad
+  float setpoint_speed_max = 1.0f;              // m/s: a larger step per cycle in CMD is a jump
+};
+
+struct KrcEvents {
+  std::uint32_t sent = 0;
+  std::uint32_t answered = 0;       // on time, matching the outstanding measurement
+  std::uint32_t late = 0;           // answers to an older measurement
+  std::uint32_t rejected = 0;       // malformed datagrams
+  std::uint32_t fri_start_refused = 0;
+  std::uint32_t fallbacks = 0;      // CMD -> MON not asked for by KRL
+};
+
+enum class AnswerKind : std::uint8_t { on_time, late, rejected };
+
+class KrcInterface {
+ public:
+  explicit KrcInterface(const CommandRanges& ranges = {}) : ranges_(ranges) {}
+
+  // KRL friOpen(T): OFF -> MON, statistics restart.
+  void fri_open(double period_s);
+  // KRL friStart(): MON -> CMD if quality, flags and values allow; else false + message().
+  bool fri_start(const fri::FrameArray& current_setpoint);
+  // KRL friStop(): CMD -> MON.
+  void fri_stop();
+  // KRL friClose(): -> OFF.
+  void fri_close();
+
+  // Stamps head and intf of the next measurement (the caller fills robot state and data).
+  void stamp(fri::MsrDatagram& msr, double now);
+  // A datagram from the remote: an answer to the outstanding measurement or not.
+  AnswerKind receive(const std::uint8_t* data, std::size_t size, double now);
+  // The cycle's deadline passed: records it as answered or missed, updates quality, and in
+  // CMD checks the answer (flags, ranges, steps). Returns true when a command is to be
+  // applied this cycle (CMD and a valid answer came in time).
+  bool end_cycle();
+
+  fri::State state() const { return state_; }
+  fri::Quality quality() const { return stats_.quality(); }
+  const LinkStatistics& statistics() const { return stats_; }
+  const KrcEvents& events() const { return events_; }
+  const std::string& message() const { return message_; }
+  double period() const { return period_; }
+  // The newest valid answer (the remote's command); answered_this_cycle() if it came in time.
+  const fri::CmdDatagram& last_answer() const { return answer_; }
+  bool has_answer() const { return has_answer_; }
+  std::int32_t remote_status() const { return has_answer_ ? answer_.krl.integer[0] : 0; }
+  // Set when CMD fell back to MON since the last call (then cleared).
+  bool take_fallback();
+
+  // Value checks shared by friStart and CMD (empty string when valid).
+  std::string check_values(const fri::CommandData& c) const;
+
+ private:
+  void fall_back(const std::string& why);
+
+  CommandRanges ranges_;
+  LinkStatistics stats_;
+  KrcEvents events_;
+  fri::State state_ = fri::State::off;
+  double period_ = 0.01;
+  std::uint16_t seq_ = 0;
+  bool outstanding_ = false;
+  double sent_at_ = 0;
+  bool answered_ = false;
+  double latency_ = 0;
+  fri::CmdDatagram answer_{};
+  bool has_answer_ = false;
+  std::uint32_t start_flags_ = 0;
+  fri::FrameArray last_applied_{};
+  bool fallback_flag_ = false;
+  std::string message_;
+};
+
+}  // namespace incontact::krc

@@ -1,0 +1,59 @@
+// The simulated KRC in real time: the ODE arm (incontact::sim) under the KRC's Cartesian
+// impedance controller (eq. 14), a KRL program emulation (friOpen, wait for quality and the
+// remote's ready flag, friStart with strategy 20, run, friStop, friClose: port/krl/), and
+// the FRI link with fault injection. One measurement per period, filled from the arm.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "incontact/krc/fault_injector.hpp"
+#include "incontact/krc/krc_interface.hpp"
+#include "incontact/port/transport.hpp"
+#include "incontact/port/udp_transport.hpp"
+#include "incontact/sim/simulation.hpp"
+
+namespace incontact::krc {
+
+struct RobotConfig {
+  sim::SimulationConfig sim;
+  double period = 0.01;         // s, friOpen(T): 0.001..0.1
+  port::Endpoint remote{port::kLoopback, port::fri::kDefaultRemotePort};
+  double ready_timeout = 10.0;  // s to wait for quality PERFECT and the remote's ready flag
+  double run_time = 10.0;       // s in CMD before friStop (the task's time budget)
+  int max_starts = 3;           // friStart attempts (the first and restarts after fallbacks)
+  double answer_window = 0.8;   // fraction of the period an answer may take to count
+  // KRL's own Cartesian impedance (MON and after a fallback): the robot holds its pose.
+  sim::Vec6 hold_stiffness = (sim::Vec6() << 2000, 2000, 2000, 200, 200, 200).finished();
+  sim::Vec6 hold_damping = sim::Vec6::Constant(0.7);
+  FaultConfig faults;
+  double status_period = 1.0;   // s between status lines (0: none)
+};
+
+struct RobotReport {
+  bool completed = false;        // KRL ran to friStop/friClose without a simulation error
+  std::string sim_error;
+  int fri_starts = 0;
+  int clicks = 0;
+  double max_travel = 0;         // m, deepest button travel
+  double max_setpoint_step = 0;  // m, largest change of the applied setpoint between cycles
+  double max_tcp_speed = 0;      // m/s
+  double cmd_time = 0;           // s spent in CMD
+  KrcEvents events{};
+  FaultCounters faults{};
+  std::uint32_t misses = 0;
+  std::string last_message;
+};
+
+// Runs the whole KRL program on `link` (bound by the caller). `log` gets status lines.
+RobotReport run_simulated_robot(const RobotConfig& config, port::UdpTransport& link,
+                                const std::function<void(const std::string&)>& log);
+
+// The measurement the KRC sends, filled from the arm: joint and Cartesian positions, the
+// commanded setpoint and its offset from the KRL setpoint, torques, estimated external TCP
+// wrench, Jacobian (rows X Y Z RZ RY RX), mass matrix, gravity.
+void fill_measurement(const sim::Simulation& s, const fri::FrameArray& setpoint, const fri::FrameArray& krl_setpoint,
+                      fri::MsrDatagram& msr);
+
+}  // namespace incontact::krc

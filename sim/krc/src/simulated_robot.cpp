@@ -1,0 +1,252 @@
+#include "incontact/krc/simulated_robot.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "incontact/port/wire_map.hpp"
+
+namespace incontact::krc {
+
+namespace {
+
+using port::Mat3;
+
+fri::FrameArray frame_of(const Pose<double>& p) { return port::frame_from_pose(p); }
+
+// T_a^-1 * T_b as a 3x4 frame.
+fri::FrameArray relative(const fri::FrameArray& a, const fri::FrameArray& b) {
+  const Mat3<double> ra = port::rotation_of<double>(a), rb = port::rotation_of<double>(b);
+  const port::Vec3<double> t = ra.transpose() * (port::translation_of<double>(b) - port::translation_of<double>(a));
+  const Mat3<double> r = ra.transpose() * rb;
+  fri::FrameArray f{};
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) f[static_cast<std::size_t>(4 * i + j)] = static_cast<float>(r(i, j));
+    f[static_cast<std::size_t>(4 * i + 3)] = static_cast<float>(t(i));
+  }
+  return f;
+}
+
+template <int N>
+void put(std::array<float, N>& out, const sim::Vec7& v) {
+  for (int i = 0; i < 7; ++i) out[static_cast<std::size_t>(i)] = static_cast<float>(v(i));
+}
+
+const char* state_name(fri::State s) {
+  return s == fri::State::cmd ? "CMD" : (s == fri::State::mon ? "MON" : "OFF");
+}
+const char* quality_name(fri::Quality q) {
+  switch (q) {
+    case fri::Quality::unacceptable: return "UNACCEPTABLE";
+    case fri::Quality::bad: return "BAD";
+    case fri::Quality::ok: return "OK";
+    case fri::Quality::perfect: return "PERFECT";
+  }
+  return "?";
+}
+
+// The received command as the simulator's eq. 14 inputs (base frame). The KRC's gains are
+// diagonal in the TCP frame; the simulator takes per-base-axis gains: the diagonal of
+// R diag(k) R^T (exact for the button's tool-down pose, where the TCP frame is the base's).
+sim::Command to_sim_command(const fri::CommandData& c, const Mat3<double>& r_tcp) {
+  sim::Command s;
+  s.pose = port::pose_from_frame<double>(c.cart_pos);
+  s.wrench = port::wrench_from_add_tcp_ft<double>(c.add_tcp_ft, r_tcp);
+  Mat3<double> kt, kr, dt, dr;
+  port::base_gain_matrices<double>(c.cart_stiffness, r_tcp, kt, kr);
+  port::base_gain_matrices<double>(c.cart_damping, r_tcp, dt, dr);
+  s.stiffness << kt.diagonal(), kr.diagonal();
+  s.damping << dt.diagonal(), dr.diagonal();
+  return s;
+}
+
+}  // namespace
+
+void fill_measurement(const sim::Simulation& s, const fri::FrameArray& setpoint, const fri::FrameArray& krl_setpoint,
+                      fri::MsrDatagram& msr) {
+  msr.krl = fri::KrlData{};
+  msr.intf.timestamp = static_cast<float>(s.time());
+  msr.robot.power = 0x7F;
+  msr.robot.control = fri::Control::cart_impedance;
+  msr.robot.error = s.ok() ? 0 : 1;
+  msr.robot.warning = 0;
+  msr.robot.temperature.fill(30.0f);
+  const Pose<double> tcp = s.tcp_pose();
+  const Mat3<double> r_tcp = port::rotation_of(tcp);
+  fri::RobotData& d = msr.data;
+  put<7>(d.msr_jnt_pos, s.q());
+  d.msr_cart_pos = frame_of(tcp);
+  put<7>(d.cmd_jnt_pos, s.q());  // Cartesian impedance: no joint setpoint beyond the measured posture
+  d.cmd_jnt_pos_fri_offset.fill(0.0f);
+  d.cmd_cart_pos = setpoint;
+  d.cmd_cart_pos_fri_offset = relative(krl_setpoint, setpoint);
+  put<7>(d.msr_jnt_trq, s.measured_torque());
+  put<7>(d.est_ext_jnt_trq, s.external_torque());
+  d.est_ext_tcp_ft = port::est_ext_tcp_ft_from_wrench<double>(s.tool_wrench(), r_tcp);
+  const sim::Mat67 j = s.jacobian();
+  const int wire_row[6] = {0, 1, 2, 5, 4, 3};  // X Y Z RZ RY RX from [linear; angular]
+  for (int r = 0; r < 6; ++r)
+    for (int c = 0; c < 7; ++c) d.jacobian[static_cast<std::size_t>(7 * r + c)] = static_cast<float>(j(wire_row[r], c));
+  const sim::Mat7 m = s.mass_matrix();
+  for (int r = 0; r < 7; ++r)
+    for (int c = 0; c < 7; ++c) d.mass_matrix[static_cast<std::size_t>(7 * r + c)] = static_cast<float>(m(r, c));
+  put<7>(d.gravity, s.gravity_torque());
+}
+
+RobotReport run_simulated_robot(const RobotConfig& config, port::UdpTransport& link,
+                                const std::function<void(const std::string&)>& log) {
+  RobotReport report;
+  sim::Simulation simulation(config.sim);
+  KrcInterface krc;
+  FaultInjector faults(config.faults);
+  const int steps_per_cycle = std::max(1, static_cast<int>(std::lround(config.period / simulation.dt())));
+
+  // KRL: the robot holds its start pose under KRL's own impedance, then friOpen(T).
+  const Pose<double> start = simulation.tcp_pose();
+  fri::FrameArray krl_setpoint = frame_of(start);
+  fri::FrameArray setpoint = krl_setpoint;
+  simulation.set_command(start, sim::Vec6::Zero(), config.hold_stiffness, config.hold_damping);
+  krc.fri_open(config.period);
+  log("KRL: friOpen(" + std::to_string(static_cast<int>(std::lround(config.period * 1000))) + " ms): " + krc.message());
+
+  enum class Krl { wait_ready, commanding, done };
+  Krl krl = Krl::wait_ready;
+  double wait_since = 0, cmd_since = 0;
+  int starts = 0;
+  const double t0 = port::monotonic_seconds();
+  double next_status = config.status_period;
+  std::array<std::uint8_t, 2048> rx{};
+  fri::FrameArray previous_setpoint = setpoint;
+  const double answer_window = config.answer_window * config.period;
+
+  for (long cycle = 0; krl != Krl::done; ++cycle) {
+    const double t_cycle = static_cast<double>(cycle) * config.period;  // since friOpen, wall clock
+    // 1. KRL program step.
+    if (krl == Krl::wait_ready) {
+      const bool ready = krc.quality() == fri::Quality::perfect && krc.remote_status() >= 1;
+      if (ready) {
+        ++starts;
+        if (krc.fri_start(setpoint)) {
+          ++report.fri_starts;
+          krl_setpoint = setpoint;
+          cmd_since = t_cycle;
+          krl = Krl::commanding;
+        }
+        log("KRL: friStart(): " + krc.message());
+        if (krl != Krl::commanding && starts >= config.max_starts) krl = Krl::done;
+        wait_since = t_cycle;
+      } else if (t_cycle - wait_since > config.ready_timeout) {
+        log("KRL: timeout waiting for quality PERFECT and the remote's ready flag");
+        krl = Krl::done;
+      }
+    } else if (krl == Krl::commanding) {
+      if (krc.state() != fri::State::cmd) {  // fell back to MON
+        report.cmd_time += t_cycle - cmd_since;
+        krl = starts < config.max_starts ? Krl::wait_ready : Krl::done;
+        wait_since = t_cycle;
+      } else if (t_cycle - cmd_since >= config.run_time) {
+        report.cmd_time += t_cycle - cmd_since;
+        krc.fri_stop();
+        log("KRL: friStop(): " + krc.message());
+        krl = Krl::done;
+        report.completed = true;
+      }
+    }
+    if (krl == Krl::done) break;
+
+    // 2. Measurement out (through the fault injector).
+    fri::MsrDatagram msr;
+    fill_measurement(simulation, setpoint, krl_setpoint, msr);
+    krc.stamp(msr, port::monotonic_seconds() - t0);
+    std::array<std::uint8_t, fri::kMsrSize> bytes{};
+    fri::encode(msr, bytes.data(), bytes.size());
+    const double sent_at = port::monotonic_seconds() - t0;
+    faults.send(bytes.data(), bytes.size(), t_cycle);
+
+    // 3. Wait for the answer until the window closes (from the actual send: a cycle that
+    // started late on a loaded machine still gives the remote its window), releasing delayed
+    // datagrams on time; stop waiting once the answer is in.
+    const double deadline = std::max(t_cycle, sent_at) + answer_window;
+    for (bool answered = false; !answered;) {
+      const double now = port::monotonic_seconds() - t0;
+      for (const auto& d : faults.due(now)) link.send(d.data(), d.size(), config.remote);
+      if (now >= deadline) break;
+      double until = deadline;
+      const double next = faults.next_release();
+      if (next >= 0 && next < until) until = next;
+      const auto timeout_us = static_cast<std::uint32_t>(std::max(1.0, (until - now) * 1e6));
+      link.set_receive_timeout(timeout_us);
+      const port::Received r = link.receive(rx.data(), rx.size());
+      if (r.status != port::ReceiveStatus::datagram) continue;
+      if (!faults.pass_answer(port::monotonic_seconds() - t0)) continue;
+      answered = krc.receive(rx.data(), r.size, port::monotonic_seconds() - t0) == AnswerKind::on_time;
+    }
+
+    // 4. The cycle's outcome: apply the command (eq. 14 in the simulator) or hold.
+    const bool apply = krc.end_cycle();
+    const Mat3<double> r_tcp = port::rotation_of(simulation.tcp_pose());
+    if (krc.take_fallback()) {
+      log("KRC: " + krc.message());
+      const Pose<double> here = simulation.tcp_pose();  // the robot stops where it is
+      setpoint = frame_of(here);
+      simulation.set_command(here, sim::Vec6::Zero(), config.hold_stiffness, config.hold_damping);
+    } else if (apply) {
+      setpoint = krc.last_answer().cmd.cart_pos;
+      if (!simulation.set_command(to_sim_command(krc.last_answer().cmd, r_tcp))) {
+        report.sim_error = simulation.error();
+        break;
+      }
+    }
+    const double step =
+        (port::translation_of<double>(setpoint) - port::translation_of<double>(previous_setpoint)).norm();
+    report.max_setpoint_step = std::max(report.max_setpoint_step, step);
+    previous_setpoint = setpoint;
+
+    // 5. Physics for the rest of the period, then wait for the next cycle.
+    for (int k = 0; k < steps_per_cycle; ++k) {
+      if (!simulation.step()) break;
+    }
+    if (!simulation.ok()) {
+      report.sim_error = simulation.error();
+      break;
+    }
+    report.max_tcp_speed = std::max(report.max_tcp_speed, simulation.tcp_twist().head<3>().norm());
+    report.max_travel = std::max(report.max_travel, simulation.scene_state().button_travel);
+    report.clicks = simulation.scene_state().click_count;
+
+    if (config.status_period > 0 && t_cycle >= next_status) {
+      const fri::Statistics st = krc.statistics().statistics();
+      char line[256];
+      std::snprintf(line, sizeof line,
+                    "t=%.1f state=%s quality=%s answer_rate=%.2f latency_us=%.0f misses=%u travel_mm=%.2f clicks=%d",
+                    t_cycle, state_name(krc.state()), quality_name(krc.quality()), static_cast<double>(st.answer_rate),
+                    static_cast<double>(st.latency) * 1e6, st.miss_counter, simulation.scene_state().button_travel * 1e3,
+                    report.clicks);
+      log(line);
+      next_status += config.status_period;
+    }
+    const double wake = t_cycle + config.period;
+    while (port::monotonic_seconds() - t0 < wake) {
+      const double left = wake - (port::monotonic_seconds() - t0);
+      const double now = port::monotonic_seconds() - t0;
+      for (const auto& d : faults.due(now)) link.send(d.data(), d.size(), config.remote);
+      if (left > 0.0003) {
+        link.set_receive_timeout(static_cast<std::uint32_t>((left - 0.0002) * 1e6));
+        const port::Received r = link.receive(rx.data(), rx.size());  // late answers: counted
+        if (r.status == port::ReceiveStatus::datagram && faults.pass_answer(port::monotonic_seconds() - t0)) {
+          krc.receive(rx.data(), r.size, port::monotonic_seconds() - t0);
+        }
+      }
+    }
+  }
+  krc.fri_close();
+  log("KRL: friClose(): " + krc.message());
+  report.events = krc.events();
+  report.faults = faults.counters();
+  report.misses = krc.statistics().total_misses();
+  report.last_message = krc.message();
+  if (!report.sim_error.empty()) report.completed = false;
+  return report;
+}
+
+}  // namespace incontact::krc

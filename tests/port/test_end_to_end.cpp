@@ -1,0 +1,164 @@
+// End to end over loopback UDP, two real processes: `incontact robot` (the simulated KRC and
+// arm, button scene) and `incontact controller` (the remote side with the fixture skill,
+// fixtures/README.md). Asserts the FRI story read from both processes' summary lines:
+// handshake, commanding, bridging of losses, fallback + re-seed + restart after an outage,
+// and no setpoint jump. Whether the button clicks is reported (clicks=) but not asserted:
+// see docs/fri-port.md, "Status".
+#include <gtest/gtest.h>
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+extern char** environ;
+
+namespace {
+
+struct Process {
+  pid_t pid = -1;
+  std::string out_path;
+};
+
+Process spawn(const std::vector<std::string>& args, const std::string& out_path) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  std::vector<char*> argv;
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  Process p;
+  p.out_path = out_path;
+  if (posix_spawn(&p.pid, argv[0], &actions, nullptr, argv.data(), environ) != 0) p.pid = -1;
+  posix_spawn_file_actions_destroy(&actions);
+  return p;
+}
+
+int wait_for(const Process& p) {
+  int status = 0;
+  if (p.pid < 0 || waitpid(p.pid, &status, 0) != p.pid) return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+std::string read_all(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// key=value pairs of the line starting with `prefix`.
+std::map<std::string, double> summary(const std::string& text, const std::string& prefix) {
+  std::map<std::string, double> values;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind(prefix, 0) != 0) continue;
+    std::istringstream words(line.substr(prefix.size()));
+    std::string word;
+    while (words >> word) {
+      const auto eq = word.find('=');
+      if (eq == std::string::npos) continue;
+      values[word.substr(0, eq)] = std::atof(word.substr(eq + 1).c_str());
+    }
+  }
+  return values;
+}
+
+struct RunResult {
+  std::map<std::string, double> robot, controller;
+  std::string robot_log, controller_log;
+  int robot_exit = -1, controller_exit = -1;
+};
+
+RunResult run(const std::string& name, int port, int period_ms, const std::vector<std::string>& faults,
+        double run_time = 6.0) {
+  const std::string cli = INCONTACT_CLI;
+  const std::string dir = ::testing::TempDir();
+  const Process controller = spawn({cli, "controller", "--model", INCONTACT_FIXTURE_MODEL, "--port",
+                                    std::to_string(port), "--bind", "127.0.0.1", "--idle-exit", "1.0",
+                                    "--duration", "60"},
+                                   dir + name + "_controller.log");
+  usleep(300000);  // the controller binds its port
+  std::vector<std::string> robot_args = {cli, "robot", "--scene", "button", "--period-ms", std::to_string(period_ms),
+                                         "--port", std::to_string(port), "--run-time", std::to_string(run_time)};
+  robot_args.insert(robot_args.end(), faults.begin(), faults.end());
+  const Process robot = spawn(robot_args, dir + name + "_robot.log");
+  RunResult r;
+  r.robot_exit = wait_for(robot);
+  r.controller_exit = wait_for(controller);
+  r.robot_log = read_all(robot.out_path);
+  r.controller_log = read_all(controller.out_path);
+  r.robot = summary(r.robot_log, "robot summary:");
+  r.controller = summary(r.controller_log, "controller summary:");
+  return r;
+}
+
+// The setpoint may move at most the remote's 0.25 m/s target speed per cycle (limits.hpp),
+// and on a fallback the KRC holds where the arm is; both bounded by a few mm per cycle.
+void expect_no_jump(const RunResult& r, int period_ms) {
+  EXPECT_LT(r.robot.at("max_setpoint_step_mm"), 0.25 * period_ms + 3.0) << r.robot_log;
+  EXPECT_LT(r.robot.at("max_tcp_speed"), 0.5) << r.robot_log;
+}
+
+void expect_commanded_to_the_end(const RunResult& r) {
+  ASSERT_EQ(r.robot_exit, 0) << r.robot_log;
+  ASSERT_EQ(r.controller_exit, 0) << r.controller_log;
+  ASSERT_TRUE(r.robot.count("completed")) << r.robot_log;
+  ASSERT_TRUE(r.controller.count("commanded")) << r.controller_log;
+  EXPECT_EQ(r.robot.at("completed"), 1) << r.robot_log;
+  EXPECT_GT(r.robot.at("cmd_time"), 5.0) << r.robot_log;
+  EXPECT_GT(r.controller.at("commanded"), 0) << r.controller_log;
+  EXPECT_EQ(r.controller.at("rejected_size") + r.controller.at("rejected_id"), 0) << r.controller_log;
+}
+
+TEST(EndToEnd, HandshakeThenCommandModeAt10ms) {
+  const RunResult r = run("e2e_10ms", 49961, 10, {});
+  expect_commanded_to_the_end(r);
+  EXPECT_EQ(r.robot.at("fallbacks"), 0) << r.robot_log;
+  EXPECT_EQ(r.robot.at("fri_starts"), 1) << r.robot_log;
+  EXPECT_EQ(r.robot.at("refused"), 0) << r.robot_log;
+  EXPECT_GE(r.controller.at("seeds"), 1) << r.controller_log;
+  expect_no_jump(r, 10);
+}
+
+TEST(EndToEnd, HandshakeThenCommandModeAt1ms) {
+  const RunResult r = run("e2e_1ms", 49962, 1, {});
+  expect_commanded_to_the_end(r);
+  EXPECT_EQ(r.robot.at("fri_starts"), 1) << r.robot_log;
+  expect_no_jump(r, 1);
+}
+
+TEST(EndToEnd, FivePercentLossIsBridged) {
+  const RunResult r = run("e2e_loss", 49963, 10, {"--drop", "0.05", "--seed", "3"});
+  expect_commanded_to_the_end(r);
+  EXPECT_GT(r.robot.at("dropped"), 0) << r.robot_log;
+  EXPECT_EQ(r.robot.at("fallbacks"), 0) << r.robot_log;  // single losses are bridged by the KRC
+  EXPECT_EQ(r.robot.at("fri_starts"), 1) << r.robot_log;
+  // (the controller's watchdog may still trip when a loss meets a scheduling stall of the
+  // simulator process on a loaded machine: a re-seed, not asserted here)
+  expect_no_jump(r, 10);
+}
+
+TEST(EndToEnd, OutageOf200msFallsBackHoldsAndRecovers) {
+  const RunResult r = run("e2e_outage", 49964, 10, {"--outage-at", "2.5", "--outage-ms", "200"}, 6.0);
+  ASSERT_EQ(r.robot_exit, 0) << r.robot_log;
+  ASSERT_EQ(r.controller_exit, 0) << r.controller_log;
+  EXPECT_GE(r.robot.at("fallbacks"), 1) << r.robot_log;             // persistent misses -> MON
+  EXPECT_GE(r.controller.at("link_losses"), 1) << r.controller_log;  // watchdog tripped
+  EXPECT_GE(r.robot.at("fri_starts"), 2) << r.robot_log;            // the KRL restarted
+  EXPECT_GE(r.controller.at("seeds"), 2) << r.controller_log;       // re-seeded, no stale target
+  EXPECT_GT(r.robot.at("outage"), 0) << r.robot_log;
+  expect_no_jump(r, 10);
+}
+
+}  // namespace

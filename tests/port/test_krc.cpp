@@ -1,0 +1,247 @@
+// The simulated KRC's FRI side: quality rule, friStart refusals, fallbacks, fault injection,
+// and the measurement filled from the simulated arm.
+#include <gtest/gtest.h>
+
+#include "fake_skill.hpp"
+#include "fri_test_util.hpp"
+#include "incontact/krc/fault_injector.hpp"
+#include "incontact/krc/krc_interface.hpp"
+#include "incontact/krc/link_statistics.hpp"
+#include "incontact/krc/simulated_robot.hpp"
+#include "incontact/port/session.hpp"
+
+namespace incontact::krc {
+namespace {
+
+using fri::Quality;
+using fri::State;
+
+TEST(LinkStatistics, QualityRule) {
+  LinkStatistics s;
+  EXPECT_EQ(s.quality(), Quality::unacceptable);
+  for (int i = 0; i < 9; ++i) s.record(true, 1e-4);
+  EXPECT_EQ(s.quality(), Quality::bad);  // fewer than 10 packets: not judged yet
+  s.record(true, 1e-4);
+  EXPECT_EQ(s.quality(), Quality::perfect);
+  s.record(false, 0);
+  EXPECT_EQ(s.quality(), Quality::ok);  // one miss (a = 10/11 >= 0.90)
+  s.record(false, 0);
+  EXPECT_EQ(s.quality(), Quality::bad);
+  s.record(false, 0);
+  s.record(false, 0);
+  EXPECT_EQ(s.quality(), Quality::bad);
+  s.record(false, 0);  // 5 in a row: persistent
+  EXPECT_EQ(s.consecutive_misses(), kPersistentMisses);
+  EXPECT_EQ(s.quality(), Quality::unacceptable);
+  EXPECT_EQ(s.total_misses(), 5u);
+}
+
+TEST(LinkStatistics, StatisticsOverTheLastHundredPackets) {
+  LinkStatistics s;
+  for (int i = 0; i < 100; ++i) s.record(false, 0);
+  for (int i = 0; i < 100; ++i) s.record(true, i % 2 == 0 ? 1e-4 : 3e-4);
+  const fri::Statistics st = s.statistics();
+  EXPECT_FLOAT_EQ(st.answer_rate, 1.0f);  // the misses have aged out of the window
+  EXPECT_FLOAT_EQ(st.miss_rate, 0.0f);
+  EXPECT_NEAR(st.latency, 2e-4, 1e-9);
+  EXPECT_NEAR(st.jitter, 1e-4, 1e-8);
+  EXPECT_EQ(st.miss_counter, 100u);
+  EXPECT_EQ(s.quality(), Quality::perfect);
+}
+
+// A KRC and the real remote session, cycle by cycle without sockets.
+class KrcLoop : public ::testing::Test {
+ protected:
+  void cycle(bool deliver = true) {
+    fri::MsrDatagram msr = port::test::measurement(State::mon, 0, 0.5f, 0, 0.4f);
+    msr.data.cmd_cart_pos = setpoint;
+    krc.stamp(msr, now);
+    const auto bytes = port::test::bytes_of(msr);
+    std::array<std::uint8_t, fri::kCmdSize> tx{};
+    const std::size_t n = session.step(bytes.data(), bytes.size(), now, tx.data(), tx.size());
+    if (deliver && n > 0) {
+      if (corrupt_flags) port::test::poke_u32(tx.data(), 140, 0x3501u ^ 0x0001u ^ 0x0100u);
+      krc.receive(tx.data(), n, now + 1e-4);
+    }
+    applied = krc.end_cycle();
+    if (applied) setpoint = krc.last_answer().cmd.cart_pos;
+    now += 0.01;
+  }
+  port::test::FakeSkill skill;
+  port::Session<port::test::FakeSkill> session{skill};
+  KrcInterface krc;
+  fri::FrameArray setpoint = port::test::frame_at(0.5f, 0, 0.4f);
+  double now = 0;
+  bool applied = false;
+  bool corrupt_flags = false;
+};
+
+TEST_F(KrcLoop, FriStartNeedsQualityThenCommandsAndFollowsTheSkill) {
+  krc.fri_open(0.01);
+  cycle();
+  EXPECT_FALSE(krc.fri_start(setpoint));
+  EXPECT_NE(krc.message().find("quality"), std::string::npos) << krc.message();
+  for (int i = 0; i < 12; ++i) cycle();
+  EXPECT_EQ(krc.quality(), Quality::perfect);
+  EXPECT_EQ(krc.remote_status(), 1);
+  ASSERT_TRUE(krc.fri_start(setpoint)) << krc.message();
+  EXPECT_EQ(krc.state(), State::cmd);
+  for (int i = 0; i < 10; ++i) {
+    cycle();
+    EXPECT_TRUE(applied);
+  }
+  EXPECT_NEAR(setpoint[11], 0.39f, 1e-5);  // the fake skill descends 1 mm per cycle
+  EXPECT_EQ(skill.seeds, 1);
+}
+
+TEST_F(KrcLoop, FriStartRefusesAPoseThatWouldJump) {
+  krc.fri_open(0.01);
+  for (int i = 0; i < 12; ++i) cycle();
+  EXPECT_FALSE(krc.fri_start(port::test::frame_at(0.5f, 0, 0.45f)));
+  EXPECT_NE(krc.message().find("deviates"), std::string::npos) << krc.message();
+  EXPECT_EQ(krc.events().fri_start_refused, 1u);
+}
+
+TEST_F(KrcLoop, FriStartRefusesWhenTheLastCycleWasMissed) {
+  krc.fri_open(0.01);
+  for (int i = 0; i < 60; ++i) cycle();
+  cycle(false);
+  EXPECT_FALSE(krc.fri_start(setpoint));
+  EXPECT_NE(krc.message().find("no valid command"), std::string::npos) << krc.message();
+}
+
+TEST_F(KrcLoop, SingleMissesAreBridgedPersistentOnesFallBack) {
+  krc.fri_open(0.01);
+  for (int i = 0; i < 12; ++i) cycle();
+  ASSERT_TRUE(krc.fri_start(setpoint));
+  cycle(false);
+  EXPECT_FALSE(applied);
+  EXPECT_EQ(krc.state(), State::cmd);
+  cycle();
+  EXPECT_TRUE(applied);
+  for (int i = 0; i < 4; ++i) cycle(false);
+  EXPECT_EQ(krc.state(), State::cmd);  // 4 in a row: BAD, still bridged
+  cycle(false);
+  EXPECT_EQ(krc.state(), State::mon);
+  EXPECT_TRUE(krc.take_fallback());
+  EXPECT_NE(krc.message().find("persistent"), std::string::npos) << krc.message();
+  EXPECT_EQ(krc.events().fallbacks, 1u);
+}
+
+TEST_F(KrcLoop, ChangedCmdFlagsInCommandModeFallBack) {
+  krc.fri_open(0.01);
+  for (int i = 0; i < 12; ++i) cycle();
+  ASSERT_TRUE(krc.fri_start(setpoint));
+  cycle();
+  corrupt_flags = true;
+  cycle();
+  EXPECT_FALSE(applied);
+  EXPECT_EQ(krc.state(), State::mon);
+  EXPECT_EQ(krc.message(), "FRI fell back to MON: cmdFlags changed during cmd mode");
+}
+
+TEST(KrcValues, OutOfRangeValuesAreNamed) {
+  KrcInterface krc;
+  fri::CommandData c;
+  c.cart_pos = port::test::frame_at(0.5f, 0, 0.4f);
+  c.cart_stiffness = {1000, 1000, 1000, 100, 100, 100};
+  c.cart_damping = {0.7f, 0.7f, 0.7f, 0.7f, 0.7f, 0.7f};
+  EXPECT_EQ(krc.check_values(c), "");
+  c.cart_stiffness[4] = 400;
+  EXPECT_EQ(krc.check_values(c), "cartStiffness out of range");
+  c.cart_stiffness[4] = 100;
+  c.add_tcp_ft[2] = 500;
+  EXPECT_EQ(krc.check_values(c), "addTcpFT out of range");
+  c.add_tcp_ft[2] = 0;
+  c.cart_pos[0] = 0.5f;
+  EXPECT_EQ(krc.check_values(c), "cartPos is not a rigid transform");
+}
+
+TEST(FaultInjector, SeededDropRateAndReproducibility) {
+  FaultConfig config;
+  config.drop = 0.05;
+  config.seed = 7;
+  FaultInjector a(config), b(config);
+  const std::uint8_t byte = 1;
+  int passed_a = 0, passed_b = 0;
+  for (int i = 0; i < 20000; ++i) {
+    a.send(&byte, 1, i * 0.01);
+    b.send(&byte, 1, i * 0.01);
+    passed_a += static_cast<int>(a.due(i * 0.01).size());
+    passed_b += static_cast<int>(b.due(i * 0.01).size());
+  }
+  EXPECT_EQ(passed_a, passed_b);
+  EXPECT_EQ(a.counters().dropped, b.counters().dropped);
+  EXPECT_NEAR(a.counters().dropped / 20000.0, 0.05, 0.006);  // 4 sigma of a binomial
+}
+
+TEST(FaultInjector, ReorderDuplicateDelayAndOutage) {
+  FaultConfig config;
+  config.reorder = 1.0;
+  FaultInjector r(config);
+  const std::uint8_t one = 1, two = 2;
+  r.send(&one, 1, 0);
+  EXPECT_TRUE(r.due(0).empty());  // held back
+  r.send(&two, 1, 0.01);
+  const auto out = r.due(0.01);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(out[0][0], 2);
+  EXPECT_EQ(out[1][0], 1);
+
+  FaultConfig dup;
+  dup.duplicate = 1.0;
+  dup.delay = 1.0;
+  dup.delay_s = 0.004;
+  FaultInjector d(dup);
+  d.send(&one, 1, 0);
+  EXPECT_TRUE(d.due(0.003).empty());
+  EXPECT_DOUBLE_EQ(d.next_release(), 0.004);
+  EXPECT_EQ(d.due(0.004).size(), 2u);
+
+  FaultConfig outage;
+  outage.outage_start = 1.0;
+  outage.outage_duration = 0.2;
+  FaultInjector o(outage);
+  o.send(&one, 1, 1.1);
+  EXPECT_TRUE(o.due(1.1).empty());
+  EXPECT_FALSE(o.pass_answer(1.19));
+  EXPECT_TRUE(o.pass_answer(1.2));
+  o.send(&one, 1, 1.2);
+  EXPECT_EQ(o.due(1.2).size(), 1u);
+}
+
+TEST(SimulatedMeasurement, FilledFromTheArmConsistently) {
+  sim::SimulationConfig config;
+  config.scene = sim::SceneConfig::button_scene();
+  sim::Simulation s(config);
+  const Pose<double> tcp = s.tcp_pose();
+  const fri::FrameArray krl = port::frame_from_pose(tcp);
+  Pose<double> moved = tcp;
+  moved.position(2) -= 0.01;
+  const fri::FrameArray setpoint = port::frame_from_pose(moved);
+  fri::MsrDatagram m;
+  fill_measurement(s, setpoint, krl, m);
+  EXPECT_EQ(m.data.cmd_cart_pos, setpoint);
+  EXPECT_NEAR(m.data.cmd_cart_pos_fri_offset[11], -0.01f, 1e-6);  // offset from the KRL setpoint
+  EXPECT_NEAR(m.data.cmd_cart_pos_fri_offset[0], 1.0f, 1e-6);
+  EXPECT_NEAR(m.data.msr_cart_pos[3], tcp.position(0), 1e-6);
+  for (int i = 0; i < 7; ++i) EXPECT_FLOAT_EQ(m.data.msr_jnt_pos[static_cast<std::size_t>(i)], static_cast<float>(s.q()(i)));
+  const sim::Mat67 j = s.jacobian();
+  for (int c = 0; c < 7; ++c) {
+    EXPECT_FLOAT_EQ(m.data.jacobian[static_cast<std::size_t>(c)], static_cast<float>(j(0, c)));           // X
+    EXPECT_FLOAT_EQ(m.data.jacobian[static_cast<std::size_t>(3 * 7 + c)], static_cast<float>(j(5, c)));  // RZ
+    EXPECT_FLOAT_EQ(m.data.jacobian[static_cast<std::size_t>(5 * 7 + c)], static_cast<float>(j(3, c)));  // RX
+  }
+  const sim::Mat7 mm = s.mass_matrix();
+  EXPECT_FLOAT_EQ(m.data.mass_matrix[1], static_cast<float>(mm(0, 1)));
+  EXPECT_GT(mm(0, 0), 0.0);
+  EXPECT_EQ(m.robot.power, 0x7F);
+  EXPECT_EQ(m.robot.control, fri::Control::cart_impedance);
+  // It encodes and decodes as a valid measurement.
+  const auto bytes = port::test::bytes_of(m);
+  fri::MsrDatagram back;
+  EXPECT_TRUE(fri::decode(bytes.data(), bytes.size(), back).ok());
+}
+
+}  // namespace
+}  // namespace incontact::krc
