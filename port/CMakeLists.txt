@@ -12,6 +12,9 @@ target_include_directories(incontact_port PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(incontact_port PUBLIC incontact::core PRIVATE $<BUILD_INTERFACE:incontact_warnings>)
 target_compile_options(incontact_port PRIVATE -fno-exceptions -fno-rtti)
+# The socket transport is host-only and polymorphic: it keeps RTTI so that callers built with
+# RTTI (tests, the CLI; UBSan's vptr check) find its typeinfo. The pure parts stay without.
+set_source_files_properties(src/udp_transport.cpp PROPERTIES COMPILE_OPTIONS -frtti)
 
 include(GNUInstallDirs)
 install(TARGETS incontact_port EXPORT incontactTargets
