@@ -50,15 +50,17 @@ fri::MsrDatagram fri_measurement(std::uint32_t k, const Pose<Scalar>& pose) {
 inline double fri_time(std::uint32_t k) { return kFriPeriod * k; }
 
 // Reply fields that differ beyond Tolerance<float> (wire values are float32) or, for the
-// integer fields, at all. Returns the count; `first` names the first one.
-inline int fri_reply_differences(const fri::CmdDatagram& got, const fri::CmdDatagram& want, const char*& first) {
+// integer fields, at all. Returns the count; `first` names the first one. The stiffness is
+// compared at the operand scale `stiffness_scale` (the largest k_max, see within_tolerance).
+inline int fri_reply_differences(const fri::CmdDatagram& got, const fri::CmdDatagram& want, float stiffness_scale,
+                                 const char*& first) {
   int count = 0;
   first = "";
   auto exact = [&](bool same, const char* name) {
     if (!same && count++ == 0) first = name;
   };
-  auto floats = [&](const float* a, const float* b, int n, const char* name) {
-    for (int i = 0; i < n; ++i) exact(within_tolerance(a[i], b[i]), name);
+  auto floats = [&](const float* a, const float* b, int n, const char* name, float scale = 0.0f) {
+    for (int i = 0; i < n; ++i) exact(within_tolerance(a[i], b[i], scale), name);
   };
   exact(got.head.send_seq == want.head.send_seq && got.head.refl_seq == want.head.refl_seq, "head");
   for (int i = 0; i < fri::kKrlValues; ++i) exact(got.krl.integer[i] == want.krl.integer[i], "krl.integer");
@@ -71,7 +73,8 @@ inline int fri_reply_differences(const fri::CmdDatagram& got, const fri::CmdData
   floats(got.cmd.add_tcp_ft.data(), want.cmd.add_tcp_ft.data(), fri::kCartDof, "add_tcp_ft");
   floats(got.cmd.jnt_stiffness.data(), want.cmd.jnt_stiffness.data(), fri::kJoints, "jnt_stiffness");
   floats(got.cmd.jnt_damping.data(), want.cmd.jnt_damping.data(), fri::kJoints, "jnt_damping");
-  floats(got.cmd.cart_stiffness.data(), want.cmd.cart_stiffness.data(), fri::kCartDof, "cart_stiffness");
+  floats(got.cmd.cart_stiffness.data(), want.cmd.cart_stiffness.data(), fri::kCartDof, "cart_stiffness",
+         stiffness_scale);
   floats(got.cmd.cart_damping.data(), want.cmd.cart_damping.data(), fri::kCartDof, "cart_damping");
   return count;
 }

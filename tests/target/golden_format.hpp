@@ -71,11 +71,22 @@ struct Tolerance<double> {
   static constexpr double absolute = 1e-14;
 };
 
+// `scale` is the magnitude of the operands when the value is a difference of large terms:
+// the stiffness k_max - sum h eta (k_max - k_min) (eq. 20) near contact is a few N/m left
+// from 2000 N/m, so its rounding error is relative to k_max, not to the result.
 template <typename Scalar>
-bool within_tolerance(Scalar got, Scalar expected) {
+bool within_tolerance(Scalar got, Scalar expected, Scalar scale = Scalar(0)) {
   const Scalar diff = got > expected ? got - expected : expected - got;
-  const Scalar magnitude = expected < Scalar(0) ? -expected : expected;
+  Scalar magnitude = expected < Scalar(0) ? -expected : expected;
+  if (scale > magnitude) magnitude = scale;
   return diff <= Tolerance<Scalar>::relative * magnitude + Tolerance<Scalar>::absolute;
+}
+
+// The operand scale of output value k (see within_tolerance): k_max for the stiffness.
+template <class Spec>
+typename Spec::Scalar output_scale(const PreparedModel<Spec>& model, int k) {
+  if (k >= 13 && k < 19) return model.stiffness_max(k - 13);
+  return typename Spec::Scalar(0);
 }
 
 template <typename Scalar>

@@ -92,7 +92,7 @@ class Line {
   }
 
  private:
-  static constexpr int kCapacity = 238;
+  static constexpr int kCapacity = 510;
   char buf_[kCapacity + 2] = {};
   int n_ = 0;
 };

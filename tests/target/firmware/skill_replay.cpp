@@ -111,7 +111,8 @@ int replay_fri(const char* golden_path, const char* fri_path, std::uint64_t& ins
         field = "reply does not decode";
         differences = 1;
       } else {
-        differences = golden::fri_reply_differences(got, want, field);
+        const float scale = static_cast<float>(g_controller.model().stiffness_max.maxCoeff());
+        differences = golden::fri_reply_differences(got, want, scale, field);
       }
     }
     if (!encoded || differences > 0) {
@@ -177,7 +178,9 @@ int t::firmware_main() {
     golden::pack(cmd, got);
     for (int v = 0; v < kOutputs; ++v) {
       const bool is_status = v == kOutputs - 1;
-      const bool ok = is_status ? got[v] == expected[v] : golden::within_tolerance(got[v], expected[v]);
+      const bool ok = is_status ? got[v] == expected[v]
+                                : golden::within_tolerance(got[v], expected[v],
+                                                           golden::output_scale(g_controller.model(), v));
       const double magnitude = static_cast<double>(expected[v] < 0 ? -expected[v] : expected[v]);
       const double diff = static_cast<double>(got[v] > expected[v] ? got[v] - expected[v] : expected[v] - got[v]);
       const double relative = diff / (magnitude > 1e-3 ? magnitude : 1e-3);
