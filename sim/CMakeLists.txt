@@ -29,6 +29,9 @@ install(DIRECTORY include/incontact/sim DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/
 set(INCONTACT_WITH_SIM ON PARENT_SCOPE)
 
 # (the simulator library goes above this line)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/experiment/CMakeLists.txt)
+  add_subdirectory(experiment)
+endif()
 # The KRC side of FRI (the simulated robot controller) has its own folder.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/krc/CMakeLists.txt)
   add_subdirectory(krc)

@@ -10,7 +10,7 @@ function(incontact_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
 endfunction()
 
-foreach(area support core cli learn sim port target fuzz bench install golden)
+foreach(area support core cli learn sim experiment port target fuzz bench install golden)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -44,7 +44,7 @@ target_link_libraries(incontact_any_skill PUBLIC incontact::core PRIVATE inconta
 add_executable(incontact main.cpp ${command_sources})
 target_include_directories(incontact PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(incontact PRIVATE incontact_cli_support incontact_any_skill incontact::core incontact_warnings)
-foreach(lib incontact_port incontact_sim incontact_learn incontact_krc)
+foreach(lib incontact_port incontact_sim incontact_learn incontact_krc incontact_experiment)
   if(TARGET ${lib})
     target_link_libraries(incontact PRIVATE ${lib})
   endif()

@@ -1,0 +1,109 @@
+#include "incontact/experiment/closed_loop.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+namespace incontact::experiment {
+
+bool run_closed_loop(cli::AnySkill& skill, const sim::SimulationConfig& config, const LoopSettings& settings,
+                     std::vector<TraceRow>& rows, std::string& error) {
+  rows.clear();
+  sim::Simulation simulation(config);
+  if (!simulation.ok()) {
+    error = simulation.error();
+    return false;
+  }
+  const double ratio = skill.period() / simulation.dt();
+  const long substeps = std::lround(ratio);
+  if (substeps < 1 || std::abs(ratio - static_cast<double>(substeps)) > 1e-9) {
+    error = "the model period is not a whole number of physics steps";
+    return false;
+  }
+  if (!skill.reset(simulation.tcp_pose())) {
+    error = "the skill refused the start pose";
+    return false;
+  }
+  cli::SkillStep step;
+  rows.reserve(static_cast<std::size_t>(settings.ticks));
+  for (int k = 0; k < settings.ticks; ++k) {
+    TraceRow row;
+    row.t = simulation.time();
+    row.measured = simulation.tcp_pose();
+    row.measured_wrench = simulation.tool_wrench();
+    row.scene = simulation.scene_state();
+    skill.step(row.measured, step);
+    row.command.pose.position = step.position;
+    row.command.pose.orientation = step.orientation;
+    row.command.damping = step.damping;
+    row.command.wrench = settings.feed == Feed::pose_only ? sim::Vec6::Zero() : sim::Vec6(step.wrench);
+    row.command.stiffness = settings.feed == Feed::full ? sim::Vec6(step.stiffness) : settings.constant_stiffness;
+    row.belief = step.belief;
+    row.status = step.status;
+    rows.push_back(row);
+    if (!simulation.set_command(row.command)) {
+      error = simulation.error();
+      return false;
+    }
+    for (long s = 0; s < substeps; ++s) {
+      if (!simulation.step()) {
+        error = simulation.error();
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+namespace {
+void put(std::string& line, double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  line.append(buf, r.ptr);
+  line.push_back(',');
+}
+}  // namespace
+
+bool write_trace_csv(const std::string& path, const std::vector<TraceRow>& rows, std::string& error) {
+  std::ofstream file(path, std::ios::binary);
+  if (!file) {
+    error = "cannot write " + path;
+    return false;
+  }
+  std::string header =
+      "t,x,y,z,qw,qx,qy,qz,fx,fy,fz,tx,ty,tz,cx,cy,cz,cqw,cqx,cqy,cqz,cfx,cfy,cfz,ctx,cty,ctz,"
+      "kx,ky,kz,krx,kry,krz,dx,dy,dz,drx,dry,drz,status,button_travel,clicked,click_count,lever_angle,at_stop";
+  const std::size_t n = rows.empty() ? 0 : rows.front().belief.size();
+  for (std::size_t i = 0; i < n; ++i) header += ",h" + std::to_string(i + 1);
+  file << header << '\n';
+  std::string line;
+  for (const TraceRow& r : rows) {
+    line.clear();
+    put(line, r.t);
+    for (int i = 0; i < 3; ++i) put(line, r.measured.position[i]);
+    for (int i = 0; i < 4; ++i) put(line, r.measured.orientation[i]);
+    for (int i = 0; i < 6; ++i) put(line, r.measured_wrench[i]);
+    for (int i = 0; i < 3; ++i) put(line, r.command.pose.position[i]);
+    for (int i = 0; i < 4; ++i) put(line, r.command.pose.orientation[i]);
+    for (int i = 0; i < 6; ++i) put(line, r.command.wrench[i]);
+    for (int i = 0; i < 6; ++i) put(line, r.command.stiffness[i]);
+    for (int i = 0; i < 6; ++i) put(line, r.command.damping[i]);
+    put(line, r.status);
+    put(line, r.scene.button_travel);
+    put(line, r.scene.clicked ? 1 : 0);
+    put(line, r.scene.click_count);
+    put(line, r.scene.lever_angle);
+    put(line, r.scene.at_stop ? 1 : 0);
+    for (double h : r.belief) put(line, h);
+    line.back() = '\n';
+    file << line;
+  }
+  if (!file) {
+    error = "cannot write " + path;
+    return false;
+  }
+  return true;
+}
+
+}  // namespace incontact::experiment

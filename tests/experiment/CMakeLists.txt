@@ -1,0 +1,21 @@
+# Tests of the closed-loop experiments (sim/experiment, `incontact experiment`).
+if(NOT TARGET incontact_experiment)
+  return()
+endif()
+incontact_add_test(test_experiment_metrics SOURCES test_experiment_metrics.cpp LIBS incontact_experiment
+                   LABELS experiment)
+incontact_add_test(test_experiment_loop SOURCES test_experiment_loop.cpp LIBS incontact_experiment
+                   LABELS experiment)
+target_compile_definitions(test_experiment_loop PRIVATE SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(test_experiment_metrics PRIVATE SOURCE_DIR_FOR_DEMOS="${PROJECT_SOURCE_DIR}")
+
+# End to end through the CLI: trains from the fixture demos and regenerates every golden file
+# (model, traces, tables) bitwise. Bits depend on the build flags (golden preset) and ODE.
+if(TARGET incontact)
+  incontact_add_test(test_experiment_golden SOURCES test_experiment_golden.cpp LABELS "experiment;golden;slow")
+  add_dependencies(test_experiment_golden incontact)
+  target_compile_definitions(test_experiment_golden PRIVATE
+    INCONTACT_CLI="$<TARGET_FILE:incontact>"
+    SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/scratch")
+endif()
