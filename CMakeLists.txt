@@ -14,6 +14,7 @@ option(INCONTACT_BUILD_BENCH "Build the benchmarks" ON)
 option(INCONTACT_BUILD_SIM "Build the ODE simulator and the CLI" ON)
 option(INCONTACT_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 
+include(GNUInstallDirs)  # before any target uses CMAKE_INSTALL_INCLUDEDIR in its install interface
 include(toolchain/cmake/warnings.cmake)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
@@ -35,7 +36,6 @@ if(CMAKE_CROSSCOMPILING)
 endif()
 
 # Install and package config: find_package(incontact) from an install prefix.
-include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(EXPORT incontactTargets NAMESPACE incontact::
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/incontact)

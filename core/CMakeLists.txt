@@ -12,7 +12,6 @@ target_link_libraries(incontact_core PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERF
 target_compile_features(incontact_core PUBLIC cxx_std_17)
 target_compile_options(incontact_core PRIVATE -fno-exceptions -fno-rtti)
 
-include(GNUInstallDirs)
 install(TARGETS incontact_core EXPORT incontactTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/incontact DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
