@@ -124,21 +124,36 @@ TEST(ForwardFilter, SegmentEndAndOccupancyAreDifferentQuantities) {
   EXPECT_GT(largest, 0.02);
 }
 
-TEST(ForwardFilter, RefusesAnImpossibleObservationAndKeepsItsState) {
+TEST(ForwardFilter, ScalesByTheReachableStatesOnly) {
+  // Only state 0 can start, and another state explains the pose far better: the belief must
+  // still be state 0 (scaling by the best unreachable state would underflow it to 0/0).
   auto c = make_case<D5>(5, 15, 20);
   c.prepared.initial.setZero();
-  c.prepared.initial(0) = 1.0;  // only state 0 can start
+  c.prepared.initial(0) = 1.0;
   ForwardFilter<D5> f;
   f.reset();
   Vec<double, 5> lq = Vec<double, 5>::Zero();
-  lq(0) = -1e6;  // ... and the pose rules state 0 out entirely
-  EXPECT_FALSE(f.update(c.prepared, lq, InitialSegment::standard));
-  EXPECT_EQ(f.steps(), 0);
-  lq(0) = -3.0;
-  EXPECT_TRUE(f.update(c.prepared, lq, InitialSegment::standard));
+  lq(0) = -1e6;
+  ASSERT_TRUE(f.update(c.prepared, lq, InitialSegment::standard));
   Vec<double, 5> h = Vec<double, 5>::Zero();
   ASSERT_TRUE(f.belief(BeliefKind::occupancy, h));
   EXPECT_DOUBLE_EQ(h(0), 1.0);
+}
+
+TEST(ForwardFilter, RefusesAStepWhenNoMassIsLeftAndKeepsItsState) {
+  auto c = make_case<D5>(5, 15, 20);
+  c.prepared.initial.setZero();
+  c.prepared.initial(0) = 1.0;
+  c.prepared.transition.setZero();  // nothing follows state 0 (not even a final-state restart)
+  ForwardFilter<D5> f;
+  f.reset();
+  const Vec<double, 5> lq = Vec<double, 5>::Zero();
+  int accepted = 0;
+  while (accepted < 100 && f.update(c.prepared, lq, InitialSegment::standard)) ++accepted;
+  EXPECT_GE(accepted, 1);
+  EXPECT_LE(accepted, c.prepared.t_max);  // no segment outlasts t_max
+  EXPECT_EQ(f.steps(), accepted);         // the refused step changed nothing
+  EXPECT_FALSE(f.update(c.prepared, lq, InitialSegment::standard));
 }
 
 }  // namespace

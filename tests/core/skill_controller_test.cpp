@@ -129,3 +129,39 @@ TEST(SkillController, FlipsMeasuredQuaternionsOntoTheModelHemisphere) {
 
 }  // namespace
 }  // namespace incontact
+
+namespace incontact {
+namespace {
+
+// A final state (no outgoing transition) keeps the belief once the task is over, however long
+// the robot stays there, in float as in double.
+template <class Spec>
+void rests_in_the_final_state() {
+  using Scalar = typename Spec::Scalar;
+  test::Rng rng(31);
+  Model<Spec> m = test::random_model<Spec>(rng, 30);
+  m.initial.setZero();
+  m.initial(0) = Scalar(1);
+  m.transition.setZero();
+  for (int j = 0; j + 1 < Spec::N; ++j) m.transition(j, j + 1) = Scalar(1);  // left to right, last is final
+  SkillController<Spec> c;
+  ASSERT_TRUE(c.load(m).ok());
+  Pose<Scalar> p;
+  Vec<Scalar, kPoseDim> last_mean;
+  for (int k = 0; k < kPoseDim; ++k) last_mean(k) = m.mean(pose_index<Spec::ForceDim>(k), Spec::N - 1);
+  p = pose_of<Spec>(last_mean);
+  ASSERT_TRUE(c.reset(p));
+  Command<Spec> cmd;
+  for (int t = 0; t < 2000; ++t) {  // far longer than any duration (t_max = 30)
+    cmd = c.step(p);
+    ASSERT_EQ(cmd.status & step_status::lost_track, 0) << "step " << t;
+  }
+  EXPECT_GT(double(cmd.belief(Spec::N - 1)), 0.99);
+  EXPECT_TRUE(command_finite(cmd));
+}
+
+TEST(SkillController, RestsInTheFinalStateDouble) { rests_in_the_final_state<D4>(); }
+TEST(SkillController, RestsInTheFinalStateFloat) { rests_in_the_final_state<F4>(); }
+
+}  // namespace
+}  // namespace incontact

@@ -41,7 +41,7 @@ class ForwardFilter {
   void reset() {
     residual_.setZero();
     alpha_.setZero();
-    mass_.setZero();
+    carried_.setZero();
     steps_ = 0;
   }
 
@@ -49,12 +49,6 @@ class ForwardFilter {
   // nothing, when the pose is impossible under every reachable state (the normaliser
   // vanishes): the caller treats that as lost track.
   bool update(const PreparedModel<Spec>& p, const Vec<Scalar, N>& log_q, InitialSegment initial) {
-    // Q_i scaled by the largest one: the same factor for every state, so it cancels in the
-    // normalisation and nothing underflows to 0/0.
-    const Scalar max_log_q = log_q.maxCoeff();
-    Vec<Scalar, N> q_scaled;
-    for (int i = 0; i < N; ++i) q_scaled(i) = std::exp(log_q(i) - max_log_q);
-
     const bool first = steps_ == 0;
     Vec<Scalar, N> entry;  // b_i: a segment of i starts now
     if (first) {
@@ -62,11 +56,24 @@ class ForwardFilter {
     } else {
       entry = p.transition.transpose() * alpha_;  // sum_j alpha_j a_ji (eq. 8)
     }
+    // The mass each state takes into this step: segments starting now and segments carried
+    // on (every term non-negative: no cancellation, even in float).
+    Vec<Scalar, N> weight;
+    for (int i = 0; i < N; ++i) weight(i) = entry(i) + carried_(i);
 
-    // The total of the updated table, known before writing it: sum_r pD_i(r) = 1 and the
-    // carried part is mass_i - alpha_i.
+    // Q_i scaled by the largest one among the states that have mass: the same factor for
+    // every state, so it cancels in the normalisation, and no reachable state underflows.
+    Scalar max_log_q = -std::numeric_limits<Scalar>::infinity();
+    for (int i = 0; i < N; ++i) {
+      if (weight(i) > Scalar(0) && log_q(i) > max_log_q) max_log_q = log_q(i);
+    }
+    if (!std::isfinite(max_log_q)) return false;
+    Vec<Scalar, N> q_scaled;
+    for (int i = 0; i < N; ++i) q_scaled(i) = weight(i) > Scalar(0) ? std::exp(log_q(i) - max_log_q) : Scalar(0);
+
+    // The total of the updated table, known before writing it (sum_r pD_i(r) = 1).
     Scalar total = Scalar(0);
-    for (int i = 0; i < N; ++i) total += q_scaled(i) * (entry(i) + mass_(i) - alpha_(i));
+    for (int i = 0; i < N; ++i) total += q_scaled(i) * weight(i);
     if (!(total > std::numeric_limits<Scalar>::min()) || !std::isfinite(total)) return false;
 
     if (first && initial == InitialSegment::printed) {
@@ -74,7 +81,8 @@ class ForwardFilter {
       for (int i = 0; i < N; ++i) {
         residual_.col(i).setZero();
         residual_(0, i) = entry(i) * q_scaled(i) / total;
-        alpha_(i) = mass_(i) = residual_(0, i);
+        alpha_(i) = residual_(0, i);
+        carried_(i) = Scalar(0);
       }
     } else {
       for (int i = 0; i < N; ++i) shift_state(p, i, q_scaled(i) / total, entry(i));
@@ -86,7 +94,7 @@ class ForwardFilter {
   // The belief h: alpha or occupancy, normalised. Returns false (h untouched) when it has no
   // mass, e.g. no segment can end now.
   bool belief(BeliefKind kind, Vec<Scalar, N>& h) const {
-    const Vec<Scalar, N>& v = kind == BeliefKind::segment_end ? alpha_ : mass_;
+    const Vec<Scalar, N> v = kind == BeliefKind::segment_end ? alpha_ : Vec<Scalar, N>(alpha_ + carried_);
     const Scalar sum = v.sum();
     if (!(sum > std::numeric_limits<Scalar>::min()) || !std::isfinite(sum)) return false;
     h = v / sum;
@@ -98,14 +106,22 @@ class ForwardFilter {
 
  private:
   // One state's column of the recursion, R(r) = scale (b pD(r) + R(r + 1)), in one pass that
-  // also sums the new column. Four partial sums, in a fixed order, keep the pass from being
-  // bound by one addition chain (the same order on every platform: results stay bitwise).
+  // also sums what carries on to the next step (r >= 2). Four partial sums, in a fixed order,
+  // keep the pass from being bound by one addition chain (the same order on every platform:
+  // results stay bitwise).
   void shift_state(const PreparedModel<Spec>& p, int i, Scalar scale, Scalar b) {
     const int t_max = p.t_max;
     Scalar* INCONTACT_RESTRICT r = residual_.col(i).data();
     const Scalar* INCONTACT_RESTRICT pmf = p.duration_pmf.col(i).data();
+    if (t_max == 1) {
+      r[0] = scale * b * pmf[0];
+      alpha_(i) = r[0];
+      carried_(i) = Scalar(0);
+      return;
+    }
+    r[0] = scale * (b * pmf[0] + r[1]);
     Scalar m0 = Scalar(0), m1 = Scalar(0), m2 = Scalar(0), m3 = Scalar(0);
-    int k = 0;
+    int k = 1;
     for (; k + 4 < t_max; k += 4) {
       r[k] = scale * (b * pmf[k] + r[k + 1]);
       r[k + 1] = scale * (b * pmf[k + 1] + r[k + 2]);
@@ -123,12 +139,12 @@ class ForwardFilter {
     r[t_max - 1] = scale * b * pmf[t_max - 1];
     m0 += r[t_max - 1];
     alpha_(i) = r[0];
-    mass_(i) = (m0 + m1) + (m2 + m3);
+    carried_(i) = (m0 + m1) + (m2 + m3);
   }
 
   Mat<Scalar, TMax, N> residual_;
   Vec<Scalar, N> alpha_;  // R(0, i): segments ending now
-  Vec<Scalar, N> mass_;   // sum_r R(r, i): state i active now
+  Vec<Scalar, N> carried_;  // sum_{r >= 2} R(r, i): segments of i that go on after now
   int steps_ = 0;
 };
 

@@ -30,7 +30,7 @@ struct PreparedModel {
   Scalar period = Scalar(0);
   int t_max = 0;
   Vec<Scalar, N> initial;
-  Mat<Scalar, N, N> transition;
+  Mat<Scalar, N, N> transition;  // A, with a_jj = 1 for a final state (prepare)
 
   // Pose marginal Q_i (eq. 7): mean, lower Cholesky factor with its diagonal inverted
   // (inverse_diagonal_cholesky), log normaliser -1/2 (7 log 2 pi + log det S_i).
@@ -156,6 +156,11 @@ ModelCheck prepare(const Model<Spec>& m, PreparedModel<Spec>& p) {
   p.t_max = m.t_max;
   p.initial = m.initial;
   p.transition = m.transition;
+  // A state with no outgoing transition is final: online its segments restart, so the belief
+  // rests there once the task is done instead of losing all its mass (docs/method.md).
+  for (int j = 0; j < N; ++j) {
+    if (m.transition.row(j).sum() == Scalar(0)) p.transition(j, j) = Scalar(1);
+  }
   p.contact_probability = m.contact_probability;
   p.stiffness_min = m.stiffness_min;
   p.stiffness_max = m.stiffness_max;
