@@ -10,6 +10,14 @@ function(incontact_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
 endfunction()
 
+# The fuzz preset builds only the fuzz targets (INCONTACT_BUILD_TESTS off).
+if(NOT INCONTACT_BUILD_TESTS)
+  if(INCONTACT_FUZZ)
+    add_subdirectory(fuzz)
+  endif()
+  return()
+endif()
+
 foreach(area support core cli learn sim experiment port target fuzz bench install golden)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})

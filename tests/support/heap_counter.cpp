@@ -18,6 +18,17 @@ namespace incontact::test {
 std::size_t heap_allocations() { return g_allocations.load(std::memory_order_relaxed); }
 }  // namespace incontact::test
 
+// Under AddressSanitizer the sanitizer owns malloc: no interposer (and no counting; the tests
+// that count carry the label "heap", which the sanitizer stage does not run).
+#if defined(__SANITIZE_ADDRESS__)
+#define INCONTACT_HEAP_COUNTER_OFF 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define INCONTACT_HEAP_COUNTER_OFF 1
+#endif
+#endif
+
+#ifndef INCONTACT_HEAP_COUNTER_OFF
 // glibc's dlsym may call calloc before the real one is known: serve those from a static pool.
 namespace {
 alignas(16) char g_bootstrap[4096];
@@ -79,3 +90,4 @@ void* aligned_alloc(std::size_t alignment, std::size_t n) {
 }
 
 }  // extern "C"
+#endif  // INCONTACT_HEAP_COUNTER_OFF
