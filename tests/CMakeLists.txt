@@ -7,7 +7,10 @@ function(incontact_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES} ${T_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main incontact_warnings)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
+  # gtest_discover_tests passes properties on a command line that splits lists, so several
+  # labels travel as one joined by '+' ("core+heap"): ctest -L/-LE match it by regex.
+  string(REPLACE ";" "+" labels "${T_LABELS}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${labels}")
 endfunction()
 
 # The fuzz preset builds only the fuzz targets (INCONTACT_BUILD_TESTS off).
