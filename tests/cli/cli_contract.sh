@@ -3,18 +3,7 @@
 set -uo pipefail
 cli=$1 src=$2 work=$3
 rm -rf "$work"; mkdir -p "$work"
-failures=0
-expect() {  # expect NAME EXIT_CODE PATTERN COMMAND...
-  local name=$1 code=$2 pattern=$3; shift 3
-  local out rc
-  out=$("$@" 2>&1); rc=$?
-  if [ "$rc" -ne "$code" ] || ! grep -qE -- "$pattern" <<<"$out"; then
-    echo "FAIL $name: exit $rc (want $code), output:"; echo "$out" | head -5
-    failures=$((failures + 1))
-  else
-    echo "ok   $name"
-  fi
-}
+source "$(dirname "${BASH_SOURCE[0]}")/../support/expect.sh"
 expect "no subcommand" 2 "usage: incontact SUBCOMMAND" "$cli"
 expect "unknown subcommand" 2 "unknown subcommand 'fly'" "$cli" fly
 expect "overview" 0 "replay" "$cli" --help

@@ -4,18 +4,7 @@
 set -uo pipefail
 cli=$1 src=$2 work=$3
 rm -rf "$work"; mkdir -p "$work"
-failures=0
-expect() {  # expect NAME EXIT_CODE PATTERN COMMAND...
-  local name=$1 code=$2 pattern=$3; shift 3
-  local out rc
-  out=$("$@" 2>&1); rc=$?
-  if [ "$rc" -ne "$code" ] || ! grep -qE -- "$pattern" <<<"$out"; then
-    echo "FAIL $name: exit $rc (want $code), output:"; echo "$out" | tail -8
-    failures=$((failures + 1))
-  else
-    echo "ok   $name"
-  fi
-}
+source "$(dirname "${BASH_SOURCE[0]}")/../support/expect.sh"
 demos=$src/fixtures/demos/button
 expect "auto prints the BIC table" 0 "states  log-likelihood      parameters  BIC" \
   "$cli" train --demos "$demos" --states auto --states-min 2 --states-max 3 --out "$work/auto.model" --quiet
