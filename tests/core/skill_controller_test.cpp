@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "random_model.hpp"
 
 namespace incontact {
@@ -135,6 +137,41 @@ namespace {
 
 // A final state (no outgoing transition) keeps the belief once the task is over, however long
 // the robot stays there, in float as in double.
+// eq. 12 from the last commanded x*: each step adds the same tau xdot* that the measured form
+// adds to x_t (the regression sees only the measured pose), starting at the reset pose.
+TEST(SkillController, IntegratesThePositionFromTheLastCommandWhenAsked) {
+  test::Rng rng(33);
+  const Model<D4> m = test::random_model<D4>(rng, 30);
+  SkillOptions commanded_options;
+  commanded_options.position_integration = PositionIntegration::commanded;
+  SkillController<D4> measured, commanded;
+  ASSERT_TRUE(measured.load(m).ok());
+  ASSERT_TRUE(commanded.load(m, commanded_options).ok());
+  const auto poses = test::random_poses<D4>(rng, m, 40);
+  ASSERT_TRUE(measured.reset(pose_of<D4>(poses[0])));
+  ASSERT_TRUE(commanded.reset(pose_of<D4>(poses[0])));
+  Vec<double, 3> previous = pose_of<D4>(poses[0]).position;
+  double largest_gap = 0;
+  for (const auto& z : poses) {
+    const Pose<double> x = pose_of<D4>(z);
+    const Command<D4> a = measured.step(x);
+    const Command<D4> b = commanded.step(x);
+    ASSERT_EQ(a.status, b.status);
+    ASSERT_EQ(a.belief, b.belief);
+    ASSERT_EQ(a.wrench, b.wrench);
+    const Vec<double, 3> step = a.position - x.position;
+    EXPECT_LT((b.position - (previous + step)).norm(), 1e-12);
+    largest_gap = std::max(largest_gap, (b.position - a.position).norm());
+    previous = b.position;
+  }
+  EXPECT_GT(largest_gap, 1e-6);  // the two forms really differ on this sequence
+
+  // Lost track holds at the measured pose, and integration restarts from there.
+  Pose<double> far = pose_of<D4>(poses.back());
+  far.position += Vec<double, 3>(1, 0, 0);
+  EXPECT_EQ(commanded.step(far).position, far.position);
+}
+
 template <class Spec>
 void rests_in_the_final_state() {
   using Scalar = typename Spec::Scalar;

@@ -24,11 +24,18 @@ inline constexpr std::uint8_t bad_measurement = 1u << 2;  // non-finite or non-u
 inline constexpr std::uint8_t not_ready = 1u << 3;        // no model, or reset() not called
 }  // namespace step_status
 
+// What eq. 12 integrates the commanded position from.
+enum class PositionIntegration : std::uint8_t {
+  measured,   // x*_{t+1} = x_t + tau xdot*_t: eq. 12 as pinned (method.md)
+  commanded,  // x*_{t+1} = x*_t + tau xdot*_t: as eq. 13 does for q* (docs/method.md)
+};
+
 struct SkillOptions {
   BeliefKind belief = BeliefKind::segment_end;
   Conditioning conditioning = Conditioning::separate;
   InitialSegment initial_segment = InitialSegment::standard;
   StiffnessLaw stiffness_law = StiffnessLaw::compliant_in_contact;
+  PositionIntegration position_integration = PositionIntegration::measured;
   // Lost track when the smallest squared Mahalanobis distance of the pose to any state's
   // pose marginal exceeds this (7 degrees of freedom; 1e3 is about 30 standard deviations).
   double lost_track_mahalanobis_squared = 1e3;
@@ -110,8 +117,11 @@ class SkillController {
     // Regression of velocity, quaternion rate and force (eq. 9-11).
     const GmrOutput<Spec> out = regress(model_, belief_, pose, options_.conditioning);
 
-    // Commanded pose: x* from the measured x (eq. 12), q* from the commanded q* (eq. 13).
-    cmd.position = x + model_.period * out.velocity;
+    // Commanded pose: x* from the measured or the last commanded x (eq. 12), q* from the
+    // commanded q* (eq. 13).
+    const Vec<Scalar, 3>& origin =
+        options_.position_integration == PositionIntegration::commanded ? last_.position : x;
+    cmd.position = origin + model_.period * out.velocity;
     cmd.orientation = integrate_orientation<Scalar>(last_.orientation, angular_velocity<Scalar>(out.orientation_rate, q),
                                                     model_.period, model_.hemisphere);
     cmd.wrench.setZero();
