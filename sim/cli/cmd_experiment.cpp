@@ -55,15 +55,20 @@ struct Variant {
   const char* what;
   incontact::BeliefKind belief;
   incontact::Conditioning conditioning;
+  incontact::PositionIntegration integration;
 };
+using incontact::PositionIntegration;
 const Variant kVariants[] = {
-    {"paper", "segment-end belief (eq. 8), separate conditioning (eq. 11)", incontact::BeliefKind::segment_end,
-     incontact::Conditioning::separate},
-    {"occupancy", "occupancy belief, separate conditioning", incontact::BeliefKind::occupancy,
-     incontact::Conditioning::separate},
-    {"joint", "segment-end belief, joint conditioning on [x; q]", incontact::BeliefKind::segment_end,
-     incontact::Conditioning::joint},
+    {"paper", "segment-end belief (eq. 8), separate conditioning (eq. 11), x* from the measured x (eq. 12 as pinned)",
+     incontact::BeliefKind::segment_end, incontact::Conditioning::separate, PositionIntegration::measured},
+    {"commanded", "as paper, but x* integrated from the last commanded x* (as eq. 13 does for q*)",
+     incontact::BeliefKind::segment_end, incontact::Conditioning::separate, PositionIntegration::commanded},
+    {"occupancy", "occupancy belief, separate conditioning, x* from x*", incontact::BeliefKind::occupancy,
+     incontact::Conditioning::separate, PositionIntegration::commanded},
+    {"joint", "segment-end belief, joint conditioning on [x; q], x* from x*", incontact::BeliefKind::segment_end,
+     incontact::Conditioning::joint, PositionIntegration::commanded},
 };
+constexpr int kVariantCount = sizeof kVariants / sizeof kVariants[0];
 
 struct Result {
   const Condition* condition;
@@ -156,27 +161,35 @@ void write_report(const std::string& path, bool button, int states, int demos, i
         if (std::string(r.condition->name) == c && std::string(r.variant->name) == v) return &r;
       return nullptr;
     };
-    const Result* r1 = find("1", "paper");
-    const Result* r2 = find("2", "paper");
-    const Result* r3 = find("3", "paper");
-    const Result* r4a = find("4a", "paper");
-    const Result* r4b = find("4b", "paper");
-    f << "## The paper's expectations (variant `paper`)\n\n";
-    f << "- conditions 1 and 2 do not press the button: " << (!r1->success && !r2->success ? "holds" : "DOES NOT HOLD")
-      << " (1: " << yes_no(r1->success) << ", 2: " << yes_no(r2->success) << ")\n";
-    f << "- conditions 3, 4a and 4b press it: " << (r3->success && r4a->success && r4b->success ? "holds" : "DOES NOT HOLD")
-      << " (3: " << yes_no(r3->success) << ", 4a: " << yes_no(r4a->success) << ", 4b: " << yes_no(r4b->success) << ")\n";
-    const bool order = r3->errors.force < r2->errors.force && r2->errors.force < r1->errors.force;
-    std::snprintf(line, sizeof line, "- force RMSE 3 < 2 < 1: %s (%.3f, %.3f, %.3f N)\n", order ? "holds" : "DOES NOT HOLD",
-                  r3->errors.force, r2->errors.force, r1->errors.force);
-    f << line << "\n";
+    for (const char* variant : {"paper", "commanded"}) {
+      const Result* r1 = find("1", variant);
+      const Result* r2 = find("2", variant);
+      const Result* r3 = find("3", variant);
+      const Result* r4a = find("4a", variant);
+      const Result* r4b = find("4b", variant);
+      f << "## The paper's expectations (variant `" << variant << "`)\n\n";
+      f << "- conditions 1 and 2 do not press the button: " << (!r1->success && !r2->success ? "holds" : "DOES NOT HOLD")
+        << " (1: " << yes_no(r1->success) << ", 2: " << yes_no(r2->success) << ")\n";
+      f << "- conditions 3, 4a and 4b press it: "
+        << (r3->success && r4a->success && r4b->success ? "holds" : "DOES NOT HOLD") << " (3: " << yes_no(r3->success)
+        << ", 4a: " << yes_no(r4a->success) << ", 4b: " << yes_no(r4b->success) << ")\n";
+      const bool order = r3->errors.force < r2->errors.force && r2->errors.force < r1->errors.force;
+      std::snprintf(line, sizeof line, "- force RMSE 3 < 2 < 1: %s (%.3f, %.3f, %.3f N)\n",
+                    order ? "holds" : "DOES NOT HOLD", r3->errors.force, r2->errors.force, r1->errors.force);
+      f << line << "\n";
+    }
   } else {
-    f << "## The paper's expectation\n\n- the lever reaches its stop (variant `paper`): "
-      << (results.front().success ? "holds" : "DOES NOT HOLD") << "\n\n";
+    f << "## The paper's expectation\n\n";
+    for (const Result& r : results) {
+      f << "- the lever reaches its stop (variant `" << r.variant->name << "`): " << (r.success ? "holds" : "DOES NOT HOLD")
+        << "\n";
+    }
+    f << "\n";
   }
   if (plots) {
     f << "## Figures\n\n";
     if (button) {
+      f << "Figures of the variant `commanded` (the paper variant never reaches the button).\n\n";
       f << "- Fig. 3 style, |force| mixture and P(C|F) per axis: ![](fig3_contact_model.png)\n";
       f << "- Fig. 4-5 style, pose and force of condition 3 against the demonstrations and the commanded profile: "
            "![](fig45_reproduction.png)\n";
@@ -246,7 +259,7 @@ int run(int argc, char** argv) {
   const int count = button ? 5 : 1;
   std::vector<Result> results;
   double period = 0.01;
-  const int total = count * 3;
+  const int total = count * kVariantCount;
   int done = 0;
   for (const Variant& v : kVariants) {
     for (int c = 0; c < count; ++c) {
@@ -254,6 +267,7 @@ int run(int argc, char** argv) {
       incontact::SkillOptions options;
       options.belief = v.belief;
       options.conditioning = v.conditioning;
+      options.position_integration = v.integration;
       auto skill = incontact::cli::load_skill(model, options, error);
       if (!skill) {
         std::fprintf(stderr, "incontact experiment: %s\n", error.c_str());
@@ -265,6 +279,7 @@ int run(int argc, char** argv) {
       ex::LoopSettings settings;
       settings.feed = cond.feed;
       settings.ticks = ticks;
+      skill->wrench_envelope(settings.limits.wrench_min, settings.limits.wrench_max);
       std::vector<ex::TraceRow> rows;
       Result r;
       r.condition = &cond;
@@ -311,7 +326,7 @@ int run(int argc, char** argv) {
       std::printf("[experiment] plotting with %s\n", script.c_str());
       std::fflush(stdout);
       const std::string cmd = "/usr/bin/python3 '" + script + "' --scene " + name + " --demos '" +
-                              demos_dir + "' --model '" + model + "' --out '" + out + "'";
+                              demos_dir + "' --model '" + model + "' --out '" + out + "' --variant commanded";
       if (std::system(cmd.c_str()) != 0) {
         std::fprintf(stderr, "incontact experiment: plotting failed (the tables are written)\n");
         plots = false;
@@ -343,8 +358,9 @@ extern const incontact::cli::Command incontact_cmd_experiment = {
     "  --plots PATH    plotting script (default toolchain/report/plots.py)\n"
     "  --no-plots      tables and REPORT.md only\n"
     "  --quiet         no progress lines\n"
-    "Each condition runs in three variants: paper (segment-end belief, separate conditioning),\n"
-    "occupancy (occupancy belief) and joint (joint conditioning). See docs/experiments.md.\n",
+    "Each condition runs in four variants: paper (segment-end belief, separate conditioning, x*\n"
+    "from the measured x), commanded (x* from the last x*), occupancy and joint (both with x*\n"
+    "from x*). Commands pass the board's limits (port/limits.hpp). See docs/experiments.md.\n",
     run};
 
 namespace {

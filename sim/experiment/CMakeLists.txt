@@ -4,5 +4,5 @@ add_library(incontact_experiment STATIC src/closed_loop.cpp src/metrics.cpp)
 target_include_directories(incontact_experiment PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # incontact_any_skill and incontact_cli_support are defined in sim/cli (configured after this
 # folder; CMake resolves the names at generation time).
-target_link_libraries(incontact_experiment PUBLIC incontact_sim incontact_any_skill incontact_cli_support
+target_link_libraries(incontact_experiment PUBLIC incontact_sim incontact_port incontact_any_skill incontact_cli_support
                       PRIVATE incontact_warnings)

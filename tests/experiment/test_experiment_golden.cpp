@@ -1,6 +1,7 @@
 // `incontact experiment button|handle` from the fixture demonstrations regenerates the committed
-// golden files bitwise: the trained model, the trace of condition 3 (button) / the handle run
-// (commanded and measured), and the table of every condition and variant
+// golden files bitwise: the trained model, the traces of condition 3 (button) / the handle run
+// in the paper and commanded variants (commanded and measured), and the table of every
+// condition and variant
 // (fixtures/golden/experiments/README.md).
 #include <gtest/gtest.h>
 
@@ -10,6 +11,8 @@
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
+#include <utility>
+#include <vector>
 
 namespace fs = std::filesystem;
 
@@ -21,7 +24,7 @@ std::string read_file(const fs::path& p) {
   return s.str();
 }
 
-void expect_regenerates(const std::string& scene, const std::string& trace) {
+void expect_regenerates(const std::string& scene, const std::vector<std::string>& traces) {
   const fs::path out = fs::path(SCRATCH_DIR) / scene;
   fs::remove_all(out);
   fs::create_directories(out);
@@ -32,8 +35,9 @@ void expect_regenerates(const std::string& scene, const std::string& trace) {
   const int status = std::system(cmd.c_str());
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << read_file(out / "log");
   const fs::path golden = source / "fixtures/golden/experiments" / scene;
-  const std::pair<std::string, std::string> files[] = {
-      {scene + ".model", scene + ".model"}, {"table.csv", "table.csv"}, {"traces/" + trace, trace}};
+  std::vector<std::pair<std::string, std::string>> files = {{scene + ".model", scene + ".model"},
+                                                            {"table.csv", "table.csv"}};
+  for (const std::string& trace : traces) files.emplace_back("traces/" + trace, trace);
   for (const auto& [made, committed] : files) {
     const std::string expected = read_file(golden / committed);
     ASSERT_FALSE(expected.empty()) << (golden / committed);
@@ -42,5 +46,7 @@ void expect_regenerates(const std::string& scene, const std::string& trace) {
 }
 }  // namespace
 
-TEST(ExperimentGolden, ButtonRegeneratesBitwise) { expect_regenerates("button", "3_paper.csv"); }
-TEST(ExperimentGolden, HandleRegeneratesBitwise) { expect_regenerates("handle", "handle_paper.csv"); }
+TEST(ExperimentGolden, ButtonRegeneratesBitwise) { expect_regenerates("button", {"3_paper.csv", "3_commanded.csv"}); }
+TEST(ExperimentGolden, HandleRegeneratesBitwise) {
+  expect_regenerates("handle", {"handle_paper.csv", "handle_commanded.csv"});
+}

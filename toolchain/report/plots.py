@@ -158,24 +158,26 @@ def main():
     p.add_argument("--demos", required=True)
     p.add_argument("--model", required=True)
     p.add_argument("--out", required=True)
+    p.add_argument("--variant", default="commanded", help="which variant's traces to plot (default commanded)")
     a = p.parse_args()
     demos = [read_csv(f) for f in sorted(glob.glob(os.path.join(a.demos, "*.csv")))]
-    trace = lambda c: read_csv(os.path.join(a.out, "traces", "%s_paper.csv" % c))  # noqa: E731
+    trace = lambda c: read_csv(os.path.join(a.out, "traces", "%s_%s.csv" % (c, a.variant)))  # noqa: E731
+    v = " [variant %s]" % a.variant
     fig3(demos, a.model, a.out)
     if a.scene == "button":
         t3 = trace("3")
-        fig45(demos, t3, a.out, "Button, condition 3: reproduction against the demonstrations (style of Fig. 4-5)")
-        fig6(t3, a.out, "Button, condition 3: belief, commanded stiffness (eq. 20) and force (style of Fig. 6)")
+        fig45(demos, t3, a.out, "Button, condition 3: reproduction against the demonstrations (style of Fig. 4-5)" + v)
+        fig6(t3, a.out, "Button, condition 3: belief, commanded stiffness (eq. 20) and force (style of Fig. 6)" + v)
         force_z_figure(demos, [trace("1"), trace("2"), t3],
                        ["1: pose only, constant k", "2: pose + force, constant k", "3: pose + force + stiffness"],
-                       a.out, "fig7_conditions.png", "Button: tool-z force under conditions 1-3 (style of Fig. 7)")
+                       a.out, "fig7_conditions.png", "Button: tool-z force under conditions 1-3 (style of Fig. 7)" + v)
         force_z_figure(demos, [t3, trace("4a"), trace("4b")],
                        ["3: nominal button", "4a: button 2 cm lower", "4b: button 2 cm higher"],
-                       a.out, "fig8_displaced.png", "Button displaced: tool-z force (style of Fig. 8)")
+                       a.out, "fig8_displaced.png", "Button displaced: tool-z force (style of Fig. 8)" + v)
     else:
         th = trace("handle")
-        fig45(demos, th, a.out, "Handle: reproduction against the demonstrations (style of Fig. 4-5)")
-        fig6(th, a.out, "Handle: belief, commanded stiffness (eq. 20) and force (style of Fig. 6)")
+        fig45(demos, th, a.out, "Handle: reproduction against the demonstrations (style of Fig. 4-5)" + v)
+        fig6(th, a.out, "Handle: belief, commanded stiffness (eq. 20) and force (style of Fig. 6)" + v)
 
 
 if __name__ == "__main__":

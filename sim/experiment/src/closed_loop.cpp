@@ -25,6 +25,13 @@ bool run_closed_loop(cli::AnySkill& skill, const sim::SimulationConfig& config, 
     error = "the skill refused the start pose";
     return false;
   }
+  // The limits start from the held pose with the constant stiffness, as the session seeds them
+  // from the KRC's mirrored command on entering CMD.
+  port::Limits<double> limits(settings.limits);
+  port::CartesianCommand<double> held;
+  held.pose = simulation.tcp_pose();
+  held.stiffness = settings.constant_stiffness;
+  limits.reset(held);
   cli::SkillStep step;
   rows.reserve(static_cast<std::size_t>(settings.ticks));
   for (int k = 0; k < settings.ticks; ++k) {
@@ -39,6 +46,18 @@ bool run_closed_loop(cli::AnySkill& skill, const sim::SimulationConfig& config, 
     row.command.damping = step.damping;
     row.command.wrench = settings.feed == Feed::pose_only ? sim::Vec6::Zero() : sim::Vec6(step.wrench);
     row.command.stiffness = settings.feed == Feed::full ? sim::Vec6(step.stiffness) : settings.constant_stiffness;
+    if (settings.apply_limits) {
+      port::CartesianCommand<double> c;
+      c.pose = row.command.pose;
+      c.wrench = row.command.wrench;
+      c.stiffness = row.command.stiffness;
+      c.damping = row.command.damping;
+      limits.apply(c, skill.period());
+      row.command.pose = c.pose;
+      row.command.wrench = c.wrench;
+      row.command.stiffness = c.stiffness;
+      row.command.damping = c.damping;
+    }
     row.belief = step.belief;
     row.status = step.status;
     rows.push_back(row);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "any_skill.hpp"
+#include "incontact/port/limits.hpp"
 #include "incontact/sim/simulation.hpp"
 
 namespace incontact::experiment {
@@ -23,6 +24,10 @@ struct LoopSettings {
   Feed feed = Feed::full;
   int ticks = 0;  // command periods to run
   sim::Vec6 constant_stiffness = (sim::Vec6() << 2000, 2000, 2000, 200, 200, 200).finished();
+  // The board's safety limits (port/limits.hpp), applied to every command as the FRI path
+  // does, so that both paths send the same commands; set the wrench envelope from the model.
+  bool apply_limits = true;
+  port::LimitsConfig<double> limits;
 };
 
 // One command period: what was measured at its start and what was commanded from it.
@@ -30,7 +35,7 @@ struct TraceRow {
   double t = 0;
   Pose<double> measured;
   sim::Vec6 measured_wrench = sim::Vec6::Zero();  // tool on environment, base frame
-  sim::Command command;                           // as sent to the robot
+  sim::Command command;                           // as sent to the robot (after the limits)
   std::vector<double> belief;                     // h_t
   unsigned status = 0;                            // step_status bits
   sim::SceneState scene;
