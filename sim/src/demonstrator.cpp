@@ -34,7 +34,7 @@ struct Hand {
 };
 
 struct Variation {
-  std::array<double, 7> timing;  // per-phase factors in [0.8, 1.2]
+  std::array<double, 9> timing;  // per-phase factors in [0.8, 1.2]
   double force;                  // in [0.8, 1.2]
   Vec3 offset;                   // contact point offset
   double bulge;                  // lateral bulge of the approach, m
@@ -44,12 +44,13 @@ struct Variation {
 Variation draw(std::uint64_t seed, int index) {
   Random r(seed * 0x9e3779b97f4a7c15ULL + static_cast<std::uint64_t>(index) * 0xd1b54a32d192ed03ULL + 1);
   Variation v;
-  for (double& t : v.timing) t = r.uniform(0.8, 1.2);
+  for (int i = 0; i < 7; ++i) v.timing[i] = r.uniform(0.8, 1.2);
   v.force = r.uniform(0.8, 1.2);
   v.offset = Vec3(r.uniform(-0.003, 0.003), r.uniform(-0.003, 0.003), 0);
   v.bulge = r.uniform(-0.004, 0.004);
   double ax = r.uniform(-1.0, 1.0) * kPi / 180, ay = r.uniform(-1.0, 1.0) * kPi / 180;
   v.tilt = Quat(Eigen::AngleAxisd(ax, Vec3::UnitX())) * Quat(Eigen::AngleAxisd(ay, Vec3::UnitY()));
+  for (int i = 7; i < 9; ++i) v.timing[i] = r.uniform(0.8, 1.2);  // drawn last: the button's draws stay
   return v;
 }
 
@@ -160,47 +161,61 @@ Demonstration demonstrate_handle(const SceneConfig& scene, const Variation& v, c
   const double surface = 0.5 * h.thickness + scene.hand.tip_radius;
   const double depth = 0.008 * v.force;              // hand target below the lever surface
   const double overshoot = 6.0 * kPi / 180;          // target angle beyond the stop
+  const double open = 0.5 * (scene.hook.jaw - h.thickness);  // pad above the lever, centred jaw
   const Vec3 grip(v.offset.x(), h.grip + 2 * v.offset.y(), 0);
   auto on_lever = [&](double angle, double below) {  // hand target on the turned lever
     Vec3 r = grip + Vec3(0, 0, surface - below);
     return Vec3(hinge + Quat(Eigen::AngleAxisd(angle, -Vec3::UnitX())) * r);
   };
-  const double t_dwell = 0.5 * v.timing[0], t_approach = 1.6 * v.timing[1], t_turn = 1.6 * v.timing[2];
-  const double t_hold = 0.4 * v.timing[3], t_return = 1.4 * v.timing[4], t_retreat = 1.3 * v.timing[5];
-  const double t_end = 0.4 * v.timing[6];
-  const double t1 = t_dwell + t_approach, t2 = t1 + t_turn, t3 = t2 + t_hold, t4 = t3 + t_return;
-  const double t5 = t4 + t_retreat, t6 = t5 + t_end;
-  const Vec3 above = on_lever(0, -0.004);
+  // Beside the lever: the jaw's finger clears the lever's -x side by 5 mm.
+  const Vec3 slide(-(scene.hook.finger_to + scene.hook.finger_radius + 0.5 * h.width + 0.005), 0, 0);
+  const Vec3 beside = on_lever(0, -open) + slide, hooked = on_lever(0, -open);
+  const double t_dwell = 0.5 * v.timing[0], t_approach = 1.6 * v.timing[1], t_hook = 0.8 * v.timing[7];
+  const double t_turn = 1.6 * v.timing[2], t_hold = 0.4 * v.timing[3], t_return = 1.4 * v.timing[4];
+  const double t_release = 0.8 * v.timing[8], t_retreat = 1.3 * v.timing[5], t_end = 0.4 * v.timing[6];
+  const double t1 = t_dwell + t_approach, t2 = t1 + t_hook, t3 = t2 + t_turn, t4 = t3 + t_hold;
+  const double t5 = t4 + t_return, t6 = t5 + t_release, t7 = t6 + t_retreat, t8 = t7 + t_end;
   const double top = h.stop_angle + overshoot;
   Hand hand;
   hand.k = 1500;
   hand.d = 100;
+  // Approach: sideways in the first third (the finger clears the lever's top), down beside the
+  // lever; hook: slide the jaw over it; turn it down with the pad to the stop, hold, bring it
+  // back up in the jaw; release: slide out; retreat: up, sideways in the last third.
   auto script = [&](double t, Vec3& target, Quat& q) {
-    double angle = 0, below = -0.004;
+    double angle = 0;
     if (t < t_dwell) {
       target = start;
     } else if (t < t1) {
       double u = (t - t_dwell) / t_approach;
-      target = start + min_jerk(u) * (above - start) + Vec3(v.bulge * std::sin(kPi * u), 0, 0);
-    } else {
-      if (t < t2) {
-        double u = (t - t1) / t_turn;
+      Vec3 d = beside - start;
+      target = start + Vec3(min_jerk(3 * u) * d.x(), min_jerk(u) * d.y() + v.bulge * std::sin(kPi * u),
+                            min_jerk(u) * d.z());
+    } else if (t < t2) {
+      target = beside + min_jerk((t - t1) / t_hook) * (hooked - beside);
+    } else if (t < t5) {
+      double below = depth;
+      if (t < t3) {
+        double u = (t - t2) / t_turn;
         angle = top * min_jerk(u);
-        below = -0.004 + (depth + 0.004) * min_jerk(3 * u);
-      } else if (t < t3) {
-        angle = top;
-        below = depth;
+        below = -open + (depth + open) * min_jerk(3 * u);
       } else if (t < t4) {
-        angle = top * (1 - min_jerk((t - t3) / t_return));
-        below = depth;
+        angle = top;
       } else {
-        below = depth;
+        double u = (t - t4) / t_return;
+        angle = top * (1 - min_jerk(u));
+        below = depth + (-open - depth) * min_jerk(u);
       }
       target = on_lever(angle, below);
-      if (t >= t4) target += min_jerk((t - t4) / t_retreat) * (start - target);
+    } else if (t < t6) {
+      target = hooked + min_jerk((t - t5) / t_release) * (beside - hooked);
+    } else {
+      double u = (t - t6) / t_retreat;
+      Vec3 d = start - beside;
+      target = beside + Vec3(min_jerk(3 * u - 2) * d.x(), min_jerk(u) * d.y(), min_jerk(u) * d.z());
     }
     q = Quat(Eigen::AngleAxisd(angle, -Vec3::UnitX())) * v.tilt;
-    return t < t6;
+    return t < t8;
   };
   run(sim, opt, hand, script, demo, 30.0);
   const SceneState& st = sim.scene_state();

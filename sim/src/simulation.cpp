@@ -2,10 +2,10 @@
 
 #include <ode/ode.h>
 
-#include <Eigen/Cholesky>
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
+#include <limits>
 #include <sstream>
 
 #include "incontact/sim/random.hpp"
@@ -78,7 +78,8 @@ struct Simulation::Ode {
   dBodyID tool = nullptr;
   dJointID sensor = nullptr;
   dJointFeedback sensor_feedback{};
-  dGeomID tip = nullptr;
+  std::array<dGeomID, 3> tool_geom{};  // the tip (pen tip / finger pad); the hand's hook finger and web
+  int n_tool_geoms = 0;
   dBodyID part = nullptr;  // button cap or lever
   dJointID part_joint = nullptr;
   dGeomID part_geom = nullptr;
@@ -143,6 +144,8 @@ void Simulation::build() {
     dJointSetHingeParam(o.hinge[i], dParamHiStop, arm.q_max[i]);
   }
   const LinkParams tool = model_.tool_body();
+  flange_from_tool_com_ = arm.flange - tool.com;
+  tcp_from_tool_com_ = model_.tcp_at_zero() - tool.com;
   o.tool = dBodyCreate(o.world);
   set_mass(o.tool, tool);
   dBodySetPosition(o.tool, tool.com.x(), tool.com.y(), tool.com.z());
@@ -150,10 +153,31 @@ void Simulation::build() {
   dJointAttach(o.sensor, o.tool, o.link[kJoints - 1]);
   dJointSetFixed(o.sensor);
   dJointSetFeedback(o.sensor, &o.sensor_feedback);
-  o.tip = dCreateSphere(o.space, config_.scene.tool().tip_radius);
-  dGeomSetBody(o.tip, o.tool);
-  Vec3 tip_off = model_.tcp_at_zero() - tool.com;
-  dGeomSetOffsetPosition(o.tip, tip_off.x(), tip_off.y(), tip_off.z());
+  // Tool geoms, placed in the TCP frame (the body frame at q = 0 is the flange frame).
+  const double tip_radius = config_.scene.tool().tip_radius;
+  auto add_tool_geom = [&](dGeomID g, const Vec3& p_tcp, const Mat3& R_tcp) {
+    const Mat3 Rf = ArmModel::tcp_rotation_in_flange();
+    const Vec3 p = tcp_from_tool_com_ + Rf * p_tcp;
+    const Mat3 R = Rf * R_tcp;
+    dMatrix3 r;
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) r[i * 4 + j] = R(i, j);
+      r[i * 4 + 3] = 0;
+    }
+    dGeomSetBody(g, o.tool);
+    dGeomSetOffsetPosition(g, p.x(), p.y(), p.z());
+    dGeomSetOffsetRotation(g, r);
+    o.tool_geom[o.n_tool_geoms++] = g;
+  };
+  add_tool_geom(dCreateSphere(o.space, tip_radius), Vec3::Zero(), Mat3::Identity());
+  if (config_.scene.kind == SceneKind::handle) {
+    const HookParams& k = config_.scene.hook;
+    const double z = k.finger_z(tip_radius);
+    const Mat3 along_x = Eigen::AngleAxisd(0.5 * 3.14159265358979323846, Vec3::UnitY()).toRotationMatrix();
+    add_tool_geom(dCreateCapsule(o.space, k.finger_radius, k.finger_to - k.finger_from),
+                  Vec3(0.5 * (k.finger_from + k.finger_to), 0, z), along_x);
+    add_tool_geom(dCreateCapsule(o.space, k.web_radius, -z), Vec3(k.web_x, 0, 0.5 * z), Mat3::Identity());
+  }
 
   const SceneConfig& sc = config_.scene;
   o.part = dBodyCreate(o.world);
@@ -211,13 +235,15 @@ void Simulation::build() {
   ft_raw_.tail<3>() = Vec3(0, 0, model_.tool().com_offset).cross(weight_s);
   ft_raw_ += config_.sensor.bias;
 
-  dContactGeom probe[8];
-  int n = dCollide(o.tip, o.part_geom, 8, probe, sizeof(dContactGeom));
-  for (int i = 0; i < n; ++i) {
-    if (probe[i].depth > 0) {
-      fail(std::string("initial interpenetration: the tool tip penetrates the ") +
-           scene_name(sc.kind) + " by " + fmt("%.3g mm", probe[i].depth * 1e3));
-      return;
+  for (int g = 0; g < o.n_tool_geoms; ++g) {
+    dContactGeom probe[8];
+    int n = dCollide(o.tool_geom[g], o.part_geom, 8, probe, sizeof(dContactGeom));
+    for (int i = 0; i < n; ++i) {
+      if (probe[i].depth > 0) {
+        fail(std::string("initial interpenetration: the tool ") + (g == 0 ? "tip" : "hook") + " penetrates the " +
+             scene_name(sc.kind) + " by " + fmt("%.3g mm", probe[i].depth * 1e3));
+        return;
+      }
     }
   }
 }
@@ -339,12 +365,61 @@ Vec7 Simulation::external_torque() const {
   return J.transpose() * contact_wrench_on_tool_ + Jf.transpose() * hand_at_flange;
 }
 
+// In-place Cholesky factor (lower) of a small SPD matrix, the reciprocals of its diagonal in
+// `inv_diag`; false if the matrix is not positive definite.
+template <int N>
+bool cholesky(Eigen::Matrix<double, N, N>& a, Eigen::Matrix<double, N, 1>& inv_diag) {
+  for (int j = 0; j < N; ++j) {
+    double d = a(j, j);
+    for (int k = 0; k < j; ++k) d -= a(j, k) * a(j, k);
+    if (!(d > 0)) return false;
+    a(j, j) = std::sqrt(d);
+    inv_diag[j] = 1.0 / a(j, j);
+    for (int i = j + 1; i < N; ++i) {
+      double s = a(i, j);
+      for (int k = 0; k < j; ++k) s -= a(i, k) * a(j, k);
+      a(i, j) = s * inv_diag[j];
+    }
+  }
+  return true;
+}
+
+// b := L^-1 b (forward substitution, every column), with L from cholesky().
+template <int N, int C>
+void forward_solve(const Eigen::Matrix<double, N, N>& L, const Eigen::Matrix<double, N, 1>& inv_diag,
+                   Eigen::Matrix<double, N, C>& b) {
+  for (int c = 0; c < C; ++c) {
+    for (int i = 0; i < N; ++i) {
+      double s = b(i, c);
+      for (int k = 0; k < i; ++k) s -= L(i, k) * b(k, c);
+      b(i, c) = s * inv_diag[i];
+    }
+  }
+}
+
 void Simulation::apply_controller() {
+  // With M = L L^T: Y = L^-1 J^T, J M^-1 J^T = Y^T Y = G G^T, Lambda = G^-T G^-1. Small
+  // fixed-size loops (Eigen's solvers with matrix right-hand sides take a slow blocked path).
   const Mat67 J = jacobian();
-  const Mat7 M = mass_matrix();
-  Eigen::LDLT<Mat7> Mf(M);
-  const Eigen::Matrix<double, 7, 6> MinvJt = Mf.solve(J.transpose());
-  const Mat6 Lambda = (J * MinvJt).ldlt().solve(Mat6::Identity());
+  Mat7 L = mass_matrix();
+  Vec7 l_inv;
+  Vec6 g_inv;
+  if (!cholesky(L, l_inv)) {
+    fail("blow-up: the mass matrix is not positive definite");
+    tau_cmd_.setConstant(std::numeric_limits<double>::quiet_NaN());
+    return;
+  }
+  Eigen::Matrix<double, 7, 6> Y = J.transpose();
+  forward_solve(L, l_inv, Y);
+  Mat6 G = Y.transpose() * Y;
+  if (!cholesky(G, g_inv)) {
+    fail("blow-up: J M^-1 J^T is not positive definite (a singular configuration)");
+    tau_cmd_.setConstant(std::numeric_limits<double>::quiet_NaN());
+    return;
+  }
+  Mat6 Ginv = Mat6::Identity();  // lower triangular
+  forward_solve(G, g_inv, Ginv);
+  const Vec6 lambda_diag = Ginv.cwiseAbs2().colwise().sum().transpose();  // diag(Lambda)
 
   Vec6 e;
   e.head<3>() = cmd_.pose.position - kin_.tcp_pos;
@@ -354,13 +429,17 @@ void Simulation::apply_controller() {
   Vec6 F;
   for (int i = 0; i < 6; ++i) {
     double K = cmd_.stiffness[i];
-    double D = 2.0 * cmd_.damping[i] * std::sqrt(K * std::max(0.0, Lambda(i, i)));  // sim-ode.md
+    double D = 2.0 * cmd_.damping[i] * std::sqrt(K * lambda_diag[i]);  // sim-ode.md
     F[i] = K * e[i] - D * xd[i] + cmd_.wrench[i];
   }
   Vec7 tau = J.transpose() * F;  // (eq. 14)
   const ControllerSettings& cs = config_.controller;
   Vec7 tau0 = cs.null_stiffness * (q_rest_ - q_) - cs.null_damping * qd_;
-  tau += tau0 - J.transpose() * (Lambda * (MinvJt.transpose() * tau0));  // dynamically consistent null space
+  // Dynamically consistent null space: tau0 - J^T Lambda J M^-1 tau0.
+  Eigen::Matrix<double, 7, 1> z = tau0;
+  forward_solve(L, l_inv, z);
+  const Vec6 lambda_j_minv_tau0 = Ginv.transpose() * (Ginv * (Y.transpose() * z));
+  tau += tau0 - J.transpose() * lambda_j_minv_tau0;
   const Vec3 g(0, 0, config_.physics.gravity);
   if (cs.compensate_gravity && cs.compensate_coriolis) {
     tau += model_.inverse_dynamics(kin_, qd_, Vec7::Zero(), g);
@@ -393,22 +472,24 @@ void Simulation::apply_scene_forces() {
 void Simulation::collide() {
   Ode& o = *ode_;
   o.n_contacts = 0;
-  dContact contact[8];
-  const int max = std::min(8, config_.physics.max_contacts);
-  int n = dCollide(o.tip, o.part_geom, max, &contact[0].geom, sizeof(dContact));
   const SceneConfig& sc = config_.scene;
   const double h = config_.physics.dt;
-  for (int i = 0; i < n && o.n_contacts < kMaxContactJoints; ++i) {
-    dContact& ct = contact[i];
-    ct.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
-    ct.surface.mu = sc.friction;
-    ct.surface.soft_erp = h * sc.contact_kp / (h * sc.contact_kp + sc.contact_kd);
-    ct.surface.soft_cfm = 1.0 / (h * sc.contact_kp + sc.contact_kd);
-    dJointID j = dJointCreateContact(o.world, o.contacts, &ct);
-    dJointAttach(j, dGeomGetBody(ct.geom.g1), dGeomGetBody(ct.geom.g2));
-    dJointSetFeedback(j, &o.contact_feedback[o.n_contacts]);
-    o.contact_joint[o.n_contacts] = j;
-    ++o.n_contacts;
+  const int max = std::min(8, config_.physics.max_contacts);
+  for (int g = 0; g < o.n_tool_geoms; ++g) {  // the only pairs that can touch: tool geoms x part
+    dContact contact[8];
+    int n = dCollide(o.tool_geom[g], o.part_geom, max, &contact[0].geom, sizeof(dContact));
+    for (int i = 0; i < n && o.n_contacts < kMaxContactJoints; ++i) {
+      dContact& ct = contact[i];
+      ct.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
+      ct.surface.mu = sc.friction;
+      ct.surface.soft_erp = h * sc.contact_kp / (h * sc.contact_kp + sc.contact_kd);
+      ct.surface.soft_cfm = 1.0 / (h * sc.contact_kp + sc.contact_kd);
+      dJointID j = dJointCreateContact(o.world, o.contacts, &ct);
+      dJointAttach(j, dGeomGetBody(ct.geom.g1), dGeomGetBody(ct.geom.g2));
+      dJointSetFeedback(j, &o.contact_feedback[o.n_contacts]);
+      o.contact_joint[o.n_contacts] = j;
+      ++o.n_contacts;
+    }
   }
 }
 
@@ -416,9 +497,8 @@ void Simulation::read_feedback() {
   Ode& o = *ode_;
   const Vec3 tool_com = to_vec(dBodyGetPosition(o.tool));
   const Mat3 Rs = to_mat(dBodyGetRotation(o.tool));
-  const ArmParams& arm = model_.arm();
-  const Vec3 flange = tool_com + Rs * (arm.flange - model_.tool_body().com);
-  const Vec3 tcp = tool_com + Rs * (model_.tcp_at_zero() - model_.tool_body().com);
+  const Vec3 flange = tool_com + Rs * flange_from_tool_com_;
+  const Vec3 tcp = tool_com + Rs * tcp_from_tool_com_;
 
   // Contacts: the force each contact joint applies on the tool.
   contact_force_sum_.setZero();
@@ -495,8 +575,7 @@ void Simulation::update_scene_state() {
 }
 
 bool Simulation::step() {
-  if (!ok()) return false;
-  if (!check_state()) return false;
+  if (!ok()) return false;  // the state was checked after the last step (and is valid after build)
   Ode& o = *ode_;
   apply_controller();
   if (!tau_cmd_.allFinite()) {

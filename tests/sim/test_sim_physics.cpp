@@ -184,3 +184,90 @@ TEST(SimScene, LeverTurnsToItsStopAndReturns) {
 
 }  // namespace
 }  // namespace incontact::sim
+
+namespace incontact::sim {
+namespace {
+
+// The hand's pose for the handle scene: the pad `height` above the lever's top, `dx` beside
+// the grip along the lever's width (the hook's slide direction), the hand turned with the lever
+// by `angle` about the hinge.
+Pose<double> hand_at_lever(const SceneConfig& scene, double dx, double height, double angle) {
+  const HandleParams& h = scene.handle;
+  const Quat turn(Eigen::AngleAxisd(angle, -Vec3::UnitX()));
+  const Vec3 local(dx, h.grip, 0.5 * h.thickness + scene.hand.tip_radius + height);
+  Pose<double> p;
+  p.position = h.hinge() + turn * local;
+  p.orientation = Eigen::Vector4d(turn.w(), turn.x(), turn.y(), turn.z());
+  return p;
+}
+
+struct HandWaypoint {
+  double dx, height, angle;
+};
+
+// Moves the hand (impedance control) through the waypoints, 1 s per leg and 0.5 s to settle at
+// each; returns the largest lever angle seen.
+double move_hand(Simulation& sim, const std::vector<HandWaypoint>& path) {
+  double peak = 0;
+  for (std::size_t leg = 1; leg < path.size(); ++leg) {
+    for (int i = 0; i < 1500 && sim.ok(); ++i) {
+      if (i % 10 == 0) {
+        const double u = std::min(1.0, i / 1000.0);
+        const HandWaypoint& a = path[leg - 1];
+        const HandWaypoint& b = path[leg];
+        sim.set_command(hand_at_lever(sim.config().scene, a.dx + u * (b.dx - a.dx),
+                                      a.height + u * (b.height - a.height), a.angle + u * (b.angle - a.angle)),
+                        Vec6::Zero(), stiffness(2000, 2000, 200), kDamping);
+      }
+      sim.step();
+      peak = std::max(peak, sim.scene_state().lever_angle);
+    }
+  }
+  return peak;
+}
+
+// The hook is physical: with the lever's return spring off (it stays wherever it is left), the
+// lever follows the hand down AND back up only while the jaw is around it; a hand that slides
+// out first, or never slides in, leaves it where it is.
+TEST(SimScene, TheHookDrivesTheLeverOnlyWhenEngaged) {
+  SimulationConfig cfg;
+  cfg.scene = SceneConfig::handle_scene();
+  cfg.scene.handle.preload = 0;
+  cfg.scene.handle.stiffness = 0;
+  const double open = 0.5 * (cfg.scene.hook.jaw - cfg.scene.handle.thickness);  // centred jaw
+  const double beside = -0.03, turned = 20.0 * 3.14159265358979323846 / 180;
+  const std::vector<HandWaypoint> hook_and_turn = {
+      {0, 0.05, 0}, {beside, 0.05, 0}, {beside, open, 0}, {0, open, 0}, {0, open, turned}};
+  {  // Hooked: down with the pad, back up with the finger (nothing else lifts the lever).
+    Simulation sim(cfg);
+    ASSERT_TRUE(sim.ok()) << sim.error();
+    move_hand(sim, hook_and_turn);
+    ASSERT_TRUE(sim.ok()) << sim.error();
+    // Within the jaw's play (2 mm either side at the grip, as an angle), hand tracking on top.
+    const double play = open / cfg.scene.handle.grip;
+    EXPECT_NEAR(sim.scene_state().lever_angle, turned, 1.25 * play);
+    move_hand(sim, {{0, open, turned}, {0, open, 0}});
+    ASSERT_TRUE(sim.ok()) << sim.error();
+    EXPECT_LT(sim.scene_state().lever_angle, 1.25 * play);
+  }
+  {  // Turned, then released (slid out) before the hand goes back up: the lever stays.
+    Simulation sim(cfg);
+    move_hand(sim, hook_and_turn);
+    const double left_at = sim.scene_state().lever_angle;
+    EXPECT_GT(left_at, 0.8 * turned);
+    move_hand(sim, {{0, open, turned}, {beside, open, turned}, {beside, open, 0}});
+    ASSERT_TRUE(sim.ok()) << sim.error();
+    EXPECT_NEAR(sim.scene_state().lever_angle, left_at, 1e-3);
+    EXPECT_EQ(sim.contact_count(), 0);
+  }
+  {  // Never slid in: the same turn beside the lever does not move it at all.
+    Simulation sim(cfg);
+    const double peak = move_hand(sim, {{0, 0.05, 0}, {beside, 0.05, 0}, {beside, open, 0}, {beside, open, turned},
+                                        {beside, open, 0}});
+    ASSERT_TRUE(sim.ok()) << sim.error();
+    EXPECT_EQ(peak, 0.0);
+  }
+}
+
+}  // namespace
+}  // namespace incontact::sim

@@ -56,12 +56,28 @@ struct HandleParams {
   Vec3 hinge() const { return pivot + Vec3(0, 0, z_offset); }
 };
 
+// The hand's hook (the handle tool, besides its finger pad at the TCP): a finger that goes
+// under the lever, joined to the hand by a web beside it, a C-shaped jaw open towards +x of the
+// TCP frame (the lever's width direction). The hand slides the jaw over the lever along +x,
+// then the pad turns the lever down and the finger lifts it back: both by contact.
+// Positions in the TCP frame (base axes when the tool points down), m.
+struct HookParams {
+  double jaw = 0.024;            // from the pad's bottom to the finger's top: lever + 4 mm
+  double finger_radius = 0.004;  // a capsule along x
+  double finger_from = -0.015;   // x of the capsule's axis ends: from the web to
+  double finger_to = 0.006;      //   under the lever's far half
+  double web_x = -0.018;         // a capsule along z beside the lever (its side is at -0.01)
+  double web_radius = 0.003;
+  double finger_z(double pad_radius) const { return -(pad_radius + jaw + finger_radius); }
+};
+
 struct SceneConfig {
   SceneKind kind = SceneKind::button;
   ButtonParams button;
   HandleParams handle;
   ToolParams pen;   // the button tool: a pen with a soft tip
   ToolParams hand = ToolParams{0.5, 0.06, 0.14, 0.012, 0.03};  // the handle tool: a fixed-finger hand
+  HookParams hook;  // the hand's hook (handle scene only)
   double start_height = 0.05;  // m, the start TCP is this far above the nominal contact point
   // Contact for the tool tip (soft pen tip / finger pad): sim-ode.md's 2e5 N/m, 400 N s/m.
   double contact_kp = 2e5;

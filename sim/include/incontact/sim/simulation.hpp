@@ -162,6 +162,7 @@ class Simulation {
   double time_ = 0;
   long steps_ = 0;
   Vec7 q_ = Vec7::Zero(), qd_ = Vec7::Zero(), q_rest_ = Vec7::Zero();
+  Vec3 flange_from_tool_com_ = Vec3::Zero(), tcp_from_tool_com_ = Vec3::Zero();  // q = 0 offsets
   Kinematics kin_;
   Command cmd_;
   Vec6 hand_wrench_ = Vec6::Zero();
