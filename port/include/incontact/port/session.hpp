@@ -8,6 +8,7 @@
 //   CartesianCommand<Scalar> command(const Measurement<Scalar>&); // once per new msr in CMD
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 
@@ -32,7 +33,7 @@ enum class LinkState : std::uint8_t {
   waiting,     // no valid measurement yet
   monitoring,  // KRC in OFF/MON: mirroring its setpoint
   commanding,  // KRC in CMD: the skill commands
-  lost,        // no valid measurement for watchdog_periods: re-seed before commanding again
+  lost,        // watchdog_periods measurements missed: re-seed before commanding again
 };
 
 inline const char* to_string(LinkState state) {
@@ -51,7 +52,7 @@ enum class RemoteStatus : std::int32_t { not_ready = 0, ready = 1, commanding = 
 template <typename Scalar>
 struct SessionConfig {
   double default_period = 0.01;  // s, when msr.desiredMsrSampleTime is not usable
-  int watchdog_periods = 3;      // no valid msr for this many periods: link lost
+  int watchdog_periods = 3;      // this many missed measurements: link lost (missed_periods)
   // Sent in MON (and held on entry to CMD): safe, valid values for every flagged field.
   Vec6<Scalar> safe_stiffness = (Vec6<Scalar>() << 1000, 1000, 1000, 100, 100, 100).finished();
   Vec6<Scalar> safe_damping = Vec6<Scalar>::Constant(Scalar(0.7));
@@ -90,7 +91,8 @@ class Session {
   // Marks the skill ready; until then the remote only mirrors (RemoteStatus::not_ready).
   void set_ready(bool ready) { ready_ = ready; }
 
-  // One cycle. `rx` may be null/0 (receive timeout): only the watchdog runs. Returns the number
+  // One cycle. The watchdog runs first (so a gap seen only when the next datagram arrives
+  // counts the same); `rx` may be null/0 (receive timeout): only the watchdog runs. Returns the number
   // of reply bytes written to `tx` (kCmdSize) or 0 when nothing must be sent.
   std::size_t step(const std::uint8_t* rx, std::size_t rx_size, double now, std::uint8_t* tx, std::size_t tx_capacity) {
     run_watchdog(now);
@@ -119,7 +121,6 @@ class Session {
       }
     }
     ++counters_.accepted;
-    if (have_msr_ && now - last_valid_time_ > watchdog_limit()) lose_link();  // a gap seen late
     period_ = usable_period(msr.intf.desired_msr_sample_time) ? static_cast<double>(msr.intf.desired_msr_sample_time)
                                                               : config_.default_period;
     last_msr_ = msr;
@@ -159,6 +160,16 @@ class Session {
   bool needs_seed() const { return needs_seed_; }
   double period() const { return period_; }
 
+  // The watchdog's count. With T the measurement period (the KRC's desiredMsrSampleTime, else
+  // config.default_period) and t0 the last valid measurement, measurement k is expected in the
+  // period [t0 + kT, t0 + (k+1)T); it is missed once that period is over without a valid one.
+  // So missed = floor((now - t0) / T) - 1 (at least 0): 2 missed at t0 + 3.9T, 3 at t0 + 4T.
+  int missed_periods(double now) const {
+    if (!have_msr_) return 0;
+    const double periods = std::floor((now - last_valid_time_) / period_);
+    return periods < 1 ? 0 : (periods > 1e6 ? 1000000 : static_cast<int>(periods) - 1);
+  }
+
  private:
   // A rotation (orthonormal within 1e-3, det +1) and a translation within 10 m of the base.
   static bool plausible_frame(const fri::FrameArray& frame) {
@@ -168,12 +179,10 @@ class Session {
     return orthogonality < Scalar(1e-3) && r.determinant() > Scalar(0) && t.cwiseAbs().maxCoeff() < Scalar(10);
   }
   static bool usable_period(float t) { return t >= 0.0005f && t <= 0.2f; }
-  // Link lost when the measurements of `watchdog_periods` consecutive periods are all missing:
-  // more than (watchdog_periods + 0.5) periods since the last valid one (half a period of jitter).
-  double watchdog_limit() const { return (config_.watchdog_periods + 0.5) * period_; }
+  bool link_timed_out(double now) const { return missed_periods(now) >= config_.watchdog_periods; }
 
   void run_watchdog(double now) {
-    if (have_msr_ && state_ != LinkState::lost && now - last_valid_time_ > watchdog_limit()) lose_link();
+    if (state_ != LinkState::lost && link_timed_out(now)) lose_link();
   }
 
   void lose_link() {
