@@ -58,10 +58,8 @@ void tracks_then_loses_track() {
   EXPECT_EQ(lost.orientation, cmd.orientation);
   EXPECT_EQ(lost.wrench, (Vec<Scalar, 6>::Zero()));
   EXPECT_EQ(lost.belief, cmd.belief);
-  for (int a = 0; a < 6; ++a) {
-    EXPECT_GE(lost.stiffness(a), m.stiffness_min(a));
-    EXPECT_LE(lost.stiffness(a), m.stiffness_max(a));
-  }
+  // The hold is stiff (k_max on every axis), whatever the belief made it before.
+  EXPECT_EQ(lost.stiffness, m.stiffness_max);
   // Back near the states it tracks again.
   const Command<Spec> again = c.step(last);
   EXPECT_EQ(again.status & step_status::lost_track, 0);
@@ -85,6 +83,8 @@ TEST(SkillController, RefusesBadMeasurementsAndHolds) {
   Command<D4> held = c.step(nan_pose);
   EXPECT_EQ(held.status, step_status::bad_measurement);
   EXPECT_EQ(held.position, good.position);
+  EXPECT_EQ(held.stiffness, m.stiffness_max);
+  EXPECT_EQ(held.wrench, (Vec<double, 6>::Zero()));
   EXPECT_TRUE(command_finite(held));
   Pose<double> not_unit = pose_of<D4>(poses.back());
   not_unit.orientation *= 1.1;

@@ -156,12 +156,13 @@ class SkillController {
   }
 
   // Holds still: the commanded position is the given one, the orientation the last commanded,
-  // no feed-forward wrench; the belief and stiffness are the last ones.
+  // no feed-forward wrench, stiffness k_max (a compliant axis, k_min = 0 in contact, would let
+  // the arm drift instead of holding it); the belief is the last one.
   Command<Spec> hold(Command<Spec> cmd, const Vec<Scalar, 3>& position, std::uint8_t status) {
     cmd.position = position;
     cmd.orientation = last_.orientation;
     cmd.wrench.setZero();
-    cmd.stiffness = last_.stiffness;
+    cmd.stiffness = model_.stiffness_max;
     cmd.damping = model_.damping;
     cmd.belief = belief_;
     cmd.status = status;
