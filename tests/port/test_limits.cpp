@@ -106,5 +106,31 @@ TEST(Limits, TargetNeverJumps) {
   EXPECT_EQ(limits.counters().pose_step_limited, 1u);
 }
 
+TEST(Limits, AHoldAtTheMeasuredPosePassesAtOnce) {
+  Limits<double> limits(config());
+  Cmd far = safe();
+  far.pose.position(2) -= 0.04;  // the last output: 4 cm below the arm
+  limits.reset(far);
+  Pose<double> measured = safe().pose;
+  Cmd hold = safe();  // the skill holds at the measured pose
+  limits.apply(hold, 0.01, &measured);
+  EXPECT_EQ(hold.pose.position, measured.position);
+  EXPECT_EQ(limits.counters().hold_accepted, 1u);
+  EXPECT_EQ(limits.counters().pose_step_limited, 0u);
+  // A target 2 mm from the arm is not a hold: it moves 2.5 mm per cycle at most from the last.
+  limits.reset(far);
+  Cmd near = safe();
+  near.pose.position(2) -= 0.002;
+  limits.apply(near, 0.01, &measured);
+  EXPECT_NEAR(near.pose.position(2), far.pose.position(2) + 0.25 * 0.01, 1e-12);
+  EXPECT_EQ(limits.counters().pose_step_limited, 1u);
+  // Without the measured pose, a hold is step-limited like any target.
+  limits.reset(far);
+  Cmd blind = safe();
+  limits.apply(blind, 0.01);
+  EXPECT_NEAR(blind.pose.position(2), far.pose.position(2) + 0.25 * 0.01, 1e-12);
+  EXPECT_EQ(limits.counters().pose_step_limited, 2u);
+}
+
 }  // namespace
 }  // namespace incontact::port

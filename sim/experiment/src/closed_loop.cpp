@@ -52,7 +52,7 @@ bool run_closed_loop(cli::AnySkill& skill, const sim::SimulationConfig& config, 
       c.wrench = row.command.wrench;
       c.stiffness = row.command.stiffness;
       c.damping = row.command.damping;
-      limits.apply(c, skill.period());
+      limits.apply(c, skill.period(), &row.measured);
       row.command.pose = c.pose;
       row.command.wrench = c.wrench;
       row.command.stiffness = c.stiffness;

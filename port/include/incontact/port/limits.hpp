@@ -2,6 +2,7 @@
 // stateful filter that enforces it. Each intervention is counted. Pure, no heap.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 
 #include "incontact/port/wire_map.hpp"
@@ -41,6 +42,11 @@ struct LimitsConfig {
   // Largest commanded target motion per second: no jump in the setpoint.
   Scalar linear_speed_max = Scalar(0.25);   // m/s
   Scalar angular_speed_max = Scalar(1.0);   // rad/s
+  // A setpoint this close to the measured pose asks the arm to stay where it is (the skill's
+  // hold): it is sent at once, without the step limit, which would otherwise keep a stale
+  // target far from the arm (and the spring force towards it) for many cycles.
+  Scalar hold_distance = Scalar(0.001);  // m
+  Scalar hold_angle = Scalar(0.01);      // rad
 };
 
 struct LimitCounters {
@@ -50,6 +56,7 @@ struct LimitCounters {
   std::uint32_t stiffness_rate_limited = 0;
   std::uint32_t wrench_bounded = 0;
   std::uint32_t pose_step_limited = 0;
+  std::uint32_t hold_accepted = 0;  // a hold at the measured pose sent without the step limit
 };
 
 template <typename Scalar>
@@ -64,8 +71,9 @@ class Limits {
   // Starts from a known safe command (what was sent last, e.g. the MON mirror).
   void reset(const CartesianCommand<Scalar>& held) { last_ = held; }
 
-  // Limits `c` in place relative to the previous output, dt seconds ago.
-  void apply(CartesianCommand<Scalar>& c, Scalar dt) {
+  // Limits `c` in place relative to the previous output, dt seconds ago; `measured` (the
+  // pose the command was computed from) lets a hold at the arm's pose through at once.
+  void apply(CartesianCommand<Scalar>& c, Scalar dt, const Pose<Scalar>* measured = nullptr) {
     if (!all_finite(c)) {  // hold the last valid command
       ++counters_.non_finite_held;
       c = last_;
@@ -80,7 +88,11 @@ class Limits {
     const Vec6<Scalar> wrench_low = config_.wrench_min - config_.wrench_margin;
     const Vec6<Scalar> wrench_high = config_.wrench_max + config_.wrench_margin;
     if (clamp(c.wrench, wrench_low, wrench_high)) ++counters_.wrench_bounded;
-    if (limit_pose_step(c.pose, dt)) ++counters_.pose_step_limited;
+    if (measured != nullptr && at_pose(c.pose, *measured)) {
+      if (!at_pose(c.pose, last_.pose)) ++counters_.hold_accepted;
+    } else if (limit_pose_step(c.pose, dt)) {
+      ++counters_.pose_step_limited;
+    }
     last_ = c;
   }
 
@@ -90,6 +102,12 @@ class Limits {
     const bool changed = (clamped.array() != v.array()).any();
     v = clamped;
     return changed;
+  }
+
+  bool at_pose(const Pose<Scalar>& a, const Pose<Scalar>& b) const {
+    if ((a.position - b.position).norm() > config_.hold_distance) return false;
+    const Scalar dot = std::fabs(a.orientation.normalized().dot(b.orientation.normalized()));
+    return Scalar(2) * std::acos(dot < Scalar(1) ? dot : Scalar(1)) <= config_.hold_angle;
   }
 
   bool limit_pose_step(Pose<Scalar>& pose, Scalar dt) {

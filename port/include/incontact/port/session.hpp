@@ -133,7 +133,7 @@ class Session {
     if (msr.intf.state == fri::State::cmd && ready_) {
       if (needs_seed_) enter_command(m);
       c = skill_.command(m);
-      limits_.apply(c, static_cast<Scalar>(period_));
+      limits_.apply(c, static_cast<Scalar>(period_), &m.pose);
       state_ = LinkState::commanding;
       ++counters_.cycles_commanded;
       fill_reply(c, r_tcp, RemoteStatus::commanding);
