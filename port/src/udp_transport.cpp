@@ -3,6 +3,9 @@
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
+#include <poll.h>
+#include <sched.h>
+#include <sys/mman.h>
 #include <sys/socket.h>
 #include <sys/time.h>
 #include <time.h>
@@ -45,19 +48,33 @@ void UdpTransport::close() {
   local_port_ = 0;
 }
 
+// The timeout is ppoll's (a high-resolution timer), not SO_RCVTIMEO's, which the kernel
+// rounds up to its tick (4 to 10 ms): at 1 ms periods that would be several periods.
 bool UdpTransport::set_receive_timeout(std::uint32_t timeout_us) {
-  timeval tv;
-  tv.tv_sec = static_cast<time_t>(timeout_us / 1000000u);
-  tv.tv_usec = static_cast<suseconds_t>(timeout_us % 1000000u);
-  return ::setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv) == 0;
+  timeout_us_ = timeout_us;
+  return true;
 }
 
 Received UdpTransport::receive(std::uint8_t* buffer, std::size_t capacity) {
+  pollfd p{fd_, POLLIN, 0};
+  timespec timeout{static_cast<time_t>(timeout_us_ / 1000000u), static_cast<long>(timeout_us_ % 1000000u) * 1000L};
+  const int ready = ::ppoll(&p, 1, timeout_us_ == 0 ? nullptr : &timeout, nullptr);
+  if (ready == 0) return Received{};  // timeout
+  if (ready < 0) {
+    Received r;
+    r.status = errno == EINTR ? ReceiveStatus::timeout : ReceiveStatus::error;
+    return r;
+  }
+  return poll(buffer, capacity);
+}
+
+Received UdpTransport::poll(std::uint8_t* buffer, std::size_t capacity) {
   Received r;
   sockaddr_in from;
   socklen_t len = sizeof from;
   // MSG_TRUNC: the true length, so an oversize datagram is seen as such, never cut to fit.
-  const ssize_t n = ::recvfrom(fd_, buffer, capacity, MSG_TRUNC, reinterpret_cast<sockaddr*>(&from), &len);
+  const ssize_t n =
+      ::recvfrom(fd_, buffer, capacity, MSG_TRUNC | MSG_DONTWAIT, reinterpret_cast<sockaddr*>(&from), &len);
   if (n < 0) {
     r.status = (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR) ? ReceiveStatus::timeout
                                                                           : ReceiveStatus::error;
@@ -88,6 +105,26 @@ double monotonic_seconds() {
   timespec ts;
   ::clock_gettime(CLOCK_MONOTONIC, &ts);
   return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
+}
+
+void sleep_until(double t) {
+  timespec ts;
+  ts.tv_sec = static_cast<time_t>(t);
+  ts.tv_nsec = static_cast<long>((t - static_cast<double>(ts.tv_sec)) * 1e9);
+  if (ts.tv_nsec >= 1000000000L) {
+    ts.tv_sec += 1;
+    ts.tv_nsec -= 1000000000L;
+  }
+  while (::clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
+  }
+}
+
+bool request_realtime(int priority) {
+  sched_param param{};
+  param.sched_priority = priority;
+  if (::sched_setscheduler(0, SCHED_FIFO, &param) != 0) return false;
+  ::mlockall(MCL_CURRENT | MCL_FUTURE);  // no page faults in the loop; best effort
+  return true;
 }
 
 }  // namespace incontact::port

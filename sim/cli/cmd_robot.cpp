@@ -1,13 +1,16 @@
 // `incontact robot --scene button [--period-ms 10] [--port ...]`: the simulated robot (the
 // KRC side of FRI over the ODE arm) as its own real-time process: runs the KRL program of
 // port/krl/ against a remote (`incontact controller`), prints status lines and a summary.
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <string>
 
 #include <arpa/inet.h>
 
 #include "args.hpp"
 #include "incontact/krc/simulated_robot.hpp"
+#include "incontact/port/line_log.hpp"
 #include "incontact/sim/scene.hpp"
 
 namespace {
@@ -36,7 +39,7 @@ int run(int argc, char** argv) {
                    {"run-time", true}, {"ready-timeout", true}, {"max-starts", true}, {"z-offset", true},
                    {"drop", true}, {"delay", true}, {"delay-ms", true}, {"duplicate", true}, {"reorder", true},
                    {"drop-answers", true}, {"outage-at", true}, {"outage-ms", true}, {"seed", true},
-                   {"status-period", true}})) {
+                   {"status-period", true}, {"rt-priority", true}})) {
     return incontact::cli::kExitUsage;
   }
   if (args.help()) return 0;
@@ -51,12 +54,13 @@ int run(int argc, char** argv) {
   } else {
     config.sim.scene = incontact::sim::SceneConfig::handle_scene();
   }
-  long period_ms = 10, port_number = port::fri::kDefaultRemotePort, local_port = 0, max_starts = 3, seed = 1;
+  long period_ms = 10, port_number = port::fri::kDefaultRemotePort, local_port = 0, max_starts = 3, seed = 1,
+       rt_priority = 0;
   double outage_ms = 0, delay_ms = 5;
   if (!args.get_int(self(), "period-ms", 10, period_ms) ||
       !args.get_int(self(), "port", port::fri::kDefaultRemotePort, port_number) ||
       !args.get_int(self(), "local-port", 0, local_port) || !args.get_int(self(), "max-starts", 3, max_starts) ||
-      !args.get_int(self(), "seed", 1, seed) || !args.get_double(self(), "run-time", 10.0, config.run_time) ||
+      !args.get_int(self(), "seed", 1, seed) || !args.get_int(self(), "rt-priority", 0, rt_priority) || !args.get_double(self(), "run-time", 10.0, config.run_time) ||
       !args.get_double(self(), "ready-timeout", 10.0, config.ready_timeout) ||
       !args.get_double(self(), "outage-at", -1.0, config.faults.outage_start) ||
       !args.get_double(self(), "outage-ms", 0.0, outage_ms) || !args.get_double(self(), "delay-ms", 5.0, delay_ms) ||
@@ -68,6 +72,7 @@ int run(int argc, char** argv) {
     return usage_error(self(), "ports must be 1..65535");
   }
   if (max_starts < 1) return usage_error(self(), "--max-starts must be at least 1");
+  if (rt_priority < 0 || rt_priority > 99) return usage_error(self(), "--rt-priority must be 0..99");
   if (config.run_time <= 0 || config.ready_timeout <= 0 || outage_ms < 0 || delay_ms < 0) {
     return usage_error(self(), "times must be positive");
   }
@@ -96,10 +101,18 @@ int run(int argc, char** argv) {
   }
   std::printf("robot: scene %s, friOpen(%ld ms), remote %s:%ld\n", scene.c_str(), period_ms, remote.c_str(),
               port_number);
-  const krc::RobotReport r = krc::run_simulated_robot(config, link, [](const std::string& line) {
-    std::printf("robot: %s\n", line.c_str());
-    std::fflush(stdout);
-  });
+  if (rt_priority > 0) {
+    if (port::request_realtime(static_cast<int>(rt_priority))) {
+      std::printf("robot: real-time: SCHED_FIFO priority %ld, memory locked\n", rt_priority);
+    } else {
+      std::printf("robot: real-time refused (%s): normal scheduler\n", std::strerror(errno));
+    }
+  }
+  std::fflush(stdout);
+  port::LineLog log(stdout);  // the loop never blocks on a write
+  const krc::RobotReport r =
+      krc::run_simulated_robot(config, link, [&log](const std::string& line) { log.write("robot: " + line); });
+  log.stop();
   std::printf("robot summary: completed=%d fri_starts=%d fallbacks=%u refused=%u clicks=%d max_travel_mm=%.3f "
               "max_setpoint_step_mm=%.3f max_tcp_speed=%.4f cmd_time=%.2f sent=%u answered=%u late=%u misses=%u "
               "dropped=%u delayed=%u duplicated=%u reordered=%u outage=%u sim_error=\"%s\"\n",
@@ -107,6 +120,11 @@ int run(int argc, char** argv) {
               r.max_travel * 1e3, r.max_setpoint_step * 1e3, r.max_tcp_speed, r.cmd_time, r.events.sent,
               r.events.answered, r.events.late, r.misses, r.faults.dropped, r.faults.delayed, r.faults.duplicated,
               r.faults.reordered, r.faults.outage, r.sim_error.c_str());
+  const krc::LoopTiming& t = r.timing;
+  std::printf("robot timing: period_ms=%ld physics_steps=%d cycles=%u skipped=%u overruns=%u wake_p50_us=%.0f "
+              "wake_p99_us=%.0f wake_max_us=%.0f work_p99_us=%.0f work_max_us=%.0f\n",
+              period_ms, t.physics_steps, t.cycles, t.skipped, t.overruns, t.wake_p50 * 1e6, t.wake_p99 * 1e6,
+              t.wake_max * 1e6, t.work_p99 * 1e6, t.work_max * 1e6);
   return r.completed ? 0 : 1;
 }
 
@@ -130,7 +148,8 @@ extern const Command incontact_cmd_robot = {
     "  --drop-answers P   on commands from the remote\n"
     "  --outage-at S --outage-ms D   nothing passes either way for D ms from S s after friOpen\n"
     "  --seed N           fault injection seed (default 1)\n"
-    "  --status-period S  status line every S seconds (default 1; 0: none)\n",
+    "  --status-period S  status line every S seconds (default 1; 0: none)\n"
+    "  --rt-priority P    run under SCHED_FIFO at priority P, memory locked (default 0: normal scheduler)\n",
     run};
 
 namespace {

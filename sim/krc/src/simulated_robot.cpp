@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "incontact/port/wire_map.hpp"
 
@@ -93,13 +94,32 @@ void fill_measurement(const sim::Simulation& s, const fri::FrameArray& setpoint,
   put<7>(d.gravity, s.gravity_torque());
 }
 
+namespace {
+
+// The p-quantile of the samples (reorders them); 0 when there are none.
+double quantile(std::vector<double>& v, double p) {
+  if (v.empty()) return 0;
+  const auto k = static_cast<std::size_t>(p * static_cast<double>(v.size() - 1));
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+  return v[k];
+}
+
+}  // namespace
+
 RobotReport run_simulated_robot(const RobotConfig& config, port::UdpTransport& link,
                                 const std::function<void(const std::string&)>& log) {
   RobotReport report;
   sim::Simulation simulation(config.sim);
   KrcInterface krc;
   FaultInjector faults(config.faults);
-  const int steps_per_cycle = std::max(1, static_cast<int>(std::lround(config.period / simulation.dt())));
+  // The physics advances exactly one period per cycle (the arm's time is the wall clock's).
+  const double ratio = config.period / simulation.dt();
+  const int steps_per_period = static_cast<int>(std::lround(ratio));
+  if (steps_per_period < 1 || std::abs(ratio - steps_per_period) > 1e-9) {
+    report.sim_error = "the period is not a whole number of physics steps";
+    return report;
+  }
+  report.timing.physics_steps = steps_per_period;
 
   // KRL: the robot holds its start pose under KRL's own impedance, then friOpen(T).
   const Pose<double> start = simulation.tcp_pose();
@@ -114,13 +134,19 @@ RobotReport run_simulated_robot(const RobotConfig& config, port::UdpTransport& l
   double wait_since = 0, cmd_since = 0;
   int starts = 0;
   const double t0 = port::monotonic_seconds();
+  const auto since_open = [t0] { return port::monotonic_seconds() - t0; };
   double next_status = config.status_period;
   std::array<std::uint8_t, 2048> rx{};
   fri::FrameArray previous_setpoint = setpoint;
   const double answer_window = config.answer_window * config.period;
+  std::vector<double> wake_late, work;
+  const auto expected = static_cast<std::size_t>((config.run_time + config.ready_timeout) / config.period) + 16;
+  wake_late.reserve(expected);
+  work.reserve(expected);
 
-  for (long cycle = 0; krl != Krl::done; ++cycle) {
-    const double t_cycle = static_cast<double>(cycle) * config.period;  // since friOpen, wall clock
+  for (long k = 0; krl != Krl::done;) {
+    const double t_cycle = static_cast<double>(k) * config.period;  // this period's deadline, since friOpen
+    ++report.timing.cycles;
     // 1. KRL program step.
     if (krl == Krl::wait_ready) {
       const bool ready = krc.quality() == fri::Quality::perfect && krc.remote_status() >= 1;
@@ -155,34 +181,35 @@ RobotReport run_simulated_robot(const RobotConfig& config, port::UdpTransport& l
     if (krl == Krl::done) break;
 
     // 2. Measurement out (through the fault injector).
+    const double work_start = port::monotonic_seconds();
     fri::MsrDatagram msr;
     fill_measurement(simulation, setpoint, krl_setpoint, msr);
-    krc.stamp(msr, port::monotonic_seconds() - t0);
+    krc.stamp(msr, since_open());
     std::array<std::uint8_t, fri::kMsrSize> bytes{};
     fri::encode(msr, bytes.data(), bytes.size());
-    const double sent_at = port::monotonic_seconds() - t0;
+    const double sent_at = since_open();
     faults.send(bytes.data(), bytes.size(), t_cycle);
+    double work_time = port::monotonic_seconds() - work_start;
 
     // 3. Wait for the answer until the window closes (from the actual send: a cycle that
-    // started late on a loaded machine still gives the remote its window), releasing delayed
-    // datagrams on time; stop waiting once the answer is in.
+    // started late still gives the remote its window), releasing delayed datagrams on time.
     const double deadline = std::max(t_cycle, sent_at) + answer_window;
     for (bool answered = false; !answered;) {
-      const double now = port::monotonic_seconds() - t0;
+      const double now = since_open();
       for (const auto& d : faults.due(now)) link.send(d.data(), d.size(), config.remote);
       if (now >= deadline) break;
       double until = deadline;
       const double next = faults.next_release();
       if (next >= 0 && next < until) until = next;
-      const auto timeout_us = static_cast<std::uint32_t>(std::max(1.0, (until - now) * 1e6));
-      link.set_receive_timeout(timeout_us);
+      link.set_receive_timeout(static_cast<std::uint32_t>(std::max(1.0, (until - now) * 1e6)));
       const port::Received r = link.receive(rx.data(), rx.size());
       if (r.status != port::ReceiveStatus::datagram) continue;
-      if (!faults.pass_answer(port::monotonic_seconds() - t0)) continue;
-      answered = krc.receive(rx.data(), r.size, port::monotonic_seconds() - t0) == AnswerKind::on_time;
+      if (!faults.pass_answer(since_open())) continue;
+      answered = krc.receive(rx.data(), r.size, since_open()) == AnswerKind::on_time;
     }
 
     // 4. The cycle's outcome: apply the command (eq. 14 in the simulator) or hold.
+    const double outcome_start = port::monotonic_seconds();
     const bool apply = krc.end_cycle();
     const Mat3<double> r_tcp = port::rotation_of(simulation.tcp_pose());
     if (krc.take_fallback()) {
@@ -202,9 +229,8 @@ RobotReport run_simulated_robot(const RobotConfig& config, port::UdpTransport& l
     report.max_setpoint_step = std::max(report.max_setpoint_step, step);
     previous_setpoint = setpoint;
 
-    // 5. Physics for the rest of the period, then wait for the next cycle.
-    for (int k = 0; k < steps_per_cycle; ++k) {
-      if (!simulation.step()) break;
+    // 5. Physics for the period.
+    for (int i = 0; i < steps_per_period && simulation.step(); ++i) {
     }
     if (!simulation.ok()) {
       report.sim_error = simulation.error();
@@ -213,29 +239,47 @@ RobotReport run_simulated_robot(const RobotConfig& config, port::UdpTransport& l
     report.max_tcp_speed = std::max(report.max_tcp_speed, simulation.tcp_twist().head<3>().norm());
     report.max_travel = std::max(report.max_travel, simulation.scene_state().button_travel);
     report.clicks = simulation.scene_state().click_count;
+    work_time += port::monotonic_seconds() - outcome_start;
+    work.push_back(work_time);
 
     if (config.status_period > 0 && t_cycle >= next_status) {
       const fri::Statistics st = krc.statistics().statistics();
-      char line[256];
+      char line[320];
       std::snprintf(line, sizeof line,
-                    "t=%.1f state=%s quality=%s answer_rate=%.2f latency_us=%.0f misses=%u travel_mm=%.2f clicks=%d",
+                    "t=%.1f state=%s quality=%s answer_rate=%.2f latency_us=%.0f misses=%u travel_mm=%.2f clicks=%d "
+                    "skipped=%u overruns=%u",
                     t_cycle, state_name(krc.state()), quality_name(krc.quality()), static_cast<double>(st.answer_rate),
                     static_cast<double>(st.latency) * 1e6, st.miss_counter, simulation.scene_state().button_travel * 1e3,
-                    report.clicks);
+                    report.clicks, report.timing.skipped, report.timing.overruns);
       log(line);
       next_status += config.status_period;
     }
-    const double wake = t_cycle + config.period;
-    while (port::monotonic_seconds() - t0 < wake) {
-      const double left = wake - (port::monotonic_seconds() - t0);
-      const double now = port::monotonic_seconds() - t0;
+
+    // 6. Sleep to the next period's absolute deadline (clock_nanosleep TIMER_ABSTIME),
+    // releasing delayed datagrams on time; late answers are taken (and counted) on the way.
+    ++k;
+    if (since_open() > static_cast<double>(k) * config.period) ++report.timing.overruns;
+    for (;;) {
+      const double now = since_open();
       for (const auto& d : faults.due(now)) link.send(d.data(), d.size(), config.remote);
-      if (left > 0.0003) {
-        link.set_receive_timeout(static_cast<std::uint32_t>((left - 0.0002) * 1e6));
-        const port::Received r = link.receive(rx.data(), rx.size());  // late answers: counted
-        if (r.status == port::ReceiveStatus::datagram && faults.pass_answer(port::monotonic_seconds() - t0)) {
-          krc.receive(rx.data(), r.size, port::monotonic_seconds() - t0);
-        }
+      for (port::Received r = link.poll(rx.data(), rx.size()); r.status == port::ReceiveStatus::datagram;
+           r = link.poll(rx.data(), rx.size())) {
+        if (faults.pass_answer(since_open())) krc.receive(rx.data(), r.size, since_open());
+      }
+      const double wake = static_cast<double>(k) * config.period;
+      if (now >= wake) break;
+      const double next = faults.next_release();
+      port::sleep_until(t0 + (next >= 0 && next < wake ? next : wake));
+    }
+    // Woke a whole period or more late: those periods are skipped (no measurement, like a
+    // lost one to the remote), never run back to back; the arm still lives through them.
+    const double late = since_open() - static_cast<double>(k) * config.period;
+    wake_late.push_back(late);
+    if (late >= config.period) {
+      const long skip = static_cast<long>(late / config.period);
+      report.timing.skipped += static_cast<std::uint32_t>(skip);
+      k += skip;
+      for (long i = 0; i < skip * steps_per_period && simulation.step(); ++i) {
       }
     }
   }
@@ -245,6 +289,11 @@ RobotReport run_simulated_robot(const RobotConfig& config, port::UdpTransport& l
   report.faults = faults.counters();
   report.misses = krc.statistics().total_misses();
   report.last_message = krc.message();
+  report.timing.wake_max = wake_late.empty() ? 0 : *std::max_element(wake_late.begin(), wake_late.end());
+  report.timing.work_max = work.empty() ? 0 : *std::max_element(work.begin(), work.end());
+  report.timing.wake_p99 = quantile(wake_late, 0.99);
+  report.timing.wake_p50 = quantile(wake_late, 0.50);
+  report.timing.work_p99 = quantile(work, 0.99);
   if (!report.sim_error.empty()) report.completed = false;
   return report;
 }

@@ -31,6 +31,16 @@ struct RobotConfig {
   double status_period = 1.0;   // s between status lines (0: none)
 };
 
+// How well the real-time loop held its period (absolute deadlines t0 + kT on CLOCK_MONOTONIC).
+struct LoopTiming {
+  std::uint32_t cycles = 0;    // periods run: a measurement sent
+  std::uint32_t skipped = 0;   // periods never run: the loop woke a whole period or more late
+  std::uint32_t overruns = 0;  // cycles whose work ended after the next deadline
+  double wake_p50 = 0, wake_p99 = 0, wake_max = 0;  // s, wake-up past the deadline
+  double work_p99 = 0, work_max = 0;                // s, fill + physics of one cycle
+  int physics_steps = 0;                            // per period (period / dt)
+};
+
 struct RobotReport {
   bool completed = false;        // KRL ran to friStop/friClose without a simulation error
   std::string sim_error;
@@ -43,6 +53,7 @@ struct RobotReport {
   KrcEvents events{};
   FaultCounters faults{};
   std::uint32_t misses = 0;
+  LoopTiming timing{};
   std::string last_message;
 };
 
