@@ -6,20 +6,18 @@
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <memory>
-#include <sstream>
 #include <string>
 
 #include <arpa/inet.h>
 
+#include "any_skill.hpp"
 #include "args.hpp"
-#include "incontact/model_file.hpp"
+#include "incontact/port/line_log.hpp"
 #include "incontact/port/remote_loop.hpp"
 #include "incontact/port/session.hpp"
-#include "incontact/port/skill_client.hpp"
 #include "incontact/port/udp_transport.hpp"
-#include "incontact/skill_controller.hpp"
+#include "incontact/port/wire_map.hpp"
 
 namespace {
 
@@ -31,20 +29,50 @@ namespace fri = incontact::port::fri;
 
 extern const Command& self();
 
-constexpr int kCapacity = 512;  // duration capacity (the model's t_max must fit)
-constexpr int kMaxStates = 12;
+// The receive timeout while nothing arrives: the watchdog looks four times per period.
+std::uint32_t poll_timeout_us(double period) { return static_cast<std::uint32_t>(period * 1e6 / 4); }
 
 volatile std::sig_atomic_t g_stop = 0;
 void on_signal(int) { g_stop = 1; }
 
 struct Request {
-  std::string model_path, text;
+  std::string model_path;
+  incontact::SkillOptions options;
   port::UdpConfig udp;
   double duration = 0;   // s, 0 = until stopped
   double idle_exit = 0;  // s without any datagram (after the first) -> exit; 0 = never
   double status_period = 1.0;
   double wrench_margin = 2.0;
+  std::string trace_path;  // one row per commanded cycle; empty: none
+  long rt_priority = 0;    // SCHED_FIFO priority; 0: normal scheduler
 };
+
+// One trace row per commanded cycle, base frame: the measurement, the skill's own command and
+// what the session sent after the limits (port/limits.hpp).
+const char* trace_header() {
+  return "t,x,y,z,fx,fy,fz,skill_x,skill_y,skill_z,skill_fz,skill_kz,cmd_x,cmd_y,cmd_z,cmd_fx,cmd_fy,cmd_fz,"
+             "cmd_kx,cmd_ky,cmd_kz,belief,status";
+}
+
+template <class Session, class Client>
+void trace_row(port::LineLog& trace, double t, const Session& s, const Client& client) {
+  const fri::MsrDatagram& m = s.last_measurement();
+  const fri::CommandData& c = s.last_reply().cmd;
+  const port::Mat3<double> r = port::rotation_of<double>(m.data.msr_cart_pos);
+  const port::Vec3<double> x = port::translation_of<double>(m.data.msr_cart_pos);
+  const port::Vec6<double> w = port::wrench_from_est_ext_tcp_ft<double>(m.data.est_ext_tcp_ft, r);
+  const port::Vec3<double> xc = port::translation_of<double>(c.cart_pos);
+  const port::Vec6<double> wc = port::wrench_from_add_tcp_ft<double>(c.add_tcp_ft, r);
+  port::Mat3<double> kt, kr;
+  port::base_gain_matrices<double>(c.cart_stiffness, r, kt, kr);
+  const incontact::cli::SkillStep& k = client.last_step();
+  char row[400];
+  std::snprintf(row, sizeof row, "%.4f,%.6f,%.6f,%.6f,%.3f,%.3f,%.3f,%.6f,%.6f,%.6f,%.3f,%.1f,%.6f,%.6f,%.6f,%.3f,%.3f,%.3f,%.1f,%.1f,%.1f,%d,%u\n",
+               t, x(0), x(1), x(2), w(0), w(1), w(2), k.position(0), k.position(1), k.position(2), k.wrench(2),
+               k.stiffness(2), xc(0), xc(1), xc(2), wc(0), wc(1), wc(2), kt(0, 0), kt(1, 1), kt(2, 2),
+               client.belief_argmax(), static_cast<unsigned>(k.status));
+  trace.write(row);
+}
 
 const char* quality_name(fri::Quality q) {
   switch (q) {
@@ -65,53 +93,111 @@ const char* krc_state_name(fri::State s) {
   return "?";
 }
 
+// The skill behind the session's two calls (port/session.hpp): the shared AnySkill. The
+// SkillStep's belief is reserved once for the largest model, so a step does not allocate.
+// Until the skill is seeded (or when it is not ready) it holds the mirrored pose with the
+// session's safe MON values.
+class AnySkillClient {
+ public:
+  using Scalar = double;
+  AnySkillClient(incontact::cli::AnySkill& skill, const port::SessionConfig<double>& config) : skill_(skill) {
+    step_.belief.reserve(incontact::cli::kMaxStates);
+    hold_.stiffness = config.safe_stiffness;
+    hold_.damping = config.safe_damping;
+  }
+  void seed(const incontact::Pose<double>& mirrored) {
+    seeded_ = skill_.reset(mirrored);
+    hold_.pose = mirrored;
+  }
+  port::CartesianCommand<double> command(const port::Measurement<double>& m) {
+    skill_.step(m.pose, step_);
+    if (!seeded_ || (step_.status & incontact::step_status::not_ready) != 0) return hold_;
+    port::CartesianCommand<double> out;
+    out.pose.position = step_.position;
+    out.pose.orientation = step_.orientation;
+    out.wrench = step_.wrench;
+    out.stiffness = step_.stiffness;
+    out.damping = step_.damping;
+    return out;
+  }
+  std::uint8_t last_status() const { return step_.status; }
+  const incontact::cli::SkillStep& last_step() const { return step_; }
+  int belief_argmax() const {
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < step_.belief.size(); ++i)
+      if (step_.belief[i] > step_.belief[best]) best = i;
+    return static_cast<int>(best);
+  }
+
+ private:
+  incontact::cli::AnySkill& skill_;
+  incontact::cli::SkillStep step_;
+  port::CartesianCommand<double> hold_{};
+  bool seeded_ = false;
+};
+
 template <class Session, class Client>
-void print_status(double t, const Session& s, const Client& client) {
+void print_status(port::LineLog& log, double t, const Session& s, const Client& client) {
   const port::SessionCounters& c = s.counters();
-  std::printf("t=%.1f state=%s krc=%s quality=%s cycles=%u commanded=%u misses=%u rejected=%u seeds=%u "
-              "losses=%u belief=%d status=%u\n",
+  char line[320];
+  std::snprintf(line, sizeof line, "t=%.1f state=%s krc=%s quality=%s cycles=%u commanded=%u misses=%u rejected=%u seeds=%u "
+              "losses=%u belief=%d status=%u",
               t, port::to_string(s.state()), krc_state_name(s.krc_state()), quality_name(s.quality()), c.accepted,
               c.cycles_commanded, s.last_measurement().intf.stat.miss_counter,
               c.rejected_size + c.rejected_packet_size + c.rejected_id + c.rejected_non_finite + c.rejected_frame,
               c.seeds, c.link_losses, client.belief_argmax(), static_cast<unsigned>(client.last_status()));
-  std::fflush(stdout);
+  log.write(line);
 }
 
-template <class Spec>
-int run_spec(const Request& rq) {
-  using Scalar = typename Spec::Scalar;
-  auto model = std::make_unique<incontact::Model<Spec>>();
-  incontact::ModelFileError err;
-  if (!incontact::load_model(rq.text.data(), rq.text.size(), *model, err)) {
-    std::fprintf(stderr, "incontact controller: %s: %s\n", rq.model_path.c_str(), err.message);
+int run_skill(const Request& rq) {
+  std::string error;
+  const std::unique_ptr<incontact::cli::AnySkill> skill = incontact::cli::load_skill(rq.model_path, rq.options, error);
+  if (!skill) {
+    std::fprintf(stderr, "incontact controller: %s\n", error.c_str());
     return 1;
   }
-  auto skill = std::make_unique<incontact::SkillController<Spec>>();
-  const incontact::ModelCheck check = skill->load(*model);
-  if (!check.ok()) {
-    std::fprintf(stderr, "incontact controller: %s: %s\n", rq.model_path.c_str(), incontact::to_string(check.error));
-    return 1;
-  }
-  port::SessionConfig<Scalar> config;
-  config.default_period = static_cast<double>(model->period);
-  port::demonstrated_wrench_envelope(*model, config.limits.wrench_min, config.limits.wrench_max);
-  config.limits.wrench_margin.template head<3>().setConstant(static_cast<Scalar>(rq.wrench_margin));
-  config.limits.wrench_margin.template tail<3>().setConstant(static_cast<Scalar>(rq.wrench_margin / 10));
+  port::SessionConfig<double> config;
+  config.default_period = skill->period();
+  skill->wrench_envelope(config.limits.wrench_min, config.limits.wrench_max);
+  config.limits.wrench_margin.head<3>().setConstant(rq.wrench_margin);
+  config.limits.wrench_margin.tail<3>().setConstant(rq.wrench_margin / 10);
 
-  using Client = port::SkillClient<Spec>;
-  auto client = std::make_unique<Client>(*skill);
-  auto session = std::make_unique<port::Session<Client>>(*client, config);
+  auto client = std::make_unique<AnySkillClient>(*skill, config);
+  auto session = std::make_unique<port::Session<AnySkillClient>>(*client, config);
   port::UdpTransport transport;
   port::UdpConfig udp = rq.udp;
-  udp.receive_timeout_us = 10000;
+  udp.receive_timeout_us = poll_timeout_us(session->period());
   if (!transport.open(udp)) {
     std::fprintf(stderr, "incontact controller: cannot bind UDP port %u: %s\n", udp.port, std::strerror(errno));
     return 1;
   }
-  std::printf("controller: model %s (%d states, force_dim %d), listening on UDP port %u\n", rq.model_path.c_str(),
-              Spec::N, Spec::ForceDim, transport.local_port());
+  std::printf("controller: model %s (%d states, force_dim %d, eq. 12 from the %s pose), listening on UDP port %u\n",
+              rq.model_path.c_str(), skill->states(), skill->force_dim(),
+              rq.options.position_integration == incontact::PositionIntegration::commanded ? "commanded" : "measured",
+              transport.local_port());
+  if (rq.rt_priority > 0) {
+    if (port::request_realtime(static_cast<int>(rq.rt_priority))) {
+      std::printf("controller: real-time: SCHED_FIFO priority %ld, memory locked\n", rq.rt_priority);
+    } else {
+      std::printf("controller: real-time refused (%s): normal scheduler\n", std::strerror(errno));
+    }
+  }
   std::fflush(stdout);
 
+  std::FILE* trace_file = nullptr;
+  if (!rq.trace_path.empty()) {
+    trace_file = std::fopen(rq.trace_path.c_str(), "w");
+    if (trace_file == nullptr) {
+      std::fprintf(stderr, "incontact controller: cannot write %s\n", rq.trace_path.c_str());
+      return 1;
+    }
+  }
+  port::LineLog log(stdout);  // the loop never blocks on a write
+  std::unique_ptr<port::LineLog> trace;
+  if (trace_file != nullptr) {
+    trace = std::make_unique<port::LineLog>(trace_file);
+    trace->write(trace_header());
+  }
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   auto buffers = std::make_unique<port::CycleBuffers>();
@@ -119,19 +205,34 @@ int run_spec(const Request& rq) {
   double next_status = start + rq.status_period;
   double last_datagram = 0;
   bool seen = false;
+  double polled_period = session->period();
+  std::uint32_t traced = 0;
   while (!g_stop) {
     const port::ReceiveStatus r = port::remote_cycle(transport, *session, *buffers, &port::monotonic_seconds);
     const double now = port::monotonic_seconds();
+    if (session->period() != polled_period) {  // the KRC's period: the watchdog looks at T/4
+      polled_period = session->period();
+      transport.set_receive_timeout(poll_timeout_us(polled_period));
+    }
     if (r == port::ReceiveStatus::datagram) {
       last_datagram = now;
       seen = true;
+      if (trace && session->counters().cycles_commanded != traced) {
+        traced = session->counters().cycles_commanded;
+        trace_row(*trace, now - start, *session, *client);
+      }
     }
     if (rq.status_period > 0 && now >= next_status) {
-      print_status(now - start, *session, *client);
+      print_status(log, now - start, *session, *client);
       next_status += rq.status_period;
     }
     if (rq.duration > 0 && now - start >= rq.duration) break;
     if (rq.idle_exit > 0 && seen && now - last_datagram >= rq.idle_exit) break;
+  }
+  log.stop();
+  if (trace) {
+    trace->stop();
+    std::fclose(trace_file);
   }
   const port::SessionCounters& c = session->counters();
   const port::LimitCounters& l = session->limit_counters();
@@ -145,37 +246,12 @@ int run_spec(const Request& rq) {
   return 0;
 }
 
-template <int F, int N = 1>
-int dispatch_states(int states, const Request& rq) {
-  if (states == N) return run_spec<incontact::SkillSpec<double, N, kCapacity, F>>(rq);
-  if constexpr (N < kMaxStates) {
-    return dispatch_states<F, N + 1>(states, rq);
-  } else {
-    std::fprintf(stderr, "incontact controller: the model has %d states; this build supports 1..%d\n", states,
-                 kMaxStates);
-    return 1;
-  }
-}
-
-bool header_value(const std::string& text, const char* key, long& out) {
-  std::istringstream in(text);
-  std::string line;
-  const std::string prefix = std::string(key) + " ";
-  while (std::getline(in, line)) {
-    if (line.compare(0, prefix.size(), prefix) == 0) {
-      char* end = nullptr;
-      out = std::strtol(line.c_str() + prefix.size(), &end, 10);
-      return end != line.c_str() + prefix.size();
-    }
-  }
-  return false;
-}
-
 int run(int argc, char** argv) {
   Args args;
   if (!args.parse(self(), argc, argv,
                   {{"model", true}, {"port", true}, {"bind", true}, {"duration", true}, {"idle-exit", true},
-                   {"status-period", true}, {"wrench-margin", true}})) {
+                   {"status-period", true}, {"wrench-margin", true}, {"integrate", true}, {"trace", true},
+                   {"rt-priority", true}})) {
     return incontact::cli::kExitUsage;
   }
   if (args.help()) return 0;
@@ -198,23 +274,16 @@ int run(int argc, char** argv) {
   if (rq.duration < 0 || rq.idle_exit < 0 || rq.status_period < 0 || rq.wrench_margin < 0) {
     return usage_error(self(), "durations and the margin must not be negative");
   }
-  std::ifstream in(rq.model_path, std::ios::binary);
-  if (!in) {
-    std::fprintf(stderr, "incontact controller: cannot read %s\n", rq.model_path.c_str());
-    return 1;
+  rq.trace_path = args.get("trace");
+  if (!args.get_int(self(), "rt-priority", 0, rq.rt_priority)) return incontact::cli::kExitUsage;
+  if (rq.rt_priority < 0 || rq.rt_priority > 99) return usage_error(self(), "--rt-priority must be 0..99");
+  const std::string integrate = args.get("integrate", "measured");
+  if (integrate == "commanded") {
+    rq.options.position_integration = incontact::PositionIntegration::commanded;
+  } else if (integrate != "measured") {
+    return usage_error(self(), "--integrate takes measured or commanded");
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  rq.text = text.str();
-  long states = 0, force_dim = 0;
-  if (!header_value(rq.text, "states", states) || !header_value(rq.text, "force_dim", force_dim)) {
-    std::fprintf(stderr, "incontact controller: %s: no 'states' / 'force_dim' line\n", rq.model_path.c_str());
-    return 1;
-  }
-  if (force_dim == 3) return dispatch_states<3>(static_cast<int>(states), rq);
-  if (force_dim == 6) return dispatch_states<6>(static_cast<int>(states), rq);
-  std::fprintf(stderr, "incontact controller: %s: force_dim must be 3 or 6\n", rq.model_path.c_str());
-  return 1;
+  return run_skill(rq);
 }
 
 }  // namespace
@@ -222,14 +291,17 @@ int run(int argc, char** argv) {
 extern const Command incontact_cmd_controller = {
     "controller", "the FRI remote side: answer a KRC (or `incontact robot`) with the skill",
     "usage: incontact controller --model M [--port P] [--bind ADDR] [--duration S] [--idle-exit S]\n"
-    "                            [--status-period S] [--wrench-margin N]\n"
+    "                            [--status-period S] [--wrench-margin N] [--integrate measured|commanded]\n"
     "  --model M          model file (docs/model-format.md)\n"
     "  --port P           UDP port to bind (default 49938, the FRI remote port; 0 = any)\n"
     "  --bind ADDR        IPv4 address to bind (default 0.0.0.0)\n"
     "  --duration S       stop after S seconds (default 0: until SIGINT/SIGTERM)\n"
     "  --idle-exit S      stop when no datagram came for S seconds after the first (default 0: never)\n"
     "  --status-period S  one status line every S seconds (default 1; 0: none)\n"
-    "  --wrench-margin N  feed-forward force bound beyond the demonstrated envelope, N (torque N/10 Nm)\n",
+    "  --wrench-margin N  feed-forward force bound beyond the demonstrated envelope, N (torque N/10 Nm)\n"
+    "  --integrate W      eq. 12 integrates x* from the measured pose (default) or the last commanded x*\n"
+    "  --trace FILE       CSV, one row per commanded cycle: measured, skill and sent (limited) command\n"
+    "  --rt-priority P    run under SCHED_FIFO at priority P, memory locked (default 0: normal scheduler)\n",
     run};
 
 namespace {
