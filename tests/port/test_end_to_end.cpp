@@ -1,9 +1,9 @@
 // End to end over loopback UDP, two real processes: `incontact robot` (the simulated KRC and
 // arm, button scene) and `incontact controller` (the remote side with the fixture skill,
-// fixtures/README.md). Asserts the FRI story read from both processes' summary lines:
-// handshake, commanding, bridging of losses, fallback + re-seed + restart after an outage,
-// and no setpoint jump. Whether the button clicks is reported (clicks=) but not asserted:
-// see docs/fri-port.md, "Status".
+// fixtures/models/button.model). Asserts the FRI story read from both processes' summary
+// lines: handshake, commanding, bridging of losses, fallback + re-seed + restart after an
+// outage, no setpoint jump, and at 10 ms with eq. 12 integrated from the commanded x* that
+// the button clicks. Both processes ask for SCHED_FIFO (--rt-priority); docs/fri-port.md.
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
@@ -76,21 +76,24 @@ std::map<std::string, double> summary(const std::string& text, const std::string
 
 struct RunResult {
   std::map<std::string, double> robot, controller;
+  std::map<std::string, double> timing;  // the robot's real-time loop (robot timing: line)
   std::string robot_log, controller_log;
   int robot_exit = -1, controller_exit = -1;
+  bool realtime = false;  // both processes got SCHED_FIFO
 };
 
 RunResult run(const std::string& name, int port, int period_ms, const std::vector<std::string>& faults,
-        double run_time = 6.0) {
+               const std::string& integrate = "measured", double run_time = 6.0) {
   const std::string cli = INCONTACT_CLI;
   const std::string dir = ::testing::TempDir();
   const Process controller = spawn({cli, "controller", "--model", INCONTACT_FIXTURE_MODEL, "--port",
                                     std::to_string(port), "--bind", "127.0.0.1", "--idle-exit", "1.0",
-                                    "--duration", "60"},
+                                    "--duration", "60", "--integrate", integrate, "--rt-priority", "20"},
                                    dir + name + "_controller.log");
   usleep(300000);  // the controller binds its port
   std::vector<std::string> robot_args = {cli, "robot", "--scene", "button", "--period-ms", std::to_string(period_ms),
-                                         "--port", std::to_string(port), "--run-time", std::to_string(run_time)};
+                                         "--port", std::to_string(port), "--run-time", std::to_string(run_time),
+                                         "--rt-priority", "30"};
   robot_args.insert(robot_args.end(), faults.begin(), faults.end());
   const Process robot = spawn(robot_args, dir + name + "_robot.log");
   RunResult r;
@@ -99,8 +102,21 @@ RunResult run(const std::string& name, int port, int period_ms, const std::vecto
   r.robot_log = read_all(robot.out_path);
   r.controller_log = read_all(controller.out_path);
   r.robot = summary(r.robot_log, "robot summary:");
+  r.timing = summary(r.robot_log, "robot timing:");
   r.controller = summary(r.controller_log, "controller summary:");
+  r.realtime = r.robot_log.find("robot: real-time: SCHED_FIFO") != std::string::npos &&
+               r.controller_log.find("controller: real-time: SCHED_FIFO") != std::string::npos;
+  const std::size_t at = r.robot_log.find("robot timing:");
+  std::printf("[ %s ] %s", name.c_str(), at == std::string::npos ? "no timing line\n" : r.robot_log.substr(at).c_str());
+  if (!r.realtime) std::printf("[ %s ] SCHED_FIFO refused: both processes under the normal scheduler\n", name.c_str());
   return r;
+}
+
+// No fault injected: the controller's watchdog trips only once, after the robot's friClose
+// (the remote then hears nothing), and the skill is seeded once.
+void expect_link_held(const RunResult& r) {
+  EXPECT_EQ(r.controller.at("link_losses"), 1) << r.controller_log;
+  EXPECT_EQ(r.controller.at("seeds"), 1) << r.controller_log;
 }
 
 // The setpoint may move at most the remote's 0.25 m/s target speed per cycle (limits.hpp),
@@ -121,20 +137,30 @@ void expect_commanded_to_the_end(const RunResult& r) {
   EXPECT_EQ(r.controller.at("rejected_size") + r.controller.at("rejected_id"), 0) << r.controller_log;
 }
 
-TEST(EndToEnd, HandshakeThenCommandModeAt10ms) {
-  const RunResult r = run("e2e_10ms", 49961, 10, {});
+// The button is pressed: with eq. 12 from the commanded x* (SkillOptions::position_integration)
+// the skill reaches the button and clicks it once (docs/fri-port.md, "Status").
+TEST(EndToEnd, HandshakeThenCommandModeAt10msPressesTheButton) {
+  const RunResult r = run("e2e_10ms", 49961, 10, {}, "commanded");
   expect_commanded_to_the_end(r);
   EXPECT_EQ(r.robot.at("fallbacks"), 0) << r.robot_log;
   EXPECT_EQ(r.robot.at("fri_starts"), 1) << r.robot_log;
   EXPECT_EQ(r.robot.at("refused"), 0) << r.robot_log;
-  EXPECT_GE(r.controller.at("seeds"), 1) << r.controller_log;
+  EXPECT_EQ(r.robot.at("clicks"), 1) << r.robot_log;
+  EXPECT_GT(r.robot.at("max_travel_mm"), 3.0) << r.robot_log;
+  expect_link_held(r);
   expect_no_jump(r, 10);
 }
 
+// 1 kHz: the robot's loop holds its absolute deadlines; under SCHED_FIFO no stall reaches the
+// remote's watchdog (3 missed periods) even on a loaded machine. Without it the figures are
+// printed (skipped periods, wake-up lateness) and the link story is not asserted.
 TEST(EndToEnd, HandshakeThenCommandModeAt1ms) {
   const RunResult r = run("e2e_1ms", 49962, 1, {});
   expect_commanded_to_the_end(r);
   EXPECT_EQ(r.robot.at("fri_starts"), 1) << r.robot_log;
+  EXPECT_EQ(r.robot.at("fallbacks"), 0) << r.robot_log;
+  ASSERT_TRUE(r.timing.count("skipped")) << r.robot_log;
+  if (r.realtime) expect_link_held(r);
   expect_no_jump(r, 1);
 }
 
@@ -150,7 +176,7 @@ TEST(EndToEnd, FivePercentLossIsBridged) {
 }
 
 TEST(EndToEnd, OutageOf200msFallsBackHoldsAndRecovers) {
-  const RunResult r = run("e2e_outage", 49964, 10, {"--outage-at", "2.5", "--outage-ms", "200"}, 6.0);
+  const RunResult r = run("e2e_outage", 49964, 10, {"--outage-at", "2.5", "--outage-ms", "200"});
   ASSERT_EQ(r.robot_exit, 0) << r.robot_log;
   ASSERT_EQ(r.controller_exit, 0) << r.controller_log;
   EXPECT_GE(r.robot.at("fallbacks"), 1) << r.robot_log;             // persistent misses -> MON
