@@ -53,8 +53,7 @@ void loopback_latency(int cycles) {
   const double period = 0.001;
   double next = monotonic_seconds();
   for (int i = 0; i < cycles; ++i) {
-    while (monotonic_seconds() < next) {
-    }
+    sleep_until(next);  // absolute 1 kHz deadlines, as the simulated robot keeps them
     next += period;
     auto msr = test::bytes_of(test::measurement(i < 10 ? fri::State::mon : fri::State::cmd,
                                                 static_cast<std::uint16_t>(i), 0.5f, 0, 0.4f,
