@@ -74,12 +74,24 @@ std::map<std::string, double> summary(const std::string& text, const std::string
   return values;
 }
 
+// CPU time the hypervisor took from this VM (/proc/stat "steal", all CPUs), ms; 0 on bare
+// metal. While it is stolen no guest process runs, whatever its priority.
+double stolen_ms() {
+  std::ifstream in("/proc/stat");
+  std::string cpu;
+  double v[8] = {};
+  in >> cpu;
+  for (double& x : v) in >> x;
+  return cpu == "cpu" ? v[7] * 1000.0 / static_cast<double>(sysconf(_SC_CLK_TCK)) : 0.0;
+}
+
 struct RunResult {
   std::map<std::string, double> robot, controller;
   std::map<std::string, double> timing;  // the robot's real-time loop (robot timing: line)
   std::string robot_log, controller_log;
   int robot_exit = -1, controller_exit = -1;
   bool realtime = false;  // both processes got SCHED_FIFO
+  double stolen_ms = 0;   // by the hypervisor during the run
 };
 
 RunResult run(const std::string& name, int port, int period_ms, const std::vector<std::string>& faults,
@@ -95,12 +107,14 @@ RunResult run(const std::string& name, int port, int period_ms, const std::vecto
                                          "--port", std::to_string(port), "--run-time", std::to_string(run_time),
                                          "--rt-priority", "30"};
   robot_args.insert(robot_args.end(), faults.begin(), faults.end());
+  const double stolen_before = stolen_ms();
   const Process robot = spawn(robot_args, dir + name + "_robot.log");
   RunResult r;
   r.robot_exit = wait_for(robot);
   r.controller_exit = wait_for(controller);
   r.robot_log = read_all(robot.out_path);
   r.controller_log = read_all(controller.out_path);
+  r.stolen_ms = stolen_ms() - stolen_before;
   r.robot = summary(r.robot_log, "robot summary:");
   r.timing = summary(r.robot_log, "robot timing:");
   r.controller = summary(r.controller_log, "controller summary:");
@@ -108,13 +122,22 @@ RunResult run(const std::string& name, int port, int period_ms, const std::vecto
                r.controller_log.find("controller: real-time: SCHED_FIFO") != std::string::npos;
   const std::size_t at = r.robot_log.find("robot timing:");
   std::printf("[ %s ] %s", name.c_str(), at == std::string::npos ? "no timing line\n" : r.robot_log.substr(at).c_str());
-  if (!r.realtime) std::printf("[ %s ] SCHED_FIFO refused: both processes under the normal scheduler\n", name.c_str());
+  std::printf("[ %s ] SCHED_FIFO %s, %.0f ms of CPU stolen by the hypervisor during the run\n", name.c_str(),
+              r.realtime ? "granted" : "refused", r.stolen_ms);
   return r;
 }
 
 // No fault injected: the controller's watchdog trips only once, after the robot's friClose
-// (the remote then hears nothing), and the skill is seeded once.
-void expect_link_held(const RunResult& r) {
+// (the remote then hears nothing), and the skill is seeded once. With `guaranteed_only` it is
+// asserted only when the machine let the loops run (SCHED_FIFO granted, no CPU time stolen
+// from the VM: a steal stalls both processes for milliseconds, 4 of which trip the watchdog
+// at 1 ms); otherwise the figures are printed and the reason said.
+void expect_link_held(const RunResult& r, const std::string& name, bool guaranteed_only) {
+  if (guaranteed_only && (!r.realtime || r.stolen_ms > 0)) {
+    std::printf("[ %s ] not asserted (no real-time guarantee in this run): link_losses=%.0f seeds=%.0f\n",
+                name.c_str(), r.controller.at("link_losses"), r.controller.at("seeds"));
+    return;
+  }
   EXPECT_EQ(r.controller.at("link_losses"), 1) << r.controller_log;
   EXPECT_EQ(r.controller.at("seeds"), 1) << r.controller_log;
 }
@@ -147,20 +170,20 @@ TEST(EndToEnd, HandshakeThenCommandModeAt10msPressesTheButton) {
   EXPECT_EQ(r.robot.at("refused"), 0) << r.robot_log;
   EXPECT_EQ(r.robot.at("clicks"), 1) << r.robot_log;
   EXPECT_GT(r.robot.at("max_travel_mm"), 3.0) << r.robot_log;
-  expect_link_held(r);
+  expect_link_held(r, "e2e_10ms", false);
   expect_no_jump(r, 10);
 }
 
 // 1 kHz: the robot's loop holds its absolute deadlines; under SCHED_FIFO no stall reaches the
-// remote's watchdog (3 missed periods) even on a loaded machine. Without it the figures are
-// printed (skipped periods, wake-up lateness) and the link story is not asserted.
+// remote's watchdog (3 missed periods) even with the machine loaded, unless the hypervisor
+// takes the VM's CPUs (expect_link_held). The robot's timing line is printed either way.
 TEST(EndToEnd, HandshakeThenCommandModeAt1ms) {
   const RunResult r = run("e2e_1ms", 49962, 1, {});
   expect_commanded_to_the_end(r);
   EXPECT_EQ(r.robot.at("fri_starts"), 1) << r.robot_log;
   EXPECT_EQ(r.robot.at("fallbacks"), 0) << r.robot_log;
   ASSERT_TRUE(r.timing.count("skipped")) << r.robot_log;
-  if (r.realtime) expect_link_held(r);
+  expect_link_held(r, "e2e_1ms", true);
   expect_no_jump(r, 1);
 }
 
