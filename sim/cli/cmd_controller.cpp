@@ -292,6 +292,7 @@ extern const Command incontact_cmd_controller = {
     "controller", "the FRI remote side: answer a KRC (or `incontact robot`) with the skill",
     "usage: incontact controller --model M [--port P] [--bind ADDR] [--duration S] [--idle-exit S]\n"
     "                            [--status-period S] [--wrench-margin N] [--integrate measured|commanded]\n"
+    "                            [--trace FILE] [--rt-priority P]\n"
     "  --model M          model file (docs/model-format.md)\n"
     "  --port P           UDP port to bind (default 49938, the FRI remote port; 0 = any)\n"
     "  --bind ADDR        IPv4 address to bind (default 0.0.0.0)\n"
