@@ -16,6 +16,7 @@
 #include "incontact/port/line_log.hpp"
 #include "incontact/port/remote_loop.hpp"
 #include "incontact/port/session.hpp"
+#include "incontact/port/skill_client.hpp"
 #include "incontact/port/udp_transport.hpp"
 #include "incontact/port/wire_map.hpp"
 
@@ -112,13 +113,7 @@ class AnySkillClient {
   port::CartesianCommand<double> command(const port::Measurement<double>& m) {
     skill_.step(m.pose, step_);
     if (!seeded_ || (step_.status & incontact::step_status::not_ready) != 0) return hold_;
-    port::CartesianCommand<double> out;
-    out.pose.position = step_.position;
-    out.pose.orientation = step_.orientation;
-    out.wrench = step_.wrench;
-    out.stiffness = step_.stiffness;
-    out.damping = step_.damping;
-    return out;
+    return port::cartesian_command<double>(step_);
   }
   std::uint8_t last_status() const { return step_.status; }
   const incontact::cli::SkillStep& last_step() const { return step_; }

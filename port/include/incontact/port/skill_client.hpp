@@ -10,6 +10,18 @@
 
 namespace incontact::port {
 
+// What a skill step (Command<Spec>, or a type with the same fields) asks of the KRC.
+template <typename Scalar, class Step>
+CartesianCommand<Scalar> cartesian_command(const Step& step) {
+  CartesianCommand<Scalar> out;
+  out.pose.position = step.position;
+  out.pose.orientation = step.orientation;
+  out.wrench = step.wrench;
+  out.stiffness = step.stiffness;
+  out.damping = step.damping;
+  return out;
+}
+
 template <class Spec>
 class SkillClient {
  public:
@@ -30,13 +42,7 @@ class SkillClient {
     last_status_ = c.status;
     last_belief_ = c.belief;
     if (!seeded_ || (c.status & step_status::not_ready) != 0) return hold_;  // never the zero pose
-    CartesianCommand<Scalar> out;
-    out.pose.position = c.position;
-    out.pose.orientation = c.orientation;
-    out.wrench = c.wrench;
-    out.stiffness = c.stiffness;
-    out.damping = c.damping;
-    return out;
+    return cartesian_command<Scalar>(c);
   }
 
   std::uint8_t last_status() const { return last_status_; }
