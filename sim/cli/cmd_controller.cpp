@@ -13,7 +13,7 @@
 
 #include "any_skill.hpp"
 #include "args.hpp"
-#include "incontact/port/line_log.hpp"
+#include "line_log.hpp"
 #include "incontact/port/remote_loop.hpp"
 #include "incontact/port/session.hpp"
 #include "incontact/port/skill_client.hpp"
@@ -56,7 +56,7 @@ const char* trace_header() {
 }
 
 template <class Session, class Client>
-void trace_row(port::LineLog& trace, double t, const Session& s, const Client& client) {
+void trace_row(incontact::cli::LineLog& trace, double t, const Session& s, const Client& client) {
   const fri::MsrDatagram& m = s.last_measurement();
   const fri::CommandData& c = s.last_reply().cmd;
   const port::Mat3<double> r = port::rotation_of<double>(m.data.msr_cart_pos);
@@ -73,25 +73,6 @@ void trace_row(port::LineLog& trace, double t, const Session& s, const Client& c
                k.stiffness(2), xc(0), xc(1), xc(2), wc(0), wc(1), wc(2), kt(0, 0), kt(1, 1), kt(2, 2),
                client.belief_argmax(), static_cast<unsigned>(k.status));
   trace.write(row);
-}
-
-const char* quality_name(fri::Quality q) {
-  switch (q) {
-    case fri::Quality::unacceptable: return "UNACCEPTABLE";
-    case fri::Quality::bad: return "BAD";
-    case fri::Quality::ok: return "OK";
-    case fri::Quality::perfect: return "PERFECT";
-  }
-  return "?";
-}
-
-const char* krc_state_name(fri::State s) {
-  switch (s) {
-    case fri::State::off: return "OFF";
-    case fri::State::mon: return "MON";
-    case fri::State::cmd: return "CMD";
-  }
-  return "?";
 }
 
 // The skill behind the session's two calls (port/session.hpp): the shared AnySkill. The
@@ -132,12 +113,12 @@ class AnySkillClient {
 };
 
 template <class Session, class Client>
-void print_status(port::LineLog& log, double t, const Session& s, const Client& client) {
+void print_status(incontact::cli::LineLog& log, double t, const Session& s, const Client& client) {
   const port::SessionCounters& c = s.counters();
   char line[320];
   std::snprintf(line, sizeof line, "t=%.1f state=%s krc=%s quality=%s cycles=%u commanded=%u misses=%u rejected=%u seeds=%u "
               "losses=%u belief=%d status=%u",
-              t, port::to_string(s.state()), krc_state_name(s.krc_state()), quality_name(s.quality()), c.accepted,
+              t, port::to_string(s.state()), fri::to_string(s.krc_state()), fri::to_string(s.quality()), c.accepted,
               c.cycles_commanded, s.last_measurement().intf.stat.miss_counter,
               c.rejected_size + c.rejected_packet_size + c.rejected_id + c.rejected_non_finite + c.rejected_frame,
               c.seeds, c.link_losses, client.belief_argmax(), static_cast<unsigned>(client.last_status()));
@@ -187,10 +168,10 @@ int run_skill(const Request& rq) {
       return 1;
     }
   }
-  port::LineLog log(stdout);  // the loop never blocks on a write
-  std::unique_ptr<port::LineLog> trace;
+  incontact::cli::LineLog log(stdout);  // the loop never blocks on a write
+  std::unique_ptr<incontact::cli::LineLog> trace;
   if (trace_file != nullptr) {
-    trace = std::make_unique<port::LineLog>(trace_file);
+    trace = std::make_unique<incontact::cli::LineLog>(trace_file);
     trace->write(trace_header());
   }
   std::signal(SIGINT, on_signal);

@@ -9,8 +9,8 @@
 #include <arpa/inet.h>
 
 #include "args.hpp"
+#include "line_log.hpp"
 #include "incontact/krc/simulated_robot.hpp"
-#include "incontact/port/line_log.hpp"
 #include "incontact/sim/scene.hpp"
 
 namespace {
@@ -109,7 +109,7 @@ int run(int argc, char** argv) {
     }
   }
   std::fflush(stdout);
-  port::LineLog log(stdout);  // the loop never blocks on a write
+  incontact::cli::LineLog log(stdout);  // the loop never blocks on a write
   const krc::RobotReport r =
       krc::run_simulated_robot(config, link, [&log](const std::string& line) { log.write("robot: " + line); });
   log.stop();

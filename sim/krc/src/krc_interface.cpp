@@ -27,16 +27,6 @@ std::string hex(std::uint32_t v) {
   return buf;
 }
 
-const char* quality_name(fri::Quality q) {
-  switch (q) {
-    case fri::Quality::unacceptable: return "UNACCEPTABLE";
-    case fri::Quality::bad: return "BAD";
-    case fri::Quality::ok: return "OK";
-    case fri::Quality::perfect: return "PERFECT";
-  }
-  return "?";
-}
-
 }  // namespace
 
 void KrcInterface::fri_open(double period_s) {
@@ -53,7 +43,7 @@ bool KrcInterface::fri_start(const fri::FrameArray& current_setpoint) {
   if (state_ != fri::State::mon) {
     why = "FRI not in monitor mode";
   } else if (quality() < fri::Quality::ok) {
-    why = std::string("interface quality ") + quality_name(quality()) + ", OK or better required";
+    why = std::string("interface quality ") + fri::to_string(quality()) + ", OK or better required";
   } else if (!has_answer_ || !answered_) {
     why = "no valid command from the remote in the last cycle";
   } else if ((answer_.cmd.cmd_flags & fri::flags::cart_impedance) != fri::flags::cart_impedance ||

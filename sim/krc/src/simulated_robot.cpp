@@ -33,19 +33,6 @@ void put(std::array<float, N>& out, const sim::Vec7& v) {
   for (int i = 0; i < 7; ++i) out[static_cast<std::size_t>(i)] = static_cast<float>(v(i));
 }
 
-const char* state_name(fri::State s) {
-  return s == fri::State::cmd ? "CMD" : (s == fri::State::mon ? "MON" : "OFF");
-}
-const char* quality_name(fri::Quality q) {
-  switch (q) {
-    case fri::Quality::unacceptable: return "UNACCEPTABLE";
-    case fri::Quality::bad: return "BAD";
-    case fri::Quality::ok: return "OK";
-    case fri::Quality::perfect: return "PERFECT";
-  }
-  return "?";
-}
-
 // The received command as the simulator's eq. 14 inputs (base frame). The KRC's gains are
 // diagonal in the TCP frame; the simulator takes per-base-axis gains: the diagonal of
 // R diag(k) R^T (exact for the button's tool-down pose, where the TCP frame is the base's).
@@ -248,7 +235,7 @@ RobotReport run_simulated_robot(const RobotConfig& config, port::UdpTransport& l
       std::snprintf(line, sizeof line,
                     "t=%.1f state=%s quality=%s answer_rate=%.2f latency_us=%.0f misses=%u travel_mm=%.2f clicks=%d "
                     "skipped=%u overruns=%u",
-                    t_cycle, state_name(krc.state()), quality_name(krc.quality()), static_cast<double>(st.answer_rate),
+                    t_cycle, fri::to_string(krc.state()), fri::to_string(krc.quality()), static_cast<double>(st.answer_rate),
                     static_cast<double>(st.latency) * 1e6, st.miss_counter, simulation.scene_state().button_travel * 1e3,
                     report.clicks, report.timing.skipped, report.timing.overruns);
       log(line);

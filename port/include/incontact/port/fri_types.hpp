@@ -22,6 +22,25 @@ inline constexpr int kKrlValues = 16;  // $FRI_TO_REA[1..16] etc.
 
 enum class State : std::uint16_t { off = 0, mon = 1, cmd = 2 };
 enum class Quality : std::uint16_t { unacceptable = 0, bad = 1, ok = 2, perfect = 3 };
+
+// The KRC's names, for status lines and messages.
+inline const char* to_string(State s) {
+  switch (s) {
+    case State::off: return "OFF";
+    case State::mon: return "MON";
+    case State::cmd: return "CMD";
+  }
+  return "?";
+}
+inline const char* to_string(Quality q) {
+  switch (q) {
+    case Quality::unacceptable: return "UNACCEPTABLE";
+    case Quality::bad: return "BAD";
+    case Quality::ok: return "OK";
+    case Quality::perfect: return "PERFECT";
+  }
+  return "?";
+}
 // Reported in robot.control. KRL's $stiffness.strategy numbers are 10 / 20 / 30.
 enum class Control : std::uint16_t { other = 0, position = 1, cart_impedance = 2, joint_impedance = 3 };
 

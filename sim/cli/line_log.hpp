@@ -1,4 +1,5 @@
-// Status lines out of a real-time loop (host applications: `incontact controller`, `robot`).
+// Status lines out of a real-time loop (the host commands `incontact controller` and `robot`;
+// threads and heap, so it lives with the CLI, not in port/).
 // The loop only queues a line; a writer thread under the normal scheduler does the write,
 // which can block for milliseconds on a loaded machine (a file's writeback): at 1 kHz that
 // would be several periods, enough to trip the remote's watchdog.
@@ -14,7 +15,7 @@
 #include <string>
 #include <thread>
 
-namespace incontact::port {
+namespace incontact::cli {
 
 class LineLog {
  public:
@@ -72,4 +73,4 @@ class LineLog {
   std::thread writer_;  // last: starts once the members above exist
 };
 
-}  // namespace incontact::port
+}  // namespace incontact::cli
