@@ -39,7 +39,7 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/any_skill_factories.inc.tmp
 configure_file(${CMAKE_CURRENT_BINARY_DIR}/any_skill_factories.inc.tmp ${CMAKE_CURRENT_BINARY_DIR}/any_skill_factories.inc COPYONLY)
 add_library(incontact_any_skill STATIC any_skill.cpp ${skill_sources})
 target_include_directories(incontact_any_skill PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(incontact_any_skill PUBLIC incontact::core PRIVATE incontact_warnings)
+target_link_libraries(incontact_any_skill PUBLIC incontact::core PRIVATE incontact::port incontact_warnings)
 
 add_executable(incontact main.cpp ${command_sources})
 target_include_directories(incontact PRIVATE ${CMAKE_CURRENT_BINARY_DIR})

@@ -37,8 +37,8 @@ class AnySkill {
   // The model as loaded (for reports: means, contact model, eta).
   virtual double period() const = 0;
   virtual int t_max() const = 0;
-  // The range of the states' mean wrench per axis, the demonstrated envelope the board's
-  // limits bound F_cmd to (port/limits.hpp); zero for axes the model does not have.
+  // The demonstrated wrench envelope the limits bound F_cmd to
+  // (port::demonstrated_wrench_envelope).
   virtual void wrench_envelope(Eigen::Matrix<double, 6, 1>& low, Eigen::Matrix<double, 6, 1>& high) const = 0;
 };
 

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "incontact/port/limits.hpp"
+#include "incontact/port/skill_client.hpp"
 
 namespace incontact::port {
 namespace {
@@ -130,6 +131,17 @@ TEST(Limits, AHoldAtTheMeasuredPosePassesAtOnce) {
   limits.apply(blind, 0.01);
   EXPECT_NEAR(blind.pose.position(2), far.pose.position(2) + 0.25 * 0.01, 1e-12);
   EXPECT_EQ(limits.counters().pose_step_limited, 2u);
+}
+
+TEST(Limits, TheWrenchEnvelopeIsTheRangeOfTheStatesMeanForce) {
+  PreparedModel<SkillSpec<double, 3, 10, 3>> model{};
+  model.force_mean << 0.5, -1, 2,  //
+      -3, 0, 1,                    //
+      -12, -0.2, 0.1;
+  V6 low, high;
+  demonstrated_wrench_envelope(model, low, high);
+  EXPECT_EQ(low, (V6() << -1, -3, -12, 0, 0, 0).finished());
+  EXPECT_EQ(high, (V6() << 2, 1, 0.1, 0, 0, 0).finished());
 }
 
 }  // namespace

@@ -61,25 +61,16 @@ class SkillClient {
   bool seeded_ = false;
 };
 
-// The feed-forward envelope the skill demonstrated: per axis, the extremes of the states'
-// mean force (and torque when ForceDim is 6) (eq. 11 blends these means).
+// The feed-forward envelope the skill demonstrated, for LimitsConfig::wrench_min/max: per
+// axis, the extremes of the states' mean force (and torque when ForceDim is 6), which eq. 11
+// blends; zero for the axes the model does not have.
 template <class Spec>
-void demonstrated_wrench_envelope(const Model<Spec>& model, Vec6<typename Spec::Scalar>& low,
+void demonstrated_wrench_envelope(const PreparedModel<Spec>& model, Vec6<typename Spec::Scalar>& low,
                                   Vec6<typename Spec::Scalar>& high) {
-  using Scalar = typename Spec::Scalar;
-  constexpr int F = Spec::ForceDim;
-  constexpr int row = Spec::Layout::force;
   low.setZero();
   high.setZero();
-  for (int a = 0; a < F; ++a) {
-    low(a) = model.mean(row + a, 0);
-    high(a) = low(a);
-    for (int i = 1; i < Spec::N; ++i) {
-      const Scalar v = model.mean(row + a, i);
-      low(a) = v < low(a) ? v : low(a);
-      high(a) = v > high(a) ? v : high(a);
-    }
-  }
+  low.template head<Spec::ForceDim>() = model.force_mean.rowwise().minCoeff();
+  high.template head<Spec::ForceDim>() = model.force_mean.rowwise().maxCoeff();
 }
 
 }  // namespace incontact::port
