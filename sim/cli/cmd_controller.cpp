@@ -11,12 +11,13 @@
 
 #include <arpa/inet.h>
 
-#include "any_skill.hpp"
+#include "any_skill_client.hpp"
 #include "args.hpp"
 #include "line_log.hpp"
 #include "incontact/port/remote_loop.hpp"
 #include "incontact/port/session.hpp"
 #include "incontact/port/skill_client.hpp"
+#include "incontact/port/skill_rate.hpp"
 #include "incontact/port/udp_transport.hpp"
 #include "incontact/port/wire_map.hpp"
 
@@ -75,43 +76,6 @@ void trace_row(incontact::cli::LineLog& trace, double t, const Session& s, const
   trace.write(row);
 }
 
-// The skill behind the session's two calls (port/session.hpp): the shared AnySkill. The
-// SkillStep's belief is reserved once for the largest model, so a step does not allocate.
-// Until the skill is seeded (or when it is not ready) it holds the mirrored pose with the
-// session's safe MON values.
-class AnySkillClient {
- public:
-  using Scalar = double;
-  AnySkillClient(incontact::cli::AnySkill& skill, const port::SessionConfig<double>& config) : skill_(skill) {
-    step_.belief.reserve(incontact::cli::kMaxStates);
-    hold_.stiffness = config.safe_stiffness;
-    hold_.damping = config.safe_damping;
-  }
-  void seed(const incontact::Pose<double>& mirrored) {
-    seeded_ = skill_.reset(mirrored);
-    hold_.pose = mirrored;
-  }
-  port::CartesianCommand<double> command(const port::Measurement<double>& m) {
-    skill_.step(m.pose, step_);
-    if (!seeded_ || (step_.status & incontact::step_status::not_ready) != 0) return hold_;
-    return port::cartesian_command<double>(step_);
-  }
-  std::uint8_t last_status() const { return step_.status; }
-  const incontact::cli::SkillStep& last_step() const { return step_; }
-  int belief_argmax() const {
-    std::size_t best = 0;
-    for (std::size_t i = 1; i < step_.belief.size(); ++i)
-      if (step_.belief[i] > step_.belief[best]) best = i;
-    return static_cast<int>(best);
-  }
-
- private:
-  incontact::cli::AnySkill& skill_;
-  incontact::cli::SkillStep step_;
-  port::CartesianCommand<double> hold_{};
-  bool seeded_ = false;
-};
-
 template <class Session, class Client>
 void print_status(incontact::cli::LineLog& log, double t, const Session& s, const Client& client) {
   const port::SessionCounters& c = s.counters();
@@ -138,8 +102,10 @@ int run_skill(const Request& rq) {
   config.limits.wrench_margin.head<3>().setConstant(rq.wrench_margin);
   config.limits.wrench_margin.tail<3>().setConstant(rq.wrench_margin / 10);
 
-  auto client = std::make_unique<AnySkillClient>(*skill, config);
-  auto session = std::make_unique<port::Session<AnySkillClient>>(*client, config);
+  auto client = std::make_unique<incontact::cli::AnySkillClient>(*skill, config);
+  // The skill steps at its model's period whatever the KRC's (port/skill_rate.hpp).
+  auto rate = std::make_unique<port::SkillRate<incontact::cli::AnySkillClient>>(*client, skill->period());
+  auto session = std::make_unique<port::Session<port::SkillRate<incontact::cli::AnySkillClient>>>(*rate, config);
   port::UdpTransport transport;
   port::UdpConfig udp = rq.udp;
   udp.receive_timeout_us = poll_timeout_us(session->period());
@@ -189,6 +155,8 @@ int run_skill(const Request& rq) {
     if (session->period() != polled_period) {  // the KRC's period: the watchdog looks at T/4
       polled_period = session->period();
       transport.set_receive_timeout(poll_timeout_us(polled_period));
+      log.write("controller: KRC period " + std::to_string(polled_period * 1e3) + " ms, the skill steps every " +
+                std::to_string(port::skill_decimation(skill->period(), polled_period)) + " periods");
     }
     if (r == port::ReceiveStatus::datagram) {
       last_datagram = now;
@@ -212,10 +180,10 @@ int run_skill(const Request& rq) {
   }
   const port::SessionCounters& c = session->counters();
   const port::LimitCounters& l = session->limit_counters();
-  std::printf("controller summary: accepted=%u replies=%u commanded=%u seeds=%u link_losses=%u duplicates=%u stale=%u "
+  std::printf("controller summary: accepted=%u replies=%u commanded=%u skill_steps=%u seeds=%u link_losses=%u duplicates=%u stale=%u "
               "rejected_size=%u rejected_packet_size=%u rejected_id=%u rejected_non_finite=%u rejected_frame=%u "
               "limit_non_finite=%u limit_stiffness=%u limit_damping=%u limit_rate=%u limit_wrench=%u limit_step=%u\n",
-              c.accepted, c.replies, c.cycles_commanded, c.seeds, c.link_losses, c.duplicates, c.stale,
+              c.accepted, c.replies, c.cycles_commanded, rate->skill_steps(), c.seeds, c.link_losses, c.duplicates, c.stale,
               c.rejected_size, c.rejected_packet_size, c.rejected_id, c.rejected_non_finite, c.rejected_frame,
               l.non_finite_held, l.stiffness_clamped, l.damping_clamped, l.stiffness_rate_limited, l.wrench_bounded,
               l.pose_step_limited);

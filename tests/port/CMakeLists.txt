@@ -3,6 +3,7 @@ incontact_add_test(test_port_codec SOURCES test_codec.cpp LIBS incontact::port L
 incontact_add_test(test_port_wire_map SOURCES test_wire_map.cpp LIBS incontact::port LABELS port)
 incontact_add_test(test_port_limits SOURCES test_limits.cpp LIBS incontact::port LABELS port)
 incontact_add_test(test_port_session SOURCES test_session.cpp LIBS incontact::port LABELS port)
+incontact_add_test(test_port_skill_rate SOURCES test_skill_rate.cpp LIBS incontact::port LABELS port)
 incontact_add_test(test_port_no_heap SOURCES test_no_heap.cpp LIBS incontact::port incontact_heap_counter LABELS "port;heap")
 incontact_add_test(test_port_udp SOURCES test_udp.cpp LIBS incontact::port LABELS port)
 
@@ -25,7 +26,7 @@ if(TARGET incontact_any_skill)
 endif()
 if(TARGET incontact_krc AND TARGET incontact)
   # Two real processes over loopback UDP (`incontact robot` and `incontact controller`).
-  incontact_add_test(test_port_end_to_end SOURCES test_end_to_end.cpp LABELS "port;slow")
+  incontact_add_test(test_port_end_to_end SOURCES test_end_to_end.cpp LIBS incontact_cli_support LABELS "port;slow")
   target_compile_definitions(test_port_end_to_end PRIVATE
     INCONTACT_CLI="$<TARGET_FILE:incontact>"
     INCONTACT_FIXTURE_MODEL="${PROJECT_SOURCE_DIR}/fixtures/models/button.model")

@@ -2,13 +2,10 @@
 // arm, button scene) and `incontact controller` (the remote side with the fixture skill,
 // fixtures/models/button.model). Asserts the FRI story read from both processes' summary
 // lines: handshake, commanding, bridging of losses, fallback + re-seed + restart after an
-// outage, no setpoint jump, and at 10 ms with eq. 12 integrated from the commanded x* that
-// the button clicks. Both processes ask for SCHED_FIFO (--rt-priority); docs/fri-port.md.
+// outage, no setpoint jump, and with eq. 12 integrated from the commanded x* that the button
+// clicks at 10 ms and is reached at 1 ms. Both processes ask for SCHED_FIFO (--rt-priority); docs/fri-port.md.
 #include <gtest/gtest.h>
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -19,60 +16,15 @@
 #include <string>
 #include <vector>
 
-extern char** environ;
+#include "process.hpp"
 
 namespace {
 
-struct Process {
-  pid_t pid = -1;
-  std::string out_path;
-};
-
-Process spawn(const std::vector<std::string>& args, const std::string& out_path) {
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  std::vector<char*> argv;
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  Process p;
-  p.out_path = out_path;
-  if (posix_spawn(&p.pid, argv[0], &actions, nullptr, argv.data(), environ) != 0) p.pid = -1;
-  posix_spawn_file_actions_destroy(&actions);
-  return p;
-}
-
-int wait_for(const Process& p) {
-  int status = 0;
-  if (p.pid < 0 || waitpid(p.pid, &status, 0) != p.pid) return -1;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-}
-
-std::string read_all(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// key=value pairs of the line starting with `prefix`.
-std::map<std::string, double> summary(const std::string& text, const std::string& prefix) {
-  std::map<std::string, double> values;
-  std::istringstream in(text);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.rfind(prefix, 0) != 0) continue;
-    std::istringstream words(line.substr(prefix.size()));
-    std::string word;
-    while (words >> word) {
-      const auto eq = word.find('=');
-      if (eq == std::string::npos) continue;
-      values[word.substr(0, eq)] = std::atof(word.substr(eq + 1).c_str());
-    }
-  }
-  return values;
-}
+using incontact::cli::Process;
+using incontact::cli::read_all;
+using incontact::cli::spawn;
+using incontact::cli::summary;
+using incontact::cli::wait_for;
 
 // CPU time the hypervisor took from this VM (/proc/stat "steal", all CPUs), ms; 0 on bare
 // metal. While it is stolen no guest process runs, whatever its priority.
@@ -176,13 +128,23 @@ TEST(EndToEnd, HandshakeThenCommandModeAt10msPressesTheButton) {
 
 // 1 kHz: the robot's loop holds its absolute deadlines; under SCHED_FIFO no stall reaches the
 // remote's watchdog (3 missed periods) even with the machine loaded, unless the hypervisor
-// takes the VM's CPUs (expect_link_held). The robot's timing line is printed either way.
-TEST(EndToEnd, HandshakeThenCommandModeAt1ms) {
-  const RunResult r = run("e2e_1ms", 49962, 1, {});
+// takes the VM's CPUs (expect_link_held). The robot's timing line is printed either way. The
+// 10 ms model steps on every 10th measurement (port/skill_rate.hpp).
+TEST(EndToEnd, HandshakeThenCommandModeAt1msReachesTheButton) {
+  const RunResult r = run("e2e_1ms", 49962, 1, {}, "commanded");
   expect_commanded_to_the_end(r);
   EXPECT_EQ(r.robot.at("fri_starts"), 1) << r.robot_log;
   EXPECT_EQ(r.robot.at("fallbacks"), 0) << r.robot_log;
   ASSERT_TRUE(r.timing.count("skipped")) << r.robot_log;
+  // The skill reaches the button and pushes it (2.46 mm of travel in every run so far: the
+  // click at 2.5 mm is missed; at 10 ms it travels 4.0 mm). Before the skill stepped at its
+  // model's period it ran ten times too fast here and never touched the button.
+  EXPECT_GT(r.robot.at("max_travel_mm"), 1.0) << r.robot_log;
+  std::printf("[ e2e_1ms ] clicks=%.0f max_travel_mm=%.3f\n", r.robot.at("clicks"), r.robot.at("max_travel_mm"));
+  // one skill step per 10 commanded cycles (the first of each ten steps the skill)
+  const double commanded = r.controller.at("commanded");
+  EXPECT_GE(r.controller.at("skill_steps") * 10, commanded) << r.controller_log;
+  EXPECT_LE(r.controller.at("skill_steps"), commanded / 10 + r.controller.at("seeds") + 1) << r.controller_log;
   expect_link_held(r, "e2e_1ms", true);
   expect_no_jump(r, 1);
 }

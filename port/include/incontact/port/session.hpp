@@ -27,6 +27,7 @@ struct Measurement {
   Vec6<Scalar> wrench = Vec6<Scalar>::Zero();  // tool on environment, base frame
   double time = 0;            // the session's clock, s
   double krc_time = 0;        // intf.timestamp, s
+  double period = 0.01;       // s, the KRC's measurement period T (Session::period)
 };
 
 enum class LinkState : std::uint8_t {
@@ -127,7 +128,8 @@ class Session {
     have_msr_ = true;
     last_valid_time_ = now;
 
-    const Measurement<Scalar> m = measurement(msr, now);
+    Measurement<Scalar> m = measurement(msr, now);
+    m.period = period_;
     const Mat3<Scalar> r_tcp = rotation_of<Scalar>(msr.data.msr_cart_pos);
     Command c;
     if (msr.intf.state == fri::State::cmd && ready_) {
