@@ -107,30 +107,51 @@ TEST(Limits, TargetNeverJumps) {
   EXPECT_EQ(limits.counters().pose_step_limited, 1u);
 }
 
-TEST(Limits, AHoldAtTheMeasuredPosePassesAtOnce) {
+TEST(Limits, ASetpointRunningAheadOfTheArmIsPulledBackToTheTrackingBound) {
   Limits<double> limits(config());
-  Cmd far = safe();
-  far.pose.position(2) -= 0.04;  // the last output: 4 cm below the arm
-  limits.reset(far);
-  Pose<double> measured = safe().pose;
-  Cmd hold = safe();  // the skill holds at the measured pose
-  limits.apply(hold, 0.01, &measured);
-  EXPECT_EQ(hold.pose.position, measured.position);
-  EXPECT_EQ(limits.counters().hold_accepted, 1u);
-  EXPECT_EQ(limits.counters().pose_step_limited, 0u);
-  // A target 2 mm from the arm is not a hold: it moves 2.5 mm per cycle at most from the last.
-  limits.reset(far);
-  Cmd near = safe();
-  near.pose.position(2) -= 0.002;
-  limits.apply(near, 0.01, &measured);
-  EXPECT_NEAR(near.pose.position(2), far.pose.position(2) + 0.25 * 0.01, 1e-12);
+  Pose<double> measured = safe().pose;  // the arm, blocked
+  Cmd last = safe();
+  last.pose.position(2) -= 0.0195;  // the last output: 19.5 mm below the arm
+  limits.reset(last);
+  Cmd ahead = last;
+  ahead.pose.position(2) -= 0.002;  // the skill walks on, 21.5 mm below
+  Eigen::Quaterniond turned(Eigen::AngleAxisd(0.25, Eigen::Vector3d::UnitY()));
+  ahead.pose.orientation << turned.w(), turned.x(), turned.y(), turned.z();
+  limits.apply(ahead, 0.01, &measured);
+  EXPECT_NEAR(ahead.pose.position(2), measured.position(2) - 0.02, 1e-12);  // tracking_distance_max
+  Eigen::Quaterniond out(ahead.pose.orientation(0), ahead.pose.orientation(1), ahead.pose.orientation(2),
+                         ahead.pose.orientation(3));
+  // 0.2 rad from the measured orientation; the step limit (0.01 rad per 10 ms from the last,
+  // identity) then applies as well
+  EXPECT_NEAR(out.angularDistance(Eigen::Quaterniond::Identity()), 0.01, 1e-9);
+  EXPECT_EQ(limits.counters().tracking_bounded, 1u);
   EXPECT_EQ(limits.counters().pose_step_limited, 1u);
-  // Without the measured pose, a hold is step-limited like any target.
-  limits.reset(far);
-  Cmd blind = safe();
+  // Without the measured pose there is no bound: only the step limit.
+  limits.reset(last);
+  Cmd blind = last;
+  blind.pose.position(2) -= 0.002;
   limits.apply(blind, 0.01);
-  EXPECT_NEAR(blind.pose.position(2), far.pose.position(2) + 0.25 * 0.01, 1e-12);
-  EXPECT_EQ(limits.counters().pose_step_limited, 2u);
+  EXPECT_NEAR(blind.pose.position(2), last.pose.position(2) - 0.002, 1e-12);
+  EXPECT_EQ(limits.counters().tracking_bounded, 1u);
+}
+
+TEST(Limits, AHoldAtTheArmMovesThereNoFasterThanTheStepLimit) {
+  // The KRC refuses a jumping setpoint (fri-lwr4.md), so a hold at the measured pose walks
+  // there from the last target; the tracking bound keeps that walk short (8 cycles at most).
+  Limits<double> limits(config());
+  Cmd last = safe();
+  last.pose.position(2) -= 0.019;
+  limits.reset(last);
+  const Pose<double> measured = safe().pose;
+  int cycles = 0;
+  Cmd hold;
+  do {
+    hold = safe();
+    limits.apply(hold, 0.01, &measured);
+    ++cycles;
+  } while (hold.pose.position != measured.position && cycles < 100);
+  EXPECT_EQ(cycles, 8);  // 19 mm at 2.5 mm per 10 ms
+  EXPECT_EQ(limits.counters().pose_step_limited, 7u);
 }
 
 TEST(Limits, TheWrenchEnvelopeIsTheRangeOfTheStatesMeanForce) {

@@ -42,11 +42,12 @@ struct LimitsConfig {
   // Largest commanded target motion per second: no jump in the setpoint.
   Scalar linear_speed_max = Scalar(0.25);   // m/s
   Scalar angular_speed_max = Scalar(1.0);   // rad/s
-  // A setpoint this close to the measured pose asks the arm to stay where it is (the skill's
-  // hold): it is sent at once, without the step limit, which would otherwise keep a stale
-  // target far from the arm (and the spring force towards it) for many cycles.
-  Scalar hold_distance = Scalar(0.001);  // m
-  Scalar hold_angle = Scalar(0.01);      // rad
+  // Largest distance of the setpoint from the measured pose (the spring's stretch): a target
+  // that runs ahead of a blocked arm (eq. 12-13 integrated from x*, q*) is pulled back to this
+  // radius, so the stiffness never winds up a large force, and a later hold at the arm's pose
+  // stays within the step limit's reach (the KRC refuses a jumping setpoint).
+  Scalar tracking_distance_max = Scalar(0.02);  // m
+  Scalar tracking_angle_max = Scalar(0.2);      // rad
 };
 
 struct LimitCounters {
@@ -56,7 +57,7 @@ struct LimitCounters {
   std::uint32_t stiffness_rate_limited = 0;
   std::uint32_t wrench_bounded = 0;
   std::uint32_t pose_step_limited = 0;
-  std::uint32_t hold_accepted = 0;  // a hold at the measured pose sent without the step limit
+  std::uint32_t tracking_bounded = 0;  // setpoint pulled back towards the measured pose
 };
 
 template <typename Scalar>
@@ -71,8 +72,8 @@ class Limits {
   // Starts from a known safe command (what was sent last, e.g. the MON mirror).
   void reset(const CartesianCommand<Scalar>& held) { last_ = held; }
 
-  // Limits `c` in place relative to the previous output, dt seconds ago; `measured` (the
-  // pose the command was computed from) lets a hold at the arm's pose through at once.
+  // Limits `c` in place relative to the previous output, dt seconds ago, and, given the pose
+  // the command was computed from, to the tracking bound around it.
   void apply(CartesianCommand<Scalar>& c, Scalar dt, const Pose<Scalar>* measured = nullptr) {
     if (!all_finite(c)) {  // hold the last valid command
       ++counters_.non_finite_held;
@@ -88,11 +89,8 @@ class Limits {
     const Vec6<Scalar> wrench_low = config_.wrench_min - config_.wrench_margin;
     const Vec6<Scalar> wrench_high = config_.wrench_max + config_.wrench_margin;
     if (clamp(c.wrench, wrench_low, wrench_high)) ++counters_.wrench_bounded;
-    if (measured != nullptr && at_pose(c.pose, *measured)) {
-      if (!at_pose(c.pose, last_.pose)) ++counters_.hold_accepted;
-    } else if (limit_pose_step(c.pose, dt)) {
-      ++counters_.pose_step_limited;
-    }
+    if (measured != nullptr && bound_tracking(c.pose, *measured)) ++counters_.tracking_bounded;
+    if (limit_pose_step(c.pose, dt)) ++counters_.pose_step_limited;
     last_ = c;
   }
 
@@ -104,34 +102,36 @@ class Limits {
     return changed;
   }
 
-  bool at_pose(const Pose<Scalar>& a, const Pose<Scalar>& b) const {
-    if ((a.position - b.position).norm() > config_.hold_distance) return false;
-    const Scalar dot = std::fabs(a.orientation.normalized().dot(b.orientation.normalized()));
-    return Scalar(2) * std::acos(dot < Scalar(1) ? dot : Scalar(1)) <= config_.hold_angle;
+  // Moves `pose` onto the tracking bound around `measured` if it lies beyond it.
+  bool bound_tracking(Pose<Scalar>& pose, const Pose<Scalar>& measured) const {
+    return move_within(measured, pose, config_.tracking_distance_max, config_.tracking_angle_max);
   }
 
   bool limit_pose_step(Pose<Scalar>& pose, Scalar dt) {
-    bool limited = false;
-    const Vec3<Scalar> delta = pose.position - last_.pose.position;
-    const Scalar max_step = config_.linear_speed_max * dt;
-    const Scalar distance = delta.norm();
-    if (distance > max_step) {
-      pose.position = last_.pose.position + delta * (max_step / distance);
-      limited = true;
+    return move_within(last_.pose, pose, config_.linear_speed_max * dt, config_.angular_speed_max * dt);
+  }
+
+  // Pulls `pose` towards `from` until it is within `distance` (m) and `angle` (rad) of it.
+  static bool move_within(const Pose<Scalar>& from, Pose<Scalar>& pose, Scalar distance, Scalar angle) {
+    bool moved = false;
+    const Vec3<Scalar> delta = pose.position - from.position;
+    const Scalar norm = delta.norm();
+    if (norm > distance) {
+      pose.position = from.position + delta * (distance / norm);
+      moved = true;
     }
-    const Vec<Scalar, 4>& a = last_.pose.orientation;
-    Eigen::Quaternion<Scalar> from(a(0), a(1), a(2), a(3));
-    Eigen::Quaternion<Scalar> to(pose.orientation(0), pose.orientation(1), pose.orientation(2), pose.orientation(3));
-    from.normalize();
-    to.normalize();
-    const Scalar angle = from.angularDistance(to);
-    const Scalar max_angle = config_.angular_speed_max * dt;
-    if (angle > max_angle) {
-      const Eigen::Quaternion<Scalar> q = from.slerp(max_angle / angle, to);
+    const Vec<Scalar, 4>& a = from.orientation;
+    Eigen::Quaternion<Scalar> qa(a(0), a(1), a(2), a(3));
+    Eigen::Quaternion<Scalar> qb(pose.orientation(0), pose.orientation(1), pose.orientation(2), pose.orientation(3));
+    qa.normalize();
+    qb.normalize();
+    const Scalar between = qa.angularDistance(qb);
+    if (between > angle) {
+      const Eigen::Quaternion<Scalar> q = qa.slerp(angle / between, qb);
       pose.orientation = Vec<Scalar, 4>(q.w(), q.x(), q.y(), q.z());
-      limited = true;
+      moved = true;
     }
-    return limited;
+    return moved;
   }
 
   LimitsConfig<Scalar> config_;
