@@ -13,7 +13,7 @@ foreach(src ${command_sources})
 endforeach()
 configure_file(commands.inc.in ${CMAKE_CURRENT_BINARY_DIR}/commands.inc @ONLY)
 
-add_library(incontact_cli_support STATIC args.cpp csv.cpp)
+add_library(incontact_cli_support STATIC args.cpp csv.cpp process.cpp)
 target_include_directories(incontact_cli_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(incontact_cli_support PUBLIC incontact::core PRIVATE incontact_warnings)
 
@@ -40,6 +40,10 @@ configure_file(${CMAKE_CURRENT_BINARY_DIR}/any_skill_factories.inc.tmp ${CMAKE_C
 add_library(incontact_any_skill STATIC any_skill.cpp ${skill_sources})
 target_include_directories(incontact_any_skill PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(incontact_any_skill PUBLIC incontact::core PRIVATE incontact::port incontact_warnings)
+# The 40 units share their headers; parsing Eigen and the core once saves about a minute of
+# the demo's from-scratch build on 2 cores.
+target_precompile_headers(incontact_any_skill PRIVATE <memory> any_skill.hpp <incontact/model_file.hpp>
+                          <incontact/port/skill_client.hpp>)
 
 add_executable(incontact main.cpp ${command_sources})
 target_include_directories(incontact PRIVATE ${CMAKE_CURRENT_BINARY_DIR})

@@ -14,6 +14,7 @@
 #include "any_skill.hpp"
 #include "args.hpp"
 #include "incontact/experiment/closed_loop.hpp"
+#include "incontact/experiment/fri_loop.hpp"
 #include "incontact/experiment/metrics.hpp"
 
 extern const incontact::cli::Command incontact_cmd_train;
@@ -81,7 +82,19 @@ struct Result {
   double extreme = 0;       // button: max travel (mm); handle: max lever angle (deg)
   int lost_track_ticks = 0;
   std::string trace;
+  // The same run through the FRI path (--fri): robot process, remote side over UDP.
+  bool fri_run = false;
+  bool fri_completed = false, fri_success = false;
+  ex::Errors fri_errors;
+  ex::FriOutcome fri;
+  std::string fri_error;
 };
+
+std::string self_executable() {
+  std::error_code ec;
+  const fs::path p = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string() : p.string();
+}
 
 std::vector<std::string> demo_files(const std::string& dir) {
   std::vector<std::string> files;
@@ -116,7 +129,7 @@ void write_table_csv(const std::string& path, const std::vector<Result>& results
 }
 
 void write_report(const std::string& path, bool button, int states, int demos, int ticks, double period,
-                  const std::vector<Result>& results, bool plots) {
+                  const std::vector<Result>& results, bool plots, int fri_period_ms) {
   std::ofstream f(path);
   char line[1024];
   f << "# " << (button ? "Button" : "Handle") << " experiment (simulation)\n\n";
@@ -186,6 +199,34 @@ void write_report(const std::string& path, bool button, int states, int demos, i
     }
     f << "\n";
   }
+  bool any_fri = false;
+  for (const Result& r : results) any_fri = any_fri || r.fri_run;
+  if (any_fri) {
+    f << "## The FRI path (real time, two processes over loopback UDP)\n\n";
+    f << "Each run again with `incontact robot` as its own process and this one as the remote side "
+         "(port::Session, port::SkillRate, the same limits), friOpen(" << fri_period_ms << " ms). RMSE from the "
+         "measurement datagrams (float on the wire), one row per skill step.\n\n";
+    f << "| condition | variant | lockstep: " << (button ? "pressed" : "stop") << " | FRI: " << (button ? "pressed" : "stop")
+      << " | same outcome | FRI position (m) | FRI orientation (deg) | FRI force (N) | FRI " << (button ? "max travel (mm)" : "max angle (deg)")
+      << " | link losses |\n";
+    f << "|---|---|---|---|---|---|---|---|---|---|\n";
+    int same = 0, runs = 0;
+    for (const Result& r : results) {
+      if (!r.fri_run) continue;
+      ++runs;
+      same += r.fri_success == r.success ? 1 : 0;
+      std::snprintf(line, sizeof line, "| %s | %s | %s | %s%s | %s | %.4f | %.3f | %.3f | %.2f | %u |\n", r.condition->name,
+                    r.variant->name, yes_no(r.success), yes_no(r.fri_success), r.fri_completed ? "" : " (stopped: see below)",
+                    yes_no(r.fri_success == r.success), r.fri_errors.position, r.fri_errors.orientation, r.fri_errors.force,
+                    button ? r.fri.max_travel * 1e3 : r.fri.max_lever_angle * 180.0 / 3.14159265358979323846,
+                    r.fri.link_losses);
+      f << line;
+    }
+    f << "\nSame task outcome in " << same << " of " << runs << " runs.\n\n";
+    for (const Result& r : results) {
+      if (r.fri_run && !r.fri_completed) f << "- FRI " << r.condition->name << " / " << r.variant->name << ": " << r.fri_error << "\n";
+    }
+  }
   if (plots) {
     f << "## Figures\n\n";
     if (button) {
@@ -215,7 +256,8 @@ int run(int argc, char** argv) {
   }
   Args args;
   if (!args.parse(self(), argc, argv,
-                  {{"demos", true}, {"out", true}, {"model", true}, {"plots", true}, {"no-plots", false}, {"quiet", false}}))
+                  {{"demos", true}, {"out", true}, {"model", true}, {"plots", true}, {"no-plots", false}, {"quiet", false},
+                   {"fri", false}, {"period-ms", true}}))
     return incontact::cli::kExitUsage;
   if (args.help()) return 0;
   if (name != "button" && name != "handle") return usage_error(self(), "name the experiment: button or handle");
@@ -224,6 +266,15 @@ int run(int argc, char** argv) {
   const std::string demos_dir = args.get("demos", std::string("fixtures/demos/") + name);
   const std::string out = args.get("out", std::string("out/experiment-") + name);
   const bool quiet = args.has("quiet");
+  const bool fri = args.has("fri");
+  long fri_period_ms = 10;
+  if (!args.get_int(self(), "period-ms", 10, fri_period_ms)) return incontact::cli::kExitUsage;
+  if (fri_period_ms < 1 || fri_period_ms > 100) return usage_error(self(), "--period-ms must be 1..100 (friOpen)");
+  const std::string cli = fri ? self_executable() : std::string();
+  if (fri && cli.empty()) {
+    std::fprintf(stderr, "incontact experiment: --fri: cannot find this executable (/proc/self/exe)\n");
+    return 1;
+  }
   std::error_code ec;
   fs::create_directories(out + "/traces", ec);
   if (ec) {
@@ -303,6 +354,23 @@ int run(int argc, char** argv) {
         std::fprintf(stderr, "incontact experiment: %s\n", error.c_str());
         return 1;
       }
+      if (fri) {
+        ex::FriSettings fs_settings;
+        fs_settings.cli = cli;
+        fs_settings.scene = name;
+        fs_settings.z_offset = cond.z_offset;
+        fs_settings.period_ms = static_cast<int>(fri_period_ms);
+        fs_settings.robot_log = out + "/traces/" + cond.name + "_" + v.name + "_fri_robot.log";
+        std::vector<ex::TraceRow> fri_rows;
+        r.fri_run = true;
+        r.fri_completed = ex::run_fri_loop(*skill, settings, fs_settings, fri_rows, r.fri, r.fri_error);
+        r.fri_errors = ex::reproduction_errors(fri_rows, demos);
+        r.fri_success = button ? r.fri.clicks > 0 : r.fri.reached_stop;
+        if (!ex::write_trace_csv(out + "/traces/" + cond.name + "_" + v.name + "_fri.csv", fri_rows, error)) {
+          std::fprintf(stderr, "incontact experiment: %s\n", error.c_str());
+          return 1;
+        }
+      }
       ++done;
       if (!quiet) {
         std::printf("[experiment %2d/%d] condition %-6s variant %-9s  position %.4f m  orientation %.3f deg  force "
@@ -310,6 +378,16 @@ int run(int argc, char** argv) {
                     done, total, cond.name, v.name, r.errors.position, r.errors.orientation, r.errors.force,
                     button ? (r.success ? "pressed" : "not pressed") : (r.success ? "reached the stop" : "no stop"),
                     r.completed ? "" : (" (stopped: " + r.error + ")").c_str());
+        std::fflush(stdout);
+      }
+      if (!quiet && fri) {  // after the lockstep line
+        const char* outcome = button ? (r.fri_success ? "pressed" : "not pressed")
+                                     : (r.fri_success ? "reached the stop" : "no stop");
+        std::printf("[experiment %2d/%d] condition %-6s variant %-9s  FRI path: position %.4f m  orientation %.3f deg  "
+                    "force %.3f N  %s (%s)%s\n",
+                    done, total, cond.name, v.name, r.fri_errors.position, r.fri_errors.orientation, r.fri_errors.force,
+                    outcome, r.fri_success == r.success ? "as in lockstep" : "NOT as in lockstep",
+                    r.fri_completed ? "" : (" (stopped: " + r.fri_error + ")").c_str());
         std::fflush(stdout);
       }
       results.push_back(r);
@@ -333,7 +411,8 @@ int run(int argc, char** argv) {
       }
     }
   }
-  write_report(out + "/REPORT.md", button, states, static_cast<int>(files.size()), ticks, period, results, plots);
+  write_report(out + "/REPORT.md", button, states, static_cast<int>(files.size()), ticks, period, results, plots,
+               static_cast<int>(fri_period_ms));
   std::printf("\n%-7s %-9s %12s %12s %10s  %s\n", "cond", "variant", "position m", "orient deg", "force N",
               button ? "pressed (paper)" : "stop (paper)");
   for (const Result& r : results) {
@@ -358,6 +437,10 @@ extern const incontact::cli::Command incontact_cmd_experiment = {
     "  --plots PATH    plotting script (default toolchain/report/plots.py)\n"
     "  --no-plots      tables and REPORT.md only\n"
     "  --quiet         no progress lines\n"
+    "  --fri           also run each condition through the FRI path in real time: `incontact robot`\n"
+    "                  as its own process, this one the remote side over loopback UDP; REPORT.md\n"
+    "                  compares the outcomes\n"
+    "  --period-ms T   friOpen period of the FRI path, 1..100 ms (default 10)\n"
     "Each condition runs in four variants: paper (segment-end belief, separate conditioning, x*\n"
     "from the measured x), commanded (x* from the last x*), occupancy and joint (both with x*\n"
     "from x*). Commands pass the board's limits (port/limits.hpp). See docs/experiments.md.\n",

@@ -114,10 +114,11 @@ int run(int argc, char** argv) {
       krc::run_simulated_robot(config, link, [&log](const std::string& line) { log.write("robot: " + line); });
   log.stop();
   std::printf("robot summary: completed=%d fri_starts=%d fallbacks=%u refused=%u clicks=%d max_travel_mm=%.3f "
-              "max_setpoint_step_mm=%.3f max_tcp_speed=%.4f cmd_time=%.2f sent=%u answered=%u late=%u misses=%u "
-              "dropped=%u delayed=%u duplicated=%u reordered=%u outage=%u sim_error=\"%s\"\n",
+              "max_lever_deg=%.3f reached_stop=%d max_setpoint_step_mm=%.3f max_tcp_speed=%.4f cmd_time=%.2f sent=%u answered=%u late=%u "
+              "misses=%u dropped=%u delayed=%u duplicated=%u reordered=%u outage=%u sim_error=\"%s\"\n",
               r.completed ? 1 : 0, r.fri_starts, r.events.fallbacks, r.events.fri_start_refused, r.clicks,
-              r.max_travel * 1e3, r.max_setpoint_step * 1e3, r.max_tcp_speed, r.cmd_time, r.events.sent,
+              r.max_travel * 1e3, r.max_lever_angle * 180.0 / 3.14159265358979323846, r.reached_stop ? 1 : 0,
+              r.max_setpoint_step * 1e3, r.max_tcp_speed, r.cmd_time, r.events.sent,
               r.events.answered, r.events.late, r.misses, r.faults.dropped, r.faults.delayed, r.faults.duplicated,
               r.faults.reordered, r.faults.outage, r.sim_error.c_str());
   const krc::LoopTiming& t = r.timing;

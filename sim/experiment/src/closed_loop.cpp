@@ -5,7 +5,14 @@
 #include <cstdio>
 #include <fstream>
 
+#include "incontact/port/skill_client.hpp"
+
 namespace incontact::experiment {
+
+void apply_feed(const LoopSettings& settings, port::CartesianCommand<double>& command) {
+  if (settings.feed == Feed::pose_only) command.wrench.setZero();
+  if (settings.feed != Feed::full) command.stiffness = settings.constant_stiffness;
+}
 
 bool run_closed_loop(cli::AnySkill& skill, const sim::SimulationConfig& config, const LoopSettings& settings,
                      std::vector<TraceRow>& rows, std::string& error) {
@@ -41,23 +48,13 @@ bool run_closed_loop(cli::AnySkill& skill, const sim::SimulationConfig& config, 
     row.measured_wrench = simulation.tool_wrench();
     row.scene = simulation.scene_state();
     skill.step(row.measured, step);
-    row.command.pose.position = step.position;
-    row.command.pose.orientation = step.orientation;
-    row.command.damping = step.damping;
-    row.command.wrench = settings.feed == Feed::pose_only ? sim::Vec6::Zero() : sim::Vec6(step.wrench);
-    row.command.stiffness = settings.feed == Feed::full ? sim::Vec6(step.stiffness) : settings.constant_stiffness;
-    if (settings.apply_limits) {
-      port::CartesianCommand<double> c;
-      c.pose = row.command.pose;
-      c.wrench = row.command.wrench;
-      c.stiffness = row.command.stiffness;
-      c.damping = row.command.damping;
-      limits.apply(c, skill.period(), &row.measured);
-      row.command.pose = c.pose;
-      row.command.wrench = c.wrench;
-      row.command.stiffness = c.stiffness;
-      row.command.damping = c.damping;
-    }
+    port::CartesianCommand<double> c = port::cartesian_command<double>(step);
+    apply_feed(settings, c);
+    if (settings.apply_limits) limits.apply(c, skill.period(), &row.measured);
+    row.command.pose = c.pose;
+    row.command.wrench = c.wrench;
+    row.command.stiffness = c.stiffness;
+    row.command.damping = c.damping;
     row.belief = step.belief;
     row.status = step.status;
     rows.push_back(row);

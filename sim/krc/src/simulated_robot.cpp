@@ -226,6 +226,8 @@ RobotReport run_simulated_robot(const RobotConfig& config, port::UdpTransport& l
     report.max_tcp_speed = std::max(report.max_tcp_speed, simulation.tcp_twist().head<3>().norm());
     report.max_travel = std::max(report.max_travel, simulation.scene_state().button_travel);
     report.clicks = simulation.scene_state().click_count;
+    report.max_lever_angle = std::max(report.max_lever_angle, simulation.scene_state().lever_angle);
+    report.reached_stop = simulation.scene_state().reached_stop;
     work_time += port::monotonic_seconds() - outcome_start;
     work.push_back(work_time);
 

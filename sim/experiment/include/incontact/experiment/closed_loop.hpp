@@ -30,6 +30,9 @@ struct LoopSettings {
   port::LimitsConfig<double> limits;
 };
 
+// What of the skill's command the condition sends (settings.feed), in place.
+void apply_feed(const LoopSettings& settings, port::CartesianCommand<double>& command);
+
 // One command period: what was measured at its start and what was commanded from it.
 struct TraceRow {
   double t = 0;

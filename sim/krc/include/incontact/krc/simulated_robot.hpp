@@ -47,6 +47,8 @@ struct RobotReport {
   int fri_starts = 0;
   int clicks = 0;
   double max_travel = 0;         // m, deepest button travel
+  double max_lever_angle = 0;    // rad, the handle's largest turn
+  bool reached_stop = false;     // the lever has been at its stop
   double max_setpoint_step = 0;  // m, largest change of the applied setpoint between cycles
   double max_tcp_speed = 0;      // m/s
   double cmd_time = 0;           // s spent in CMD
