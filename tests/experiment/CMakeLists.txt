@@ -18,4 +18,10 @@ if(TARGET incontact)
     INCONTACT_CLI="$<TARGET_FILE:incontact>"
     SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/scratch")
+  # The FRI path: `incontact robot` as a second process, over loopback UDP, in real time.
+  incontact_add_test(test_experiment_fri SOURCES test_experiment_fri.cpp LIBS incontact_experiment
+                     LABELS "experiment;slow")
+  add_dependencies(test_experiment_fri incontact)
+  target_compile_definitions(test_experiment_fri PRIVATE INCONTACT_CLI="$<TARGET_FILE:incontact>"
+                             SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

@@ -1,0 +1,79 @@
+// The closed loop through the FRI path (sim/experiment/fri_loop.hpp): `incontact robot` as its
+// own process, this test the remote side over loopback UDP. Condition 3 with x* from x*
+// (the variant that presses) gives the lockstep loop's outcome, one trace row per skill step.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <string>
+
+#include "incontact/experiment/closed_loop.hpp"
+#include "incontact/experiment/fri_loop.hpp"
+#include "incontact/experiment/metrics.hpp"
+
+namespace ex = incontact::experiment;
+namespace sim = incontact::sim;
+
+namespace {
+const std::string kModel = std::string(SOURCE_DIR) + "/fixtures/golden/experiments/button/button.model";
+
+std::unique_ptr<incontact::cli::AnySkill> commanded_skill() {
+  incontact::SkillOptions options;
+  options.position_integration = incontact::PositionIntegration::commanded;
+  std::string error;
+  auto skill = incontact::cli::load_skill(kModel, options, error);
+  EXPECT_TRUE(skill) << error;
+  return skill;
+}
+
+ex::LoopSettings condition_3(const incontact::cli::AnySkill& skill) {
+  ex::LoopSettings settings;
+  settings.feed = ex::Feed::full;
+  settings.ticks = 500;
+  skill.wrench_envelope(settings.limits.wrench_min, settings.limits.wrench_max);
+  return settings;
+}
+}  // namespace
+
+TEST(ExperimentFri, ConditionThreeThroughTheFriPathPressesAsInLockstep) {
+  auto skill = commanded_skill();
+  ASSERT_TRUE(skill);
+  const ex::LoopSettings settings = condition_3(*skill);
+  std::string error;
+
+  sim::SimulationConfig config;
+  config.scene = sim::SceneConfig::button_scene(0.0);
+  std::vector<ex::TraceRow> lockstep;
+  ASSERT_TRUE(ex::run_closed_loop(*skill, config, settings, lockstep, error)) << error;
+  int lockstep_clicks = 0;
+  for (const ex::TraceRow& r : lockstep) lockstep_clicks = std::max(lockstep_clicks, r.scene.click_count);
+
+  ex::FriSettings fri;
+  fri.cli = INCONTACT_CLI;
+  fri.robot_log = ::testing::TempDir() + "experiment_fri_robot.log";
+  std::vector<ex::TraceRow> rows;
+  ex::FriOutcome outcome;
+  ASSERT_TRUE(ex::run_fri_loop(*skill, settings, fri, rows, outcome, error)) << error;
+  EXPECT_TRUE(outcome.completed);
+  EXPECT_EQ(outcome.fri_starts, 1);
+  EXPECT_EQ(outcome.fallbacks, 0);
+  EXPECT_EQ(lockstep_clicks, 1);
+  EXPECT_EQ(outcome.clicks, lockstep_clicks);
+  EXPECT_GT(outcome.max_travel, 0.0025);
+  // one row per skill step in CMD (the run lasts the ticks; a cycle or two at the edges)
+  EXPECT_NEAR(static_cast<double>(rows.size()), settings.ticks, 3);
+  EXPECT_EQ(outcome.skill_steps, outcome.cycles_commanded);  // 10 ms: every measurement
+  // The two paths follow the same demonstrations about as closely (float on the wire, and a
+  // real-time run's timing): within 5 mm and 1 N of RMSE.
+  std::vector<ex::DemoTrace> demos;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(SOURCE_DIR) + "/fixtures/demos/button")) {
+    if (e.path().extension() != ".csv") continue;
+    demos.emplace_back();
+    ASSERT_TRUE(ex::read_demo(e.path().string(), demos.back(), error)) << error;
+  }
+  ASSERT_FALSE(demos.empty());
+  const ex::Errors a = ex::reproduction_errors(lockstep, demos);
+  const ex::Errors b = ex::reproduction_errors(rows, demos);
+  EXPECT_NEAR(a.position, b.position, 0.005);
+  EXPECT_NEAR(a.force, b.force, 1.0);
+}
