@@ -88,6 +88,37 @@ TEST(Gmr, MatchesTheConditionalGaussianFormula) {
   check_gmr_against_conditionals<W3>(9);
 }
 
+// The bounded offsets (gmr.hpp, SkillOptions::conditioning_radius): inside the radius of every
+// state nothing changes; far outside, each state's term is the one at its radius along the same
+// ray, so the output no longer grows with the distance.
+TEST(Gmr, BoundedOffsetsChangeNothingInsideAndStopGrowingOutside) {
+  test::Rng rng(4);
+  const Model<D4> m = test::random_model<D4>(rng, 30);
+  PreparedModel<D4> p;
+  ASSERT_TRUE(prepare(m, p).ok());
+  Vec<double, D4::N> h = Vec<double, D4::N>::Zero();
+  h(2) = 1.0;  // one state: its term alone
+  Vec<double, kPoseDim> at_mean = p.pose_mean.col(2);
+  Vec<double, kPoseDim> direction;
+  direction << 1, -2, 0.5, 0, 0, 0, 0;
+  const double d2_unit = mahalanobis_squared_inverse_diagonal<double, kPoseDim>(
+      p.pose_cholesky[2], Vec<double, kPoseDim>(at_mean + direction), p.pose_mean.col(2));
+  const Vec<double, kPoseDim> one_sd = direction / std::sqrt(d2_unit);  // 1 standard deviation away
+  const Vec<double, kPoseDim> inside = at_mean + 2.0 * one_sd;
+  const GmrOutput<D4> free_in = regress(p, h, inside, Conditioning::separate);
+  const GmrOutput<D4> bound_in = regress(p, h, inside, Conditioning::separate, 3.0);
+  EXPECT_EQ(free_in.force, bound_in.force);
+  EXPECT_EQ(free_in.velocity, bound_in.velocity);
+  const GmrOutput<D4> at_radius = regress(p, h, Vec<double, kPoseDim>(at_mean + 3.0 * one_sd), Conditioning::separate);
+  const GmrOutput<D4> far = regress(p, h, Vec<double, kPoseDim>(at_mean + 50.0 * one_sd), Conditioning::separate, 3.0);
+  EXPECT_LE((far.force - at_radius.force).norm(), 1e-9 * (1 + at_radius.force.norm()));
+  EXPECT_LE((far.velocity - at_radius.velocity).norm(), 1e-9 * (1 + at_radius.velocity.norm()));
+  // unbounded, the far pose extrapolates ~50/3 times the offset term
+  const GmrOutput<D4> far_free = regress(p, h, Vec<double, kPoseDim>(at_mean + 50.0 * one_sd), Conditioning::separate);
+  const double term_at_radius = (at_radius.force - p.force_mean.col(2)).norm();
+  EXPECT_NEAR((far_free.force - p.force_mean.col(2)).norm(), term_at_radius * 50.0 / 3.0, 1e-6 * term_at_radius * 17);
+}
+
 TEST(PoseIntegration, ConstantRotationMatchesTheClosedForm) {
   // qdot = 1/2 omega (x) q for a constant omega: after n steps q = exp(n tau omega / 2) (x) q0.
   const Vec<double, 3> omega(0.3, -0.2, 0.5);

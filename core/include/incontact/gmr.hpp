@@ -2,6 +2,7 @@
 // pose (eq. 9-11), with the gains precomputed in PreparedModel.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 
 #include "incontact/prepared_model.hpp"
@@ -19,16 +20,25 @@ struct GmrOutput {
   Vec<typename Spec::Scalar, Spec::ForceDim> force;         // f*      (eq. 11)
 };
 
+// offset_radius > 0 bounds each state's conditioning offset [x - mu_x; q - mu_q] to that many
+// standard deviations of its pose marginal (Mahalanobis distance, the same as eq. 7's), keeping
+// its direction: a linear regression fitted to millimetres of data is not extrapolated
+// centimetres beyond it (an extension, docs/method.md). 0: eq. 9-11 as printed.
 template <class Spec>
 GmrOutput<Spec> regress(const PreparedModel<Spec>& p, const Vec<typename Spec::Scalar, Spec::N>& h,
-                        const Vec<typename Spec::Scalar, kPoseDim>& pose, Conditioning conditioning) {
+                        const Vec<typename Spec::Scalar, kPoseDim>& pose, Conditioning conditioning,
+                        typename Spec::Scalar offset_radius = typename Spec::Scalar(0)) {
   using Scalar = typename Spec::Scalar;
   GmrOutput<Spec> out;
   out.velocity.setZero();
   out.orientation_rate.setZero();
   out.force.setZero();
   for (int i = 0; i < Spec::N; ++i) {
-    const Vec<Scalar, kPoseDim> dz = pose - p.pose_mean.col(i);
+    Vec<Scalar, kPoseDim> dz = pose - p.pose_mean.col(i);
+    if (offset_radius > Scalar(0)) {
+      const Scalar d2 = mahalanobis_squared_inverse_diagonal<Scalar, kPoseDim>(p.pose_cholesky[i], pose, p.pose_mean.col(i));
+      if (d2 > offset_radius * offset_radius) dz *= offset_radius / std::sqrt(d2);
+    }
     const Vec<Scalar, 3> dx = dz.template head<3>();
     const Vec<Scalar, 4> dq = dz.template tail<4>();
     if (conditioning == Conditioning::separate) {

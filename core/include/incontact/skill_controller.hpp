@@ -36,6 +36,9 @@ struct SkillOptions {
   InitialSegment initial_segment = InitialSegment::standard;
   StiffnessLaw stiffness_law = StiffnessLaw::compliant_in_contact;
   PositionIntegration position_integration = PositionIntegration::measured;
+  // > 0: GMR's conditioning offsets bounded to this many standard deviations of each state's
+  // pose marginal (gmr.hpp, an extension); 0: eq. 9-11 as printed.
+  double conditioning_radius = 0;
   // Lost track when the smallest squared Mahalanobis distance of the pose to any state's
   // pose marginal exceeds this (7 degrees of freedom; 1e3 is about 30 standard deviations).
   double lost_track_mahalanobis_squared = 1e3;
@@ -115,7 +118,8 @@ class SkillController {
     if (!filter_.belief(options_.belief, belief_)) status |= step_status::belief_held;
 
     // Regression of velocity, quaternion rate and force (eq. 9-11).
-    const GmrOutput<Spec> out = regress(model_, belief_, pose, options_.conditioning);
+    const GmrOutput<Spec> out =
+        regress(model_, belief_, pose, options_.conditioning, static_cast<Scalar>(options_.conditioning_radius));
 
     // Commanded pose: x* from the measured or the last commanded x (eq. 12), q* from the
     // commanded q* (eq. 13).
