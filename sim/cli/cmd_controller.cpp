@@ -195,7 +195,7 @@ int run(int argc, char** argv) {
   if (!args.parse(self(), argc, argv,
                   {{"model", true}, {"port", true}, {"bind", true}, {"duration", true}, {"idle-exit", true},
                    {"status-period", true}, {"wrench-margin", true}, {"integrate", true}, {"trace", true},
-                   {"rt-priority", true}})) {
+                   {"rt-priority", true}, {"conditioning-radius", true}})) {
     return incontact::cli::kExitUsage;
   }
   if (args.help()) return 0;
@@ -227,6 +227,10 @@ int run(int argc, char** argv) {
   } else if (integrate != "measured") {
     return usage_error(self(), "--integrate takes measured or commanded");
   }
+  if (!args.get_double(self(), "conditioning-radius", 0.0, rq.options.conditioning_radius)) {
+    return incontact::cli::kExitUsage;
+  }
+  if (!(rq.options.conditioning_radius >= 0)) return usage_error(self(), "--conditioning-radius must not be negative");
   return run_skill(rq);
 }
 
@@ -236,7 +240,7 @@ extern const Command incontact_cmd_controller = {
     "controller", "the FRI remote side: answer a KRC (or `incontact robot`) with the skill",
     "usage: incontact controller --model M [--port P] [--bind ADDR] [--duration S] [--idle-exit S]\n"
     "                            [--status-period S] [--wrench-margin N] [--integrate measured|commanded]\n"
-    "                            [--trace FILE] [--rt-priority P]\n"
+    "                            [--trace FILE] [--rt-priority P] [--conditioning-radius R]\n"
     "  --model M          model file (docs/model-format.md)\n"
     "  --port P           UDP port to bind (default 49938, the FRI remote port; 0 = any)\n"
     "  --bind ADDR        IPv4 address to bind (default 0.0.0.0)\n"
@@ -246,7 +250,9 @@ extern const Command incontact_cmd_controller = {
     "  --wrench-margin N  feed-forward force bound beyond the demonstrated envelope, N (torque N/10 Nm)\n"
     "  --integrate W      eq. 12 integrates x* from the measured pose (default) or the last commanded x*\n"
     "  --trace FILE       CSV, one row per commanded cycle: measured, skill and sent (limited) command\n"
-    "  --rt-priority P    run under SCHED_FIFO at priority P, memory locked (default 0: normal scheduler)\n",
+    "  --rt-priority P    run under SCHED_FIFO at priority P, memory locked (default 0: normal scheduler)\n"
+    "  --conditioning-radius R  bound GMR's conditioning offsets to R standard deviations (default 0:\n"
+    "                     eq. 9-11 as printed; docs/method.md)\n",
     run};
 
 namespace {

@@ -57,17 +57,21 @@ struct Variant {
   incontact::BeliefKind belief;
   incontact::Conditioning conditioning;
   incontact::PositionIntegration integration;
+  bool bounded;  // conditioning offsets bounded (--conditioning-radius)
 };
 using incontact::PositionIntegration;
 const Variant kVariants[] = {
     {"paper", "segment-end belief (eq. 8), separate conditioning (eq. 11), x* from the measured x (eq. 12 as pinned)",
-     incontact::BeliefKind::segment_end, incontact::Conditioning::separate, PositionIntegration::measured},
+     incontact::BeliefKind::segment_end, incontact::Conditioning::separate, PositionIntegration::measured, false},
     {"commanded", "as paper, but x* integrated from the last commanded x* (as eq. 13 does for q*)",
-     incontact::BeliefKind::segment_end, incontact::Conditioning::separate, PositionIntegration::commanded},
+     incontact::BeliefKind::segment_end, incontact::Conditioning::separate, PositionIntegration::commanded, false},
     {"occupancy", "occupancy belief, separate conditioning, x* from x*", incontact::BeliefKind::occupancy,
-     incontact::Conditioning::separate, PositionIntegration::commanded},
+     incontact::Conditioning::separate, PositionIntegration::commanded, false},
     {"joint", "segment-end belief, joint conditioning on [x; q], x* from x*", incontact::BeliefKind::segment_end,
-     incontact::Conditioning::joint, PositionIntegration::commanded},
+     incontact::Conditioning::joint, PositionIntegration::commanded, false},
+    {"bounded", "as commanded, with the conditioning offsets of eq. 9-11 bounded to the states' support "
+                "(--conditioning-radius standard deviations)",
+     incontact::BeliefKind::segment_end, incontact::Conditioning::separate, PositionIntegration::commanded, true},
 };
 constexpr int kVariantCount = sizeof kVariants / sizeof kVariants[0];
 
@@ -174,7 +178,7 @@ void write_report(const std::string& path, bool button, int states, int demos, i
         if (std::string(r.condition->name) == c && std::string(r.variant->name) == v) return &r;
       return nullptr;
     };
-    for (const char* variant : {"paper", "commanded"}) {
+    for (const char* variant : {"paper", "commanded", "bounded"}) {
       const Result* r1 = find("1", variant);
       const Result* r2 = find("2", variant);
       const Result* r3 = find("3", variant);
@@ -257,7 +261,7 @@ int run(int argc, char** argv) {
   Args args;
   if (!args.parse(self(), argc, argv,
                   {{"demos", true}, {"out", true}, {"model", true}, {"plots", true}, {"no-plots", false}, {"quiet", false},
-                   {"fri", false}, {"period-ms", true}}))
+                   {"fri", false}, {"period-ms", true}, {"conditioning-radius", true}}))
     return incontact::cli::kExitUsage;
   if (args.help()) return 0;
   if (name != "button" && name != "handle") return usage_error(self(), "name the experiment: button or handle");
@@ -267,6 +271,9 @@ int run(int argc, char** argv) {
   const std::string out = args.get("out", std::string("out/experiment-") + name);
   const bool quiet = args.has("quiet");
   const bool fri = args.has("fri");
+  double conditioning_radius = 3.0;
+  if (!args.get_double(self(), "conditioning-radius", 3.0, conditioning_radius)) return incontact::cli::kExitUsage;
+  if (!(conditioning_radius > 0)) return usage_error(self(), "--conditioning-radius must be positive");
   long fri_period_ms = 10;
   if (!args.get_int(self(), "period-ms", 10, fri_period_ms)) return incontact::cli::kExitUsage;
   if (fri_period_ms < 1 || fri_period_ms > 100) return usage_error(self(), "--period-ms must be 1..100 (friOpen)");
@@ -319,6 +326,7 @@ int run(int argc, char** argv) {
       options.belief = v.belief;
       options.conditioning = v.conditioning;
       options.position_integration = v.integration;
+      if (v.bounded) options.conditioning_radius = conditioning_radius;
       auto skill = incontact::cli::load_skill(model, options, error);
       if (!skill) {
         std::fprintf(stderr, "incontact experiment: %s\n", error.c_str());
@@ -441,9 +449,10 @@ extern const incontact::cli::Command incontact_cmd_experiment = {
     "                  as its own process, this one the remote side over loopback UDP; REPORT.md\n"
     "                  compares the outcomes\n"
     "  --period-ms T   friOpen period of the FRI path, 1..100 ms (default 10)\n"
-    "Each condition runs in four variants: paper (segment-end belief, separate conditioning, x*\n"
-    "from the measured x), commanded (x* from the last x*), occupancy and joint (both with x*\n"
-    "from x*). Commands pass the board's limits (port/limits.hpp). See docs/experiments.md.\n",
+    "  --conditioning-radius R  the variant bounded: offsets bounded to R standard deviations (default 3)\n"
+    "Each condition runs in five variants: paper (segment-end belief, separate conditioning, x*\n"
+    "from the measured x), commanded (x* from the last x*), occupancy, joint and bounded (all\n"
+    "with x* from x*). Commands pass the board's limits (port/limits.hpp). See docs/experiments.md.\n",
     run};
 
 namespace {
