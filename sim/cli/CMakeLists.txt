@@ -45,9 +45,22 @@ target_link_libraries(incontact_any_skill PUBLIC incontact::core PRIVATE inconta
 target_precompile_headers(incontact_any_skill PRIVATE <memory> any_skill.hpp <incontact/model_file.hpp>
                           <incontact/port/skill_client.hpp>)
 
+# `incontact train`'s model writer, one unit per force dimension (train_model_file.hpp): a
+# library of its own, so that it compiles beside the skill units instead of after them.
+set(train_sources "")
+foreach(f 3 6)
+  set(F ${f})
+  configure_file(train_model_file.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/train_model_file_${f}.cpp @ONLY)
+  list(APPEND train_sources ${CMAKE_CURRENT_BINARY_DIR}/train_model_file_${f}.cpp)
+endforeach()
+add_library(incontact_train_model_file STATIC ${train_sources})
+target_include_directories(incontact_train_model_file PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(incontact_train_model_file PUBLIC incontact_learn PRIVATE incontact_warnings)
+
 add_executable(incontact main.cpp ${command_sources})
 target_include_directories(incontact PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(incontact PRIVATE incontact_cli_support incontact_any_skill incontact::core incontact_warnings)
+target_link_libraries(incontact PRIVATE incontact_cli_support incontact_any_skill incontact_train_model_file
+                      incontact::core incontact_warnings)
 foreach(lib incontact_port incontact_sim incontact_learn incontact_krc incontact_experiment)
   if(TARGET ${lib})
     target_link_libraries(incontact PRIVATE ${lib})

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "args.hpp"
+#include "train_model_file.hpp"
 #include "incontact/learn/demo_csv.hpp"
 #include "incontact/learn/hsmm_train.hpp"
 #include "incontact/model_file.hpp"
@@ -32,10 +33,11 @@ namespace learn = incontact::learn;
 
 extern const Command& self();
 
-constexpr int kMaxStates = 20;
+using incontact::cli::kTrainMaxStates;
+constexpr int kMaxStates = kTrainMaxStates;
 constexpr int kMaxDemos = 32;
 constexpr int kMaxSamples = 6000;
-constexpr int kMaxDuration = 2 * kMaxSamples;
+constexpr int kMaxDuration = incontact::cli::kTrainMaxDuration;
 
 bool read_file(const std::string& path, std::string& out) {
   std::ifstream in(path, std::ios::binary);
@@ -103,45 +105,6 @@ void print_progress(void* context, const learn::IterationReport& r) {
   std::printf("  iteration %3d  log-likelihood %.9g  objective %.9g  change %+.3e\n", r.iteration, r.log_likelihood,
               r.objective, r.change);
   std::fflush(stdout);
-}
-
-template <int F, int N>
-bool write_model(const learn::TrainedSkill<F, kMaxStates>& skill, double period, const learn::ControllerRanges& ranges,
-                 const std::string& out) {
-  using Spec = incontact::SkillSpec<double, N, kMaxDuration, F>;
-  auto model = std::make_unique<incontact::Model<Spec>>();
-  if (!learn::export_model<Spec>(skill, period, ranges, *model)) {
-    std::fprintf(stderr, "incontact train: internal error: model does not fit the capacity\n");
-    return false;
-  }
-  const incontact::ModelCheck check = incontact::check_model(*model);
-  if (!check.ok()) {
-    std::fprintf(stderr, "incontact train: the trained model is invalid: %s (index %d)\n",
-                 incontact::to_string(check.error), check.index);
-    return false;
-  }
-  std::vector<char> buffer(incontact::model_file_capacity<Spec>());
-  std::size_t size = 0;
-  if (!incontact::save_model(*model, buffer.data(), buffer.size(), size)) {
-    std::fprintf(stderr, "incontact train: model file buffer too small\n");
-    return false;
-  }
-  std::ofstream file(out, std::ios::binary);
-  file.write(buffer.data(), static_cast<std::streamsize>(size));
-  if (!file) {
-    std::fprintf(stderr, "incontact train: cannot write %s\n", out.c_str());
-    return false;
-  }
-  return true;
-}
-
-template <int F, int... Ns>
-bool write_model_dispatch(int n, const learn::TrainedSkill<F, kMaxStates>& skill, double period,
-                          const learn::ControllerRanges& ranges, const std::string& out,
-                          std::integer_sequence<int, Ns...>) {
-  bool ok = false;
-  ((n == Ns + 1 ? (ok = write_model<F, Ns + 1>(skill, period, ranges, out), true) : false) || ...);
-  return ok;
 }
 
 struct Settings {
@@ -233,7 +196,7 @@ int train(Settings& s) {
     std::printf("contact axis %d: phi %.4g, lambda %.4g 1/N, mu %.4g N, sigma %.4g N%s\n", k, c.phi, c.rate, c.mean,
                 c.stddev, best->contact_fit[k].no_contact ? " (never in contact)" : "");
   }
-  if (!write_model_dispatch<F>(chosen, *best, period, s.ranges, s.out, std::make_integer_sequence<int, kMaxStates>{})) {
+  if (!incontact::cli::write_trained_model(chosen, *best, period, s.ranges, s.out)) {
     return 1;
   }
   std::printf("wrote %s (%d states)\n", s.out.c_str(), chosen);
