@@ -20,7 +20,7 @@ endif()
 if(TARGET incontact_any_skill)
   # The controller application's skill (sim/cli/any_skill.hpp) steps without allocating.
   incontact_add_test(test_port_any_skill_no_heap SOURCES test_any_skill_no_heap.cpp
-    LIBS incontact_any_skill incontact_heap_counter LABELS "port;heap")
+    LIBS incontact_any_skill incontact::port incontact_heap_counter LABELS "port;heap")
   target_compile_definitions(test_port_any_skill_no_heap PRIVATE
     INCONTACT_FIXTURE_MODEL="${PROJECT_SOURCE_DIR}/fixtures/models/button.model")
 endif()

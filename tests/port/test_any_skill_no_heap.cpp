@@ -5,7 +5,9 @@
 #include <string>
 
 #include "any_skill.hpp"
+#include "any_skill_client.hpp"
 #include "heap_counter.hpp"
+#include "incontact/port/skill_rate.hpp"
 
 namespace {
 
@@ -29,6 +31,29 @@ TEST(PortNoHeap, AnySkillStepsIntoAReservedStepWithoutAllocating) {
   EXPECT_EQ(scope.allocations(), 0u);
   EXPECT_EQ(step.belief.size(), 10u);
   EXPECT_GT(ok_steps, 0);
+}
+
+// The controller's per-measurement path at 1 kHz: SkillRate over the AnySkillClient (a skill
+// step every 10th measurement, the walk in between), no heap either.
+TEST(PortNoHeap, TheControllersClientAtOneMillisecondDoesNotAllocate) {
+  std::string error;
+  const auto skill = incontact::cli::load_skill(INCONTACT_FIXTURE_MODEL, {}, error);
+  ASSERT_TRUE(skill) << error;
+  incontact::port::SessionConfig<double> config;
+  incontact::cli::AnySkillClient client(*skill, config);
+  incontact::port::SkillRate<incontact::cli::AnySkillClient> rate(client, skill->period());
+  incontact::port::Measurement<double> m;
+  m.pose.position << 0.55, 0.0, 0.255;
+  m.period = 0.001;
+  rate.seed(m.pose);
+  incontact::test::HeapScope scope;
+  for (int k = 0; k < 2000; ++k) {
+    const incontact::port::CartesianCommand<double> c = rate.command(m);
+    m.pose.position(2) = c.pose.position(2) + 0.00001;  // the arm trails the setpoint
+  }
+  EXPECT_EQ(scope.allocations(), 0u);
+  EXPECT_EQ(rate.skill_steps(), 200u);
+  EXPECT_EQ(rate.decimation(), 10);
 }
 
 }  // namespace
