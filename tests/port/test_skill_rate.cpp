@@ -16,6 +16,12 @@ Measurement<double> at_period(double period) {
   return m;
 }
 
+Pose<double> at(double x, double y, double z) {
+  Pose<double> p;
+  p.position << x, y, z;
+  return p;
+}
+
 TEST(SkillRate, TheDecimationIsTheRatioOfThePeriodsRoundedAndAtLeastOne) {
   EXPECT_EQ(skill_decimation(0.01, 0.001), 10);
   EXPECT_EQ(skill_decimation(0.01, 0.002), 5);
@@ -29,9 +35,7 @@ TEST(SkillRate, TheDecimationIsTheRatioOfThePeriodsRoundedAndAtLeastOne) {
 TEST(SkillRate, AtTheModelsPeriodEveryMeasurementStepsTheSkillAndPassesItsCommand) {
   test::FakeSkill skill;
   SkillRate<test::FakeSkill> rate(skill, 0.01);
-  Pose<double> start;
-  start.position << 0.5, 0.1, 0.4;
-  rate.seed(start);
+  rate.seed(at(0.5, 0.1, 0.4));
   for (int k = 1; k <= 5; ++k) {
     const CartesianCommand<double> c = rate.command(at_period(0.01));
     EXPECT_TRUE(rate.stepped());
@@ -44,9 +48,7 @@ TEST(SkillRate, AtTheModelsPeriodEveryMeasurementStepsTheSkillAndPassesItsComman
 TEST(SkillRate, AtOneMillisecondTheSkillStepsEveryTenthAndTheSetpointWalksInTenths) {
   test::FakeSkill skill;  // descends 1 mm per skill step
   SkillRate<test::FakeSkill> rate(skill, 0.01);
-  Pose<double> start;
-  start.position << 0.5, 0.1, 0.4;
-  rate.seed(start);
+  rate.seed(at(0.5, 0.1, 0.4));
   for (int step = 1; step <= 3; ++step) {
     for (int j = 1; j <= 10; ++j) {
       const CartesianCommand<double> c = rate.command(at_period(0.001));
@@ -70,9 +72,7 @@ TEST(SkillRate, TheLastPeriodOfAStepSendsTheSkillsPoseExactlyAndOrientationIsSle
   target.pose.orientation << std::cos(half), 0, 0, std::sin(half);
   skill.next = target;
   SkillRate<test::FakeSkill> rate(skill, 0.01);
-  Pose<double> start;
-  start.position << 0.2, 0.0, 0.31;
-  rate.seed(start);
+  rate.seed(at(0.2, 0.0, 0.31));
   CartesianCommand<double> c;
   for (int j = 1; j <= 4; ++j) {
     c = rate.command(at_period(0.0025));
@@ -89,13 +89,9 @@ TEST(SkillRate, TheLastPeriodOfAStepSendsTheSkillsPoseExactlyAndOrientationIsSle
 TEST(SkillRate, ASeedRestartsTheWalkFromTheMirroredPose) {
   test::FakeSkill skill;
   SkillRate<test::FakeSkill> rate(skill, 0.01);
-  Pose<double> start;
-  start.position << 0.5, 0.1, 0.4;
-  rate.seed(start);
+  rate.seed(at(0.5, 0.1, 0.4));
   for (int j = 0; j < 4; ++j) rate.command(at_period(0.001));  // part way into a step
-  Pose<double> again;
-  again.position << 0.6, 0.1, 0.4;
-  rate.seed(again);
+  rate.seed(at(0.6, 0.1, 0.4));
   const CartesianCommand<double> c = rate.command(at_period(0.001));
   EXPECT_TRUE(rate.stepped());
   EXPECT_EQ(skill.seeds, 2);
