@@ -27,7 +27,6 @@ class FedClient {
     apply_feed(settings_, c);
     return c;
   }
-  const cli::AnySkillClient& client() const { return client_; }
 
  private:
   cli::AnySkillClient& client_;

@@ -76,8 +76,6 @@ class SkillRate {
   std::uint32_t skill_steps() const { return skill_steps_; }
   // True right after a measurement that stepped the skill.
   bool stepped() const { return substep_ == (decimation_ > 1 ? 1 : 0); }
-  Client& client() { return client_; }
-  const Client& client() const { return client_; }
 
  private:
   Client& client_;
