@@ -6,6 +6,7 @@
 
 #include "incontact/contact.hpp"
 #include "incontact/gmr.hpp"
+#include "incontact/pose_likelihood.hpp"
 #include "incontact/quaternion.hpp"
 #include "incontact/stiffness.hpp"
 #include "random_model.hpp"
@@ -106,15 +107,18 @@ TEST(Gmr, BoundedOffsetsChangeNothingInsideAndStopGrowingOutside) {
   const Vec<double, kPoseDim> one_sd = direction / std::sqrt(d2_unit);  // 1 standard deviation away
   const Vec<double, kPoseDim> inside = at_mean + 2.0 * one_sd;
   const GmrOutput<D4> free_in = regress(p, h, inside, Conditioning::separate);
-  const GmrOutput<D4> bound_in = regress(p, h, inside, Conditioning::separate, 3.0);
+  const GmrOutput<D4> bound_in =
+      regress(p, h, inside, Conditioning::separate, 3.0, pose_likelihood(p, inside).mahalanobis_squared);
   EXPECT_EQ(free_in.force, bound_in.force);
   EXPECT_EQ(free_in.velocity, bound_in.velocity);
   const GmrOutput<D4> at_radius = regress(p, h, Vec<double, kPoseDim>(at_mean + 3.0 * one_sd), Conditioning::separate);
-  const GmrOutput<D4> far = regress(p, h, Vec<double, kPoseDim>(at_mean + 50.0 * one_sd), Conditioning::separate, 3.0);
+  const Vec<double, kPoseDim> far_pose = at_mean + 50.0 * one_sd;
+  const GmrOutput<D4> far =
+      regress(p, h, far_pose, Conditioning::separate, 3.0, pose_likelihood(p, far_pose).mahalanobis_squared);
   EXPECT_LE((far.force - at_radius.force).norm(), 1e-9 * (1 + at_radius.force.norm()));
   EXPECT_LE((far.velocity - at_radius.velocity).norm(), 1e-9 * (1 + at_radius.velocity.norm()));
   // unbounded, the far pose extrapolates ~50/3 times the offset term
-  const GmrOutput<D4> far_free = regress(p, h, Vec<double, kPoseDim>(at_mean + 50.0 * one_sd), Conditioning::separate);
+  const GmrOutput<D4> far_free = regress(p, h, far_pose, Conditioning::separate);
   const double term_at_radius = (at_radius.force - p.force_mean.col(2)).norm();
   EXPECT_NEAR((far_free.force - p.force_mean.col(2)).norm(), term_at_radius * 50.0 / 3.0, 1e-6 * term_at_radius * 17);
 }

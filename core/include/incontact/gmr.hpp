@@ -23,11 +23,13 @@ struct GmrOutput {
 // offset_radius > 0 bounds each state's conditioning offset [x - mu_x; q - mu_q] to that many
 // standard deviations of its pose marginal (Mahalanobis distance, the same as eq. 7's), keeping
 // its direction: a linear regression fitted to millimetres of data is not extrapolated
-// centimetres beyond it (an extension, docs/method.md). 0: eq. 9-11 as printed.
+// centimetres beyond it (an extension, docs/method.md). 0: eq. 9-11 as printed. The distances
+// are the pose likelihood's (PoseLikelihood::mahalanobis_squared, the same step's).
 template <class Spec>
 GmrOutput<Spec> regress(const PreparedModel<Spec>& p, const Vec<typename Spec::Scalar, Spec::N>& h,
                         const Vec<typename Spec::Scalar, kPoseDim>& pose, Conditioning conditioning,
-                        typename Spec::Scalar offset_radius = typename Spec::Scalar(0)) {
+                        typename Spec::Scalar offset_radius,
+                        const Vec<typename Spec::Scalar, Spec::N>& mahalanobis_squared) {
   using Scalar = typename Spec::Scalar;
   GmrOutput<Spec> out;
   out.velocity.setZero();
@@ -36,7 +38,7 @@ GmrOutput<Spec> regress(const PreparedModel<Spec>& p, const Vec<typename Spec::S
   for (int i = 0; i < Spec::N; ++i) {
     Vec<Scalar, kPoseDim> dz = pose - p.pose_mean.col(i);
     if (offset_radius > Scalar(0)) {
-      const Scalar d2 = mahalanobis_squared_inverse_diagonal<Scalar, kPoseDim>(p.pose_cholesky[i], pose, p.pose_mean.col(i));
+      const Scalar d2 = mahalanobis_squared(i);
       if (d2 > offset_radius * offset_radius) dz *= offset_radius / std::sqrt(d2);
     }
     const Vec<Scalar, 3> dx = dz.template head<3>();
@@ -53,6 +55,14 @@ GmrOutput<Spec> regress(const PreparedModel<Spec>& p, const Vec<typename Spec::S
     }
   }
   return out;
+}
+
+// Eq. 9-11 as printed (no bound on the offsets).
+template <class Spec>
+GmrOutput<Spec> regress(const PreparedModel<Spec>& p, const Vec<typename Spec::Scalar, Spec::N>& h,
+                        const Vec<typename Spec::Scalar, kPoseDim>& pose, Conditioning conditioning) {
+  using Scalar = typename Spec::Scalar;
+  return regress(p, h, pose, conditioning, Scalar(0), Vec<Scalar, Spec::N>::Zero().eval());
 }
 
 }  // namespace incontact

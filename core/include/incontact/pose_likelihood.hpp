@@ -10,6 +10,7 @@ namespace incontact {
 template <class Spec>
 struct PoseLikelihood {
   Vec<typename Spec::Scalar, Spec::N> log_q;       // log Q_i
+  Vec<typename Spec::Scalar, Spec::N> mahalanobis_squared;  // of the pose to each state
   typename Spec::Scalar min_mahalanobis_squared;   // over the states
 };
 
@@ -21,6 +22,7 @@ PoseLikelihood<Spec> pose_likelihood(const PreparedModel<Spec>& p, const Vec<typ
   out.min_mahalanobis_squared = std::numeric_limits<Scalar>::infinity();
   for (int i = 0; i < Spec::N; ++i) {
     const Scalar m2 = mahalanobis_squared_inverse_diagonal<Scalar, kPoseDim>(p.pose_cholesky[i], pose, p.pose_mean.col(i));
+    out.mahalanobis_squared(i) = m2;
     out.log_q(i) = p.pose_log_normaliser(i) - Scalar(0.5) * m2;
     if (m2 < out.min_mahalanobis_squared) out.min_mahalanobis_squared = m2;
   }

@@ -119,7 +119,8 @@ class SkillController {
 
     // Regression of velocity, quaternion rate and force (eq. 9-11).
     const GmrOutput<Spec> out =
-        regress(model_, belief_, pose, options_.conditioning, static_cast<Scalar>(options_.conditioning_radius));
+        regress(model_, belief_, pose, options_.conditioning, static_cast<Scalar>(options_.conditioning_radius),
+                lik.mahalanobis_squared);
 
     // Commanded pose: x* from the measured or the last commanded x (eq. 12), q* from the
     // commanded q* (eq. 13).
