@@ -1,6 +1,7 @@
 // Text scanning and number parsing for the model file (see model_file.hpp).
 #include "incontact/model_text.hpp"
 
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -49,6 +50,38 @@ bool span_equals(Span s, const char* text) {
 
 namespace {
 
+// Whether a number that from_chars found out of range is tiny (it underflows to zero) rather
+// than huge: the position of its first significant digit plus its exponent, in powers of the
+// base (hex: 16 for digits, 2 for the exponent), is then negative. [b, e) is the unsigned text.
+bool below_one(const char* b, const char* e, bool hex) {
+  long leading = 0;  // significant digits before the point, or minus the zeros after it
+  bool significant = false, point = false;
+  const char* p = b;
+  for (; p < e; ++p) {
+    const unsigned char c = static_cast<unsigned char>(*p);
+    if (c == '.') {
+      point = true;
+    } else if (hex ? std::isxdigit(c) : std::isdigit(c)) {
+      if (c != '0') significant = true;
+      if (!point && significant) ++leading;
+      if (point && !significant && leading == 0) --leading;
+    } else {
+      break;
+    }
+  }
+  if (!significant) return true;
+  long exponent = 0;
+  if (p < e && (*p == 'e' || *p == 'E' || *p == 'p' || *p == 'P')) {
+    ++p;
+    const bool negative = p < e && *p == '-';
+    if (p < e && (*p == '-' || *p == '+')) ++p;
+    const auto r = std::from_chars(p, e, exponent);
+    if (r.ec == std::errc::result_out_of_range) return negative;  // the exponent alone decides
+    if (negative) exponent = -exponent;
+  }
+  return (hex ? 4 * leading : leading) + exponent < 0;
+}
+
 template <typename T>
 NumberStatus parse_floating(Span s, T& out) {
   const char* b = s.begin;
@@ -67,8 +100,14 @@ NumberStatus parse_floating(Span s, T& out) {
   if (b >= e || *b == '+' || *b == '-') return NumberStatus::not_a_number;
   T v{};
   const auto r = std::from_chars(b, e, v, format);
-  if (r.ec == std::errc::result_out_of_range) return NumberStatus::not_finite;
-  if (r.ec != std::errc() || r.ptr != e) return NumberStatus::not_a_number;
+  if (r.ec == std::errc::result_out_of_range) {
+    // A value too small for T is zero (a float model from a double file: e-61 probabilities).
+    if (r.ptr != e) return NumberStatus::not_a_number;
+    if (!below_one(b, e, format == std::chars_format::hex)) return NumberStatus::not_finite;
+    v = T(0);
+  }
+  if (r.ec != std::errc() && r.ec != std::errc::result_out_of_range) return NumberStatus::not_a_number;
+  if (r.ptr != e) return NumberStatus::not_a_number;
   if (!std::isfinite(v)) return NumberStatus::not_finite;
   out = negative ? -v : v;
   return NumberStatus::ok;

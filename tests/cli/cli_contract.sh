@@ -24,5 +24,13 @@ expect "replay missing column" 1 "p.csv:1: missing column 'qz'" "$cli" replay --
 printf 't,x,y,z,qw,qx,qy,qz\n0,0.5,0,abc,0,1,0,0\n' >"$work/p.csv"
 expect "replay non-number" 1 "p.csv:2: column z: 'abc' is not a finite number" "$cli" replay --model "$model" --input "$work/p.csv" --out "$work/o.csv"
 expect "replay occupancy" 0 "replayed 200 steps" "$cli" replay --model "$model" --input "$poses" --out "$work/o.csv" --belief occupancy
+# The trained fixture models export for a float board; the button's contact probabilities of
+# about 1e-61 underflow to 0 there rather than being refused.
+expect "export button float" 0 "exported .*button.model \\(float, 10 states" \
+  "$cli" export --model "$src/fixtures/models/button.model" --out "$work/button.hpp"
+expect "export handle double" 0 "\\(double, 15 states, t_max 128" \
+  "$cli" export --model "$src/fixtures/models/handle.model" --scalar double --out "$work/handle.hpp"
+expect "export bad capacity" 2 "--capacity must be 132..1638 for this model" \
+  "$cli" export --model "$src/fixtures/models/button.model" --capacity 5 --out "$work/b.hpp"
 echo "$failures failures"
 [ "$failures" -eq 0 ]

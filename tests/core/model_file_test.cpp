@@ -173,6 +173,35 @@ TEST(ModelFile, RefusesEveryMalformedFileWithItsMessage) {
   }
 }
 
+// A value too small for the scalar reads as zero (exporting a double-trained model to float:
+// the button model's 4.5e-61 contact probability); a value too large is refused.
+TEST(ModelFile, AValueBelowTheScalarsRangeReadsAsZeroAndOneAboveItIsRefused) {
+  test::Rng rng(5);
+  const std::string good = save(test::random_model<D3>(rng, 20));
+  const std::string tiny = replace_line(good, "contact_probability", "contact_probability 4.5e-61 0x1p-200 0.0000000000000000000000000000000000000000000000000000001", 0);
+  ASSERT_NE(tiny, good);
+  Model<F3> single;
+  ModelFileError err;
+  ASSERT_TRUE(load_model(tiny.data(), tiny.size(), single, err)) << err.message;
+  EXPECT_EQ(single.contact_probability(0, 0), 0.0f);
+  EXPECT_EQ(single.contact_probability(1, 0), 0.0f);
+  EXPECT_EQ(single.contact_probability(2, 0), 0.0f);
+  Model<D3> wide;
+  ASSERT_TRUE(load_model(tiny.data(), tiny.size(), wide, err)) << err.message;
+  EXPECT_EQ(wide.contact_probability(0, 0), 4.5e-61);
+  EXPECT_EQ(wide.contact_probability(1, 0), 0x1p-200);
+
+  const std::string below_double = replace_line(good, "period", "period 1e-999");
+  ASSERT_FALSE(load_model(below_double.data(), below_double.size(), wide, err));  // zero: not a valid period
+  EXPECT_NE(std::string(err.message).find("period is not positive"), std::string::npos) << err.message;
+
+  for (const char* huge : {"period 1e39", "period 0x1p200", "period 10000000000000000000000000000000000000000.5e-1"}) {
+    const std::string text = replace_line(good, "period", huge);
+    ASSERT_FALSE(load_model(text.data(), text.size(), single, err)) << huge;
+    EXPECT_NE(std::string(err.message).find("is not finite"), std::string::npos) << huge << ": " << err.message;
+  }
+}
+
 TEST(ModelFile, SaveReportsATooSmallBuffer) {
   test::Rng rng(1);
   const Model<D3> m = test::random_model<D3>(rng, 20);
