@@ -29,6 +29,7 @@ if(TARGET incontact_krc AND TARGET incontact)
   incontact_add_test(test_port_end_to_end SOURCES test_end_to_end.cpp LIBS incontact_cli_support LABELS "port;slow")
   target_compile_definitions(test_port_end_to_end PRIVATE
     INCONTACT_CLI="$<TARGET_FILE:incontact>"
-    INCONTACT_FIXTURE_MODEL="${PROJECT_SOURCE_DIR}/fixtures/models/button.model")
+    INCONTACT_FIXTURE_MODEL="${PROJECT_SOURCE_DIR}/fixtures/models/button.model"
+    INCONTACT_BROAD_MODEL="${PROJECT_SOURCE_DIR}/fixtures/models/button_broad.model")
   add_dependencies(test_port_end_to_end incontact)
 endif()

@@ -1,9 +1,9 @@
 // End to end over loopback UDP, two real processes: `incontact robot` (the simulated KRC and
-// arm, button scene) and `incontact controller` (the remote side with the fixture skill,
-// fixtures/models/button.model). Asserts the FRI story read from both processes' summary
-// lines: handshake, commanding, bridging of losses, fallback + re-seed + restart after an
-// outage, no setpoint jump, and with eq. 12 integrated from the commanded x* that the button
-// clicks at 10 ms and is reached at 1 ms. Both processes ask for SCHED_FIFO (--rt-priority); docs/fri-port.md.
+// arm, button scene) and `incontact controller` (the remote side with a fixture skill).
+// Asserts the FRI story read from both processes' summary lines: handshake, commanding,
+// bridging of losses, fallback + re-seed + restart after an outage, no setpoint jump, and,
+// with eq. 12 integrated from the commanded x*, that the skill presses the button at 10 ms and
+// at 1 ms. Both processes ask for SCHED_FIFO (--rt-priority); docs/fri-port.md.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -47,10 +47,11 @@ struct RunResult {
 };
 
 RunResult run(const std::string& name, int port, int period_ms, const std::vector<std::string>& faults,
-               const std::string& integrate = "measured", double run_time = 6.0) {
+               const std::string& integrate = "measured", const char* model = INCONTACT_FIXTURE_MODEL) {
+  const double run_time = 6.0;
   const std::string cli = INCONTACT_CLI;
   const std::string dir = ::testing::TempDir();
-  const Process controller = spawn({cli, "controller", "--model", INCONTACT_FIXTURE_MODEL, "--port",
+  const Process controller = spawn({cli, "controller", "--model", model, "--port",
                                     std::to_string(port), "--bind", "127.0.0.1", "--idle-exit", "1.0",
                                     "--duration", "60", "--integrate", integrate, "--rt-priority", "20"},
                                    dir + name + "_controller.log");
@@ -112,10 +113,13 @@ void expect_commanded_to_the_end(const RunResult& r) {
   EXPECT_EQ(r.controller.at("rejected_size") + r.controller.at("rejected_id"), 0) << r.controller_log;
 }
 
-// The button is pressed: with eq. 12 from the commanded x* (SkillOptions::position_integration)
-// the skill reaches the button and clicks it once (docs/fri-port.md, "Status").
+// The button is pressed, with eq. 12 from the commanded x* (SkillOptions::position_integration)
+// and the skill with broader states (fixtures/models/button_broad.model): the stiffness falls to
+// its minimum on the cap, the belief moves through the press states by their durations, and
+// their feed-forward force clicks the button, as in the paper (docs/fri-port.md, "Status").
+// With button.model's narrow states that press is marginal: at 1 ms it stops at 2.46 mm.
 TEST(EndToEnd, HandshakeThenCommandModeAt10msPressesTheButton) {
-  const RunResult r = run("e2e_10ms", 49961, 10, {}, "commanded");
+  const RunResult r = run("e2e_10ms", 49961, 10, {}, "commanded", INCONTACT_BROAD_MODEL);
   expect_commanded_to_the_end(r);
   EXPECT_EQ(r.robot.at("fallbacks"), 0) << r.robot_log;
   EXPECT_EQ(r.robot.at("fri_starts"), 1) << r.robot_log;
@@ -130,17 +134,14 @@ TEST(EndToEnd, HandshakeThenCommandModeAt10msPressesTheButton) {
 // remote's watchdog (3 missed periods) even with the machine loaded, unless the hypervisor
 // takes the VM's CPUs (expect_link_held). The robot's timing line is printed either way. The
 // 10 ms model steps on every 10th measurement (port/skill_rate.hpp).
-TEST(EndToEnd, HandshakeThenCommandModeAt1msReachesTheButton) {
-  const RunResult r = run("e2e_1ms", 49962, 1, {}, "commanded");
+TEST(EndToEnd, HandshakeThenCommandModeAt1msPressesTheButton) {
+  const RunResult r = run("e2e_1ms", 49962, 1, {}, "commanded", INCONTACT_BROAD_MODEL);
   expect_commanded_to_the_end(r);
   EXPECT_EQ(r.robot.at("fri_starts"), 1) << r.robot_log;
   EXPECT_EQ(r.robot.at("fallbacks"), 0) << r.robot_log;
   ASSERT_TRUE(r.timing.count("skipped")) << r.robot_log;
-  // The skill reaches the button and pushes it (2.46 mm of travel in every run so far: the
-  // click at 2.5 mm is missed; at 10 ms it travels 4.0 mm). Before the skill stepped at its
-  // model's period it ran ten times too fast here and never touched the button.
-  EXPECT_GT(r.robot.at("max_travel_mm"), 1.0) << r.robot_log;
-  std::printf("[ e2e_1ms ] clicks=%.0f max_travel_mm=%.3f\n", r.robot.at("clicks"), r.robot.at("max_travel_mm"));
+  EXPECT_EQ(r.robot.at("clicks"), 1) << r.robot_log;
+  EXPECT_GT(r.robot.at("max_travel_mm"), 3.0) << r.robot_log;
   // one skill step per 10 commanded cycles (the first of each ten steps the skill)
   const double commanded = r.controller.at("commanded");
   EXPECT_GE(r.controller.at("skill_steps") * 10, commanded) << r.controller_log;
