@@ -85,6 +85,10 @@ struct Result {
   double peak_push = 0;     // N, max of -fz (button) or |f| (handle)
   double extreme = 0;       // button: max travel (mm); handle: max lever angle (deg)
   int lost_track_ticks = 0;
+  // Button: what the press was made of, over the periods in which the tool pushed on the cap.
+  double contact_time = 0;        // s with a push above kTouch
+  double feedforward_push = 0;    // N, the largest downward feed-forward force sent then
+  double contact_stiffness = -1;  // N/m, the lowest z stiffness sent then (-1: no contact)
   std::string trace;
   // The same run through the FRI path (--fri): robot process, remote side over UDP.
   bool fri_run = false;
@@ -121,6 +125,26 @@ int train(const std::string& demos, int states, const std::string& model, const 
 }
 
 const char* yes_no(bool b) { return b ? "yes" : "no"; }
+
+constexpr double kTouch = 1.0;  // N: the tool pushes on the button's cap
+
+// One line on what a button run's press was made of: whether the tool reached the cap, and
+// how the feed-forward force and the stiffness compare with the button's preload and click.
+std::string press_cause(const Result& r) {
+  const sim::ButtonParams b = sim::SceneConfig::button_scene(r.condition->z_offset).button;
+  const double click_force = b.preload + b.stiffness * b.click_travel;
+  char line[512];
+  if (r.contact_time <= 0) {
+    std::snprintf(line, sizeof line, "the tool never pushed on the cap (peak push %.1f N)", r.peak_push);
+  } else {
+    std::snprintf(line, sizeof line,
+                  "%.2f s on the cap; the feed-forward pushed at most %.1f N (the cap moves past %.0f N, clicks at "
+                  "%.0f N) at stiffness down to %.0f N/m; peak push %.1f N, travel %.2f mm",
+                  r.contact_time, r.feedforward_push, b.preload, click_force, r.contact_stiffness, r.peak_push,
+                  r.extreme);
+  }
+  return line;
+}
 
 void write_table_csv(const std::string& path, const std::vector<Result>& results) {
   std::ofstream f(path);
@@ -199,6 +223,23 @@ void write_report(const std::string& path, bool button, int states, int demos, i
                     order ? "holds" : "DOES NOT HOLD", r3->errors.force, r2->errors.force, r1->errors.force);
       f << line << "\n";
     }
+    f << "## Why the outcomes differ from the paper\n\n"
+         "In the paper the skill presses by its feed-forward force: on the cap the stiffness falls (eq. 20) "
+         "and the belief moves on through the press states by their durations, whose f* pushes the cap "
+         "down. Every run whose outcome differs from the paper's, and what its press was made of:\n\n";
+    for (const Result& r : results) {
+      const bool paper_pressed = std::string(r.condition->paper_outcome) == "pressed";
+      if (r.success == paper_pressed) continue;
+      f << "- " << r.condition->name << " / " << r.variant->name << ": " << (r.success ? "pressed" : "not pressed")
+        << ", " << press_cause(r) << "\n";
+    }
+    f << "\nWith narrow states (the learner's default covariance prior) the pose-only belief (eq. 7) "
+         "cannot stay in the press states while the arm rests on the cap: they lie millimetres deeper, "
+         "tens of standard deviations away, so the belief skips them or passes through them in a few periods. "
+         "The feed-forward stays below the click force, and a press, when there is one, comes from the "
+         "stiffness. With "
+         "broader states the paper's mechanism appears, but the outcomes depend on the prior's strength: "
+         "docs/experiments.md, \"The covariance prior\" (toolchain/report/prior-sweep.sh).\n\n";
   } else {
     f << "## The paper's expectation\n\n";
     for (const Result& r : results) {
@@ -282,6 +323,14 @@ int run(int argc, char** argv) {
   long fri_period_ms = 10;
   if (!args.get_int(self(), "period-ms", 10, fri_period_ms)) return incontact::cli::kExitUsage;
   if (fri_period_ms < 1 || fri_period_ms > 100) return usage_error(self(), "--period-ms must be 1..100 (friOpen)");
+  std::vector<std::string> train_options;
+  std::string training = "Model trained with `incontact train`'s defaults.";
+  for (const char* option : {"covariance-prior", "covariance-prior-relative"}) {
+    if (!args.has(option)) continue;
+    if (args.has("model")) return usage_error(self(), std::string("--") + option + " is a training option: not with --model");
+    train_options.push_back(std::string("--") + option);
+    train_options.push_back(args.get(option));
+  }
   const std::string cli = fri ? self_executable() : std::string();
   if (fri && cli.empty()) {
     std::fprintf(stderr, "incontact experiment: --fri: cannot find this executable (/proc/self/exe)\n");
@@ -307,14 +356,6 @@ int run(int argc, char** argv) {
       return 1;
     }
     longest = std::max(longest, demos[i].size());
-  }
-  std::vector<std::string> train_options;
-  std::string training = "Model trained with `incontact train`'s defaults.";
-  for (const char* option : {"covariance-prior", "covariance-prior-relative"}) {
-    if (!args.has(option)) continue;
-    if (args.has("model")) return usage_error(self(), std::string("--") + option + " is a training option: not with --model");
-    train_options.push_back(std::string("--") + option);
-    train_options.push_back(args.get(option));
   }
   std::string model = args.get("model");
   if (!model.empty()) {
@@ -370,6 +411,12 @@ int run(int argc, char** argv) {
           r.success = r.success || row.scene.click_count > 0;
           r.peak_push = std::max(r.peak_push, -row.measured_wrench[2]);
           r.extreme = std::max(r.extreme, row.scene.button_travel * 1e3);
+          if (-row.measured_wrench[2] > kTouch) {
+            r.contact_time += period;
+            r.feedforward_push = std::max(r.feedforward_push, -row.command.wrench[2]);
+            const double k = row.command.stiffness[2];
+            r.contact_stiffness = r.contact_stiffness < 0 ? k : std::min(r.contact_stiffness, k);
+          }
         } else {
           r.success = r.success || row.scene.reached_stop;
           r.peak_push = std::max(r.peak_push, row.measured_wrench.head<3>().norm());

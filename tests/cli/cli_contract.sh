@@ -32,5 +32,7 @@ expect "export handle double" 0 "\\(double, 15 states, t_max 128" \
   "$cli" export --model "$src/fixtures/models/handle.model" --scalar double --out "$work/handle.hpp"
 expect "export bad capacity" 2 "--capacity must be 132..1638 for this model" \
   "$cli" export --model "$src/fixtures/models/button.model" --capacity 5 --out "$work/b.hpp"
+expect "experiment prior with a model" 2 "--covariance-prior is a training option: not with --model" \
+  "$cli" experiment button --model "$src/fixtures/models/button.model" --covariance-prior 300 --out "$work/x"
 echo "$failures failures"
 [ "$failures" -eq 0 ]
