@@ -64,7 +64,7 @@ bool below_one(const char* b, const char* e, bool hex) {
     } else if (hex ? std::isxdigit(c) : std::isdigit(c)) {
       if (c != '0') significant = true;
       if (!point && significant) ++leading;
-      if (point && !significant && leading == 0) --leading;
+      if (point && !significant) --leading;
     } else {
       break;
     }

@@ -183,6 +183,12 @@ TEST(ModelFile, AValueBelowTheScalarsRangeReadsAsZeroAndOneAboveItIsRefused) {
   Model<F3> single;
   ModelFileError err;
   ASSERT_TRUE(load_model(tiny.data(), tiny.size(), single, err)) << err.message;
+  // 1e-51 written with 60 zeros after the point and a positive exponent: tiny, not huge.
+  const std::string zeros = replace_line(good, "contact_probability",
+                                         "contact_probability 0." + std::string(60, '0') + "1e10 0 0", 0);
+  Model<F3> single_zeros;
+  ASSERT_TRUE(load_model(zeros.data(), zeros.size(), single_zeros, err)) << err.message;
+  EXPECT_EQ(single_zeros.contact_probability(0, 0), 0.0f);
   EXPECT_EQ(single.contact_probability(0, 0), 0.0f);
   EXPECT_EQ(single.contact_probability(1, 0), 0.0f);
   EXPECT_EQ(single.contact_probability(2, 0), 0.0f);
