@@ -150,12 +150,15 @@ TEST(EndToEnd, HandshakeThenCommandModeAt1msPressesTheButton) {
   expect_no_jump(r, 1);
 }
 
+// The press of HandshakeThenCommandModeAt10msPressesTheButton with 5 % of the measurements lost.
 TEST(EndToEnd, FivePercentLossIsBridged) {
-  const RunResult r = run("e2e_loss", 49963, 10, {"--drop", "0.05", "--seed", "3"});
+  const RunResult r =
+      run("e2e_loss", 49963, 10, {"--drop", "0.05", "--seed", "3"}, "commanded", INCONTACT_BROAD_MODEL);
   expect_commanded_to_the_end(r);
   EXPECT_GT(r.robot.at("dropped"), 0) << r.robot_log;
   EXPECT_EQ(r.robot.at("fallbacks"), 0) << r.robot_log;  // single losses are bridged by the KRC
   EXPECT_EQ(r.robot.at("fri_starts"), 1) << r.robot_log;
+  EXPECT_EQ(r.robot.at("clicks"), 1) << r.robot_log;
   // (the controller's watchdog may still trip when a loss meets a scheduling stall of the
   // simulator process on a loaded machine: a re-seed, not asserted here)
   expect_no_jump(r, 10);
