@@ -233,7 +233,7 @@ void write_report(const std::string& path, bool button, int states, int demos, i
       f << "- " << r.condition->name << " / " << r.variant->name << ": " << (r.success ? "pressed" : "not pressed")
         << ", " << press_cause(r) << "\n";
     }
-    f << "\nWith narrow states (the learner's default covariance prior) the pose-only belief (eq. 7) "
+    f << "\nWhen the states are narrow, as with the learner's default covariance prior, the pose-only belief (eq. 7) "
          "cannot stay in the press states while the arm rests on the cap: they lie millimetres deeper, "
          "tens of standard deviations away, so the belief skips them or passes through them in a few periods. "
          "The feed-forward stays below the click force, and a press, when there is one, comes from the "
