@@ -59,19 +59,18 @@ const char* trace_header() {
 template <class Session, class Client>
 void trace_row(incontact::cli::LineLog& trace, double t, const Session& s, const Client& client) {
   const fri::MsrDatagram& m = s.last_measurement();
-  const fri::CommandData& c = s.last_reply().cmd;
   const port::Mat3<double> r = port::rotation_of<double>(m.data.msr_cart_pos);
   const port::Vec3<double> x = port::translation_of<double>(m.data.msr_cart_pos);
   const port::Vec6<double> w = port::wrench_from_est_ext_tcp_ft<double>(m.data.est_ext_tcp_ft, r);
-  const port::Vec3<double> xc = port::translation_of<double>(c.cart_pos);
-  const port::Vec6<double> wc = port::wrench_from_add_tcp_ft<double>(c.add_tcp_ft, r);
-  port::Mat3<double> kt, kr;
-  port::base_gain_matrices<double>(c.cart_stiffness, r, kt, kr);
+  const port::CartesianCommand<double> sent = port::command_from_wire<double>(s.last_reply().cmd, r);
+  const port::Vec3<double>& xc = sent.pose.position;
+  const port::Vec6<double>& wc = sent.wrench;
+  const port::Vec6<double>& kc = sent.stiffness;
   const incontact::cli::SkillStep& k = client.last_step();
   char row[400];
   std::snprintf(row, sizeof row, "%.4f,%.6f,%.6f,%.6f,%.3f,%.3f,%.3f,%.6f,%.6f,%.6f,%.3f,%.1f,%.6f,%.6f,%.6f,%.3f,%.3f,%.3f,%.1f,%.1f,%.1f,%d,%u\n",
                t, x(0), x(1), x(2), w(0), w(1), w(2), k.position(0), k.position(1), k.position(2), k.wrench(2),
-               k.stiffness(2), xc(0), xc(1), xc(2), wc(0), wc(1), wc(2), kt(0, 0), kt(1, 1), kt(2, 2),
+               k.stiffness(2), xc(0), xc(1), xc(2), wc(0), wc(1), wc(2), kc(0), kc(1), kc(2),
                client.belief_argmax(), static_cast<unsigned>(k.status));
   trace.write(row);
 }

@@ -262,5 +262,32 @@ TEST_F(SessionTest, MeasuredWrenchReachesTheSkillInBaseFrameToolOnEnvironment) {
   EXPECT_NEAR(skill.last_measurement.wrench(2), -4.0, 1e-6);  // tool pushes down on the button
 }
 
+// command_from_wire (limits.hpp) inverts the reply's encoding: a command inside every limit
+// comes back from the datagram as the skill gave it, with the tool pointing down.
+TEST_F(SessionTest, AReplyDecodesBackToTheCommandTheSkillGave) {
+  fri::MsrDatagram m = measurement(State::mon, 1);
+  m.data.msr_cart_pos = {1, 0, 0, 0.5f, 0, -1, 0, 0, 0, 0, -1, 0.4f};  // tool pointing down
+  m.data.cmd_cart_pos = m.data.msr_cart_pos;
+  CartesianCommand<double> given;
+  given.pose.position << 0.5, 0.0, 0.4;
+  given.pose.orientation << 0, 1, 0, 0;  // w x y z: pi about base x, tool down
+  given.wrench << 1.5, -0.5, -1.8, 0.1, -0.05, 0.15;
+  given.stiffness << 1000, 1000, 1000, 100, 100, 100;  // the safe values: no rate limit acts
+  given.damping << 0.7, 0.6, 0.5, 0.4, 0.3, 0.2;
+  skill.next = given;
+  feed(m, 0.0);
+  m.head.send_seq = 2;
+  m.intf.state = State::cmd;
+  ASSERT_TRUE(feed(m, 0.01));
+  ASSERT_EQ(skill.commands, 1);
+  const CartesianCommand<double> back =
+      command_from_wire<double>(reply.cmd, rotation_of<double>(m.data.msr_cart_pos));
+  EXPECT_TRUE(back.pose.position.isApprox(given.pose.position, 1e-6)) << back.pose.position.transpose();
+  EXPECT_NEAR(std::abs(back.pose.orientation.dot(given.pose.orientation)), 1.0, 1e-6);
+  EXPECT_TRUE(back.wrench.isApprox(given.wrench, 1e-6)) << back.wrench.transpose();
+  EXPECT_TRUE(back.stiffness.isApprox(given.stiffness, 1e-6)) << back.stiffness.transpose();
+  EXPECT_TRUE(back.damping.isApprox(given.damping, 1e-6)) << back.damping.transpose();
+}
+
 }  // namespace
 }  // namespace incontact::port

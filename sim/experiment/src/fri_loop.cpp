@@ -38,18 +38,15 @@ template <class Session>
 TraceRow row_of(const Session& session, const cli::SkillStep& step, double t) {
   TraceRow row;
   const port::fri::MsrDatagram& m = session.last_measurement();
-  const port::fri::CommandData& c = session.last_reply().cmd;
   const port::Mat3<double> r = port::rotation_of<double>(m.data.msr_cart_pos);
   row.t = t;
   row.measured = port::pose_from_frame<double>(m.data.msr_cart_pos);
   row.measured_wrench = port::wrench_from_est_ext_tcp_ft<double>(m.data.est_ext_tcp_ft, r);
-  row.command.pose = port::pose_from_frame<double>(c.cart_pos);
-  row.command.wrench = port::wrench_from_add_tcp_ft<double>(c.add_tcp_ft, r);
-  port::Mat3<double> kt, kr, dt, dr;
-  port::base_gain_matrices<double>(c.cart_stiffness, r, kt, kr);
-  port::base_gain_matrices<double>(c.cart_damping, r, dt, dr);
-  row.command.stiffness << kt.diagonal(), kr.diagonal();
-  row.command.damping << dt.diagonal(), dr.diagonal();
+  const port::CartesianCommand<double> sent = port::command_from_wire<double>(session.last_reply().cmd, r);
+  row.command.pose = sent.pose;
+  row.command.wrench = sent.wrench;
+  row.command.stiffness = sent.stiffness;
+  row.command.damping = sent.damping;
   row.belief = step.belief;
   row.status = step.status;
   return row;

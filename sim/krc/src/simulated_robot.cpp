@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "incontact/port/limits.hpp"
 #include "incontact/port/wire_map.hpp"
 
 namespace incontact::krc {
@@ -33,18 +34,14 @@ void put(std::array<float, N>& out, const sim::Vec7& v) {
   for (int i = 0; i < 7; ++i) out[static_cast<std::size_t>(i)] = static_cast<float>(v(i));
 }
 
-// The received command as the simulator's eq. 14 inputs (base frame). The KRC's gains are
-// diagonal in the TCP frame; the simulator takes per-base-axis gains: the diagonal of
-// R diag(k) R^T (exact for the button's tool-down pose, where the TCP frame is the base's).
+// The received command as the simulator's eq. 14 inputs (base frame, port::command_from_wire).
 sim::Command to_sim_command(const fri::CommandData& c, const Mat3<double>& r_tcp) {
+  const port::CartesianCommand<double> d = port::command_from_wire<double>(c, r_tcp);
   sim::Command s;
-  s.pose = port::pose_from_frame<double>(c.cart_pos);
-  s.wrench = port::wrench_from_add_tcp_ft<double>(c.add_tcp_ft, r_tcp);
-  Mat3<double> kt, kr, dt, dr;
-  port::base_gain_matrices<double>(c.cart_stiffness, r_tcp, kt, kr);
-  port::base_gain_matrices<double>(c.cart_damping, r_tcp, dt, dr);
-  s.stiffness << kt.diagonal(), kr.diagonal();
-  s.damping << dt.diagonal(), dr.diagonal();
+  s.pose = d.pose;
+  s.wrench = d.wrench;
+  s.stiffness = d.stiffness;
+  s.damping = d.damping;
   return s;
 }
 

@@ -19,6 +19,24 @@ struct CartesianCommand {
   Vec6<Scalar> damping = Vec6<Scalar>::Constant(Scalar(0.7));  // d_c, normalised ratios
 };
 
+// A command as it crossed the wire (a reply's cmd), back in the project's conventions: the
+// inverse of the session's encoding, for the KRC side and for traces. The KRC's gains are
+// diagonal in the TCP frame; as per-base-axis gains they are the diagonal of R diag(k) R^T
+// (exact when the TCP frame is the base's, the button's tool-down pose). r_base_tcp: the
+// measured TCP orientation.
+template <typename Scalar>
+CartesianCommand<Scalar> command_from_wire(const fri::CommandData& c, const Mat3<Scalar>& r_base_tcp) {
+  CartesianCommand<Scalar> out;
+  out.pose = pose_from_frame<Scalar>(c.cart_pos);
+  out.wrench = wrench_from_add_tcp_ft<Scalar>(c.add_tcp_ft, r_base_tcp);
+  Mat3<Scalar> kt, kr, dt, dr;
+  base_gain_matrices<Scalar>(c.cart_stiffness, r_base_tcp, kt, kr);
+  base_gain_matrices<Scalar>(c.cart_damping, r_base_tcp, dt, dr);
+  out.stiffness << kt.diagonal(), kr.diagonal();
+  out.damping << dt.diagonal(), dr.diagonal();
+  return out;
+}
+
 template <typename Scalar>
 bool all_finite(const CartesianCommand<Scalar>& c) {
   return c.pose.position.allFinite() && c.pose.orientation.allFinite() && c.wrench.allFinite() &&
