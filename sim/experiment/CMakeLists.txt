@@ -5,4 +5,4 @@ target_include_directories(incontact_experiment PUBLIC ${CMAKE_CURRENT_SOURCE_DI
 # incontact_any_skill and incontact_cli_support are defined in sim/cli (configured after this
 # folder; CMake resolves the names at generation time).
 target_link_libraries(incontact_experiment PUBLIC incontact_sim incontact_port incontact_any_skill incontact_cli_support
-                      PRIVATE incontact_warnings)
+                      PRIVATE incontact_krc incontact_warnings)

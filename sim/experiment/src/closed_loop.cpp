@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <fstream>
 
+#include "incontact/krc/simulated_robot.hpp"
 #include "incontact/port/skill_client.hpp"
 
 namespace incontact::experiment {
@@ -51,10 +52,7 @@ bool run_closed_loop(cli::AnySkill& skill, const sim::SimulationConfig& config, 
     port::CartesianCommand<double> c = port::cartesian_command<double>(step);
     apply_feed(settings, c);
     if (settings.apply_limits) limits.apply(c, skill.period(), &row.measured);
-    row.command.pose = c.pose;
-    row.command.wrench = c.wrench;
-    row.command.stiffness = c.stiffness;
-    row.command.damping = c.damping;
+    row.command = krc::to_sim_command(c);
     row.belief = step.belief;
     row.status = step.status;
     rows.push_back(row);

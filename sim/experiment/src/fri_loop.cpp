@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "any_skill_client.hpp"
+#include "incontact/krc/simulated_robot.hpp"
 #include "incontact/port/remote_loop.hpp"
 #include "incontact/port/skill_rate.hpp"
 #include "incontact/port/udp_transport.hpp"
@@ -42,11 +43,7 @@ TraceRow row_of(const Session& session, const cli::SkillStep& step, double t) {
   row.t = t;
   row.measured = port::pose_from_frame<double>(m.data.msr_cart_pos);
   row.measured_wrench = port::wrench_from_est_ext_tcp_ft<double>(m.data.est_ext_tcp_ft, r);
-  const port::CartesianCommand<double> sent = port::command_from_wire<double>(session.last_reply().cmd, r);
-  row.command.pose = sent.pose;
-  row.command.wrench = sent.wrench;
-  row.command.stiffness = sent.stiffness;
-  row.command.damping = sent.damping;
+  row.command = krc::to_sim_command(port::command_from_wire<double>(session.last_reply().cmd, r));
   row.belief = step.belief;
   row.status = step.status;
   return row;

@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <vector>
 
-#include "incontact/port/limits.hpp"
 #include "incontact/port/wire_map.hpp"
 
 namespace incontact::krc {
@@ -34,18 +33,16 @@ void put(std::array<float, N>& out, const sim::Vec7& v) {
   for (int i = 0; i < 7; ++i) out[static_cast<std::size_t>(i)] = static_cast<float>(v(i));
 }
 
-// The received command as the simulator's eq. 14 inputs (base frame, port::command_from_wire).
-sim::Command to_sim_command(const fri::CommandData& c, const Mat3<double>& r_tcp) {
-  const port::CartesianCommand<double> d = port::command_from_wire<double>(c, r_tcp);
+}  // namespace
+
+sim::Command to_sim_command(const port::CartesianCommand<double>& c) {
   sim::Command s;
-  s.pose = d.pose;
-  s.wrench = d.wrench;
-  s.stiffness = d.stiffness;
-  s.damping = d.damping;
+  s.pose = c.pose;
+  s.wrench = c.wrench;
+  s.stiffness = c.stiffness;
+  s.damping = c.damping;
   return s;
 }
-
-}  // namespace
 
 void fill_measurement(const sim::Simulation& s, const fri::FrameArray& setpoint, const fri::FrameArray& krl_setpoint,
                       fri::MsrDatagram& msr) {
@@ -203,7 +200,7 @@ RobotReport run_simulated_robot(const RobotConfig& config, port::UdpTransport& l
       simulation.set_command(here, sim::Vec6::Zero(), config.hold_stiffness, config.hold_damping);
     } else if (apply) {
       setpoint = krc.last_answer().cmd.cart_pos;
-      if (!simulation.set_command(to_sim_command(krc.last_answer().cmd, r_tcp))) {
+      if (!simulation.set_command(to_sim_command(port::command_from_wire<double>(krc.last_answer().cmd, r_tcp)))) {
         report.sim_error = simulation.error();
         break;
       }
