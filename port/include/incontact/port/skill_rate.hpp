@@ -49,14 +49,14 @@ class SkillRate {
 
   void seed(const Pose<Scalar>& mirrored) {
     client_.seed(mirrored);
-    sent_.pose = mirrored;
+    sent_ = mirrored;
     substep_ = 0;
   }
 
   CartesianCommand<Scalar> command(const Measurement<Scalar>& m) {
     if (substep_ == 0) {  // the skill's step is due
       decimation_ = skill_decimation(skill_period_, m.period);
-      from_ = sent_.pose;
+      from_ = sent_;
       target_ = client_.command(m);
       ++skill_steps_;
     }
@@ -68,7 +68,7 @@ class SkillRate {
     } else {
       substep_ = 0;  // exactly the skill's x*, q* on the last KRC period of the step
     }
-    sent_ = out;
+    sent_ = out.pose;
     return out;
   }
 
@@ -83,9 +83,9 @@ class SkillRate {
   int decimation_ = 1;
   int substep_ = 0;
   std::uint32_t skill_steps_ = 0;
-  Pose<Scalar> from_{};
+  Pose<Scalar> from_{};  // the pose sent when the step began
+  Pose<Scalar> sent_{};  // the pose sent last
   CartesianCommand<Scalar> target_{};
-  CartesianCommand<Scalar> sent_{};
 };
 
 }  // namespace incontact::port
