@@ -233,13 +233,13 @@ void write_report(const std::string& path, bool button, int states, int demos, i
       f << "- " << r.condition->name << " / " << r.variant->name << ": " << (r.success ? "pressed" : "not pressed")
         << ", " << press_cause(r) << "\n";
     }
-    f << "\nWhen the states are narrow, as with the learner's default covariance prior, the pose-only belief (eq. 7) "
-         "cannot stay in the press states while the arm rests on the cap: they lie millimetres deeper, "
-         "tens of standard deviations away, so the belief skips them or passes through them in a few periods. "
-         "The feed-forward stays below the click force, and a press, when there is one, comes from the "
-         "stiffness. With "
-         "broader states the paper's mechanism appears, but the outcomes depend on the prior's strength: "
-         "docs/experiments.md, \"The covariance prior\" (toolchain/report/prior-sweep.sh).\n\n";
+    f << "\nWhen the states are narrow, as with the learner's default covariance prior, the pose-only "
+         "belief (eq. 7) cannot stay in the press states while the arm rests on the cap: they lie "
+         "millimetres deeper, tens of standard deviations away, so the belief skips them or passes through "
+         "them in a few periods. The feed-forward stays below the click force, and a press, when there is "
+         "one, comes from the stiffness. With broader states the paper's mechanism appears, but the outcomes "
+         "depend on the prior's strength: docs/experiments.md, \"The covariance prior\" "
+         "(toolchain/report/prior-sweep.sh).\n\n";
   } else {
     f << "## The paper's expectation\n\n";
     for (const Result& r : results) {
