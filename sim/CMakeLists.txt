@@ -7,6 +7,10 @@ add_library(incontact_sim STATIC
   src/arm_model.cpp
   src/scene.cpp
   src/simulation.cpp
+  src/krc_law.cpp
+  src/scene_bodies.cpp
+  src/button_scene.cpp
+  src/handle_scene.cpp
   src/demonstrator.cpp
   src/recording.cpp
   src/playback.cpp)

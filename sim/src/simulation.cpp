@@ -5,10 +5,10 @@
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
-#include <limits>
 #include <sstream>
 
 #include "incontact/sim/random.hpp"
+#include "scene_bodies.hpp"
 
 namespace incontact::sim {
 
@@ -80,9 +80,7 @@ struct Simulation::Ode {
   dJointFeedback sensor_feedback{};
   std::array<dGeomID, 3> tool_geom{};  // the tip (pen tip / finger pad); the hand's hook finger and web
   int n_tool_geoms = 0;
-  dBodyID part = nullptr;  // button cap or lever
-  dJointID part_joint = nullptr;
-  dGeomID part_geom = nullptr;
+  std::unique_ptr<SceneBodies> scene;  // the button's cap or the handle's lever
   std::array<dJointFeedback, kMaxContactJoints> contact_feedback{};
   std::array<dJointID, kMaxContactJoints> contact_joint{};
   int n_contacts = 0;
@@ -105,6 +103,9 @@ Vec7 start_posture(const SceneConfig& scene) {
 Simulation::Simulation(const SimulationConfig& config)
     : config_(config), model_(ArmParams::lwr4(), config.scene.tool()), ode_(new Ode) {
   rng_state_ = config.seed;
+  law_.settings = config.controller;
+  law_.gravity = Vec3(0, 0, config.physics.gravity);
+  ode_->scene = make_scene_bodies(config.scene);
   build();
 }
 
@@ -170,78 +171,39 @@ void Simulation::build() {
     o.tool_geom[o.n_tool_geoms++] = g;
   };
   add_tool_geom(dCreateSphere(o.space, tip_radius), Vec3::Zero(), Mat3::Identity());
-  if (config_.scene.kind == SceneKind::handle) {
-    const HookParams& k = config_.scene.hook;
-    const double z = k.finger_z(tip_radius);
-    const Mat3 along_x = Eigen::AngleAxisd(0.5 * 3.14159265358979323846, Vec3::UnitY()).toRotationMatrix();
-    add_tool_geom(dCreateCapsule(o.space, k.finger_radius, k.finger_to - k.finger_from),
-                  Vec3(0.5 * (k.finger_from + k.finger_to), 0, z), along_x);
-    add_tool_geom(dCreateCapsule(o.space, k.web_radius, -z), Vec3(k.web_x, 0, 0.5 * z), Mat3::Identity());
-  }
-
-  const SceneConfig& sc = config_.scene;
-  o.part = dBodyCreate(o.world);
-  dBodySetGravityMode(o.part, 0);  // weight compensated: the spring curves are net forces
-  dMass m;
-  if (sc.kind == SceneKind::button) {
-    const ButtonParams& b = sc.button;
-    Vec3 c = b.top() - Vec3(0, 0, 0.5 * b.cap_height);
-    dMassSetBoxTotal(&m, b.cap_mass, b.cap_size, b.cap_size, b.cap_height);
-    dBodySetMass(o.part, &m);
-    dBodySetPosition(o.part, c.x(), c.y(), c.z());
-    o.part_geom = dCreateBox(o.space, b.cap_size, b.cap_size, b.cap_height);
-    o.part_joint = dJointCreateSlider(o.world, nullptr);
-    dJointAttach(o.part_joint, o.part, nullptr);
-    dJointSetSliderAxis(o.part_joint, 0, 0, -1);
-    dJointSetSliderParam(o.part_joint, dParamLoStop, 0.0);
-    dJointSetSliderParam(o.part_joint, dParamHiStop, b.stop_travel);
-  } else {
-    const HandleParams& h = sc.handle;
-    Vec3 c = h.hinge() + Vec3(0, 0.5 * h.length, 0);
-    dMassSetBoxTotal(&m, h.mass, h.width, h.length, h.thickness);
-    dBodySetMass(o.part, &m);
-    dBodySetPosition(o.part, c.x(), c.y(), c.z());
-    o.part_geom = dCreateBox(o.space, h.width, h.length, h.thickness);
-    o.part_joint = dJointCreateHinge(o.world, nullptr);
-    dJointAttach(o.part_joint, o.part, nullptr);
-    Vec3 p = h.hinge();
-    dJointSetHingeAnchor(o.part_joint, p.x(), p.y(), p.z());
-    dJointSetHingeAxis(o.part_joint, -1, 0, 0);
-    dJointSetHingeParam(o.part_joint, dParamLoStop, 0.0);
-    dJointSetHingeParam(o.part_joint, dParamHiStop, h.stop_angle);
-  }
-  dGeomSetBody(o.part_geom, o.part);
+  o.scene->add_tool_geoms(o.space, add_tool_geom);
+  o.scene->build(o.world, o.space);
 
   // Move the arm to the scene's start posture.
-  q_rest_ = start_posture(sc);
-  model_.kinematics(q_rest_, kin_);
+  law_.q_rest = start_posture(config_.scene);
+  model_.kinematics(law_.q_rest, arm_.kin);
   for (int i = 0; i < kJoints; ++i) {
-    Vec3 c = kin_.origin[i] + kin_.R[i] * (model_.body_link(i).com - arm.joint_origin[i]);
-    set_body_pose(o.link[i], c, kin_.R[i]);
+    Vec3 c = arm_.kin.origin[i] + arm_.kin.R[i] * (model_.body_link(i).com - arm.joint_origin[i]);
+    set_body_pose(o.link[i], c, arm_.kin.R[i]);
   }
-  set_body_pose(o.tool, kin_.flange_pos + kin_.flange_R * (tool.com - arm.flange), kin_.flange_R);
+  set_body_pose(o.tool, arm_.kin.flange_pos + arm_.kin.flange_R * (tool.com - arm.flange), arm_.kin.flange_R);
   read_joint_state();
   for (int i = 0; i < kJoints; ++i) {
-    if (std::abs(q_[i] - q_rest_[i]) > 1e-9) {
-      fail(fmt("internal: hinge %d reads %g rad after placement", i + 1, q_[i]));
+    if (std::abs(arm_.q[i] - law_.q_rest[i]) > 1e-9) {
+      fail(fmt("internal: hinge %d reads %g rad after placement", i + 1, arm_.q[i]));
       return;
     }
   }
   cmd_.pose = tcp_pose();
   set_gravity_compensation();
   // The sensor reads the tool at rest until the first step.
-  const Vec3 weight_s = kin_.flange_R.transpose() * Vec3(0, 0, tool.mass * config_.physics.gravity);
+  const Vec3 weight_s = arm_.kin.flange_R.transpose() * Vec3(0, 0, tool.mass * config_.physics.gravity);
   ft_raw_.head<3>() = weight_s;
   ft_raw_.tail<3>() = Vec3(0, 0, model_.tool().com_offset).cross(weight_s);
   ft_raw_ += config_.sensor.bias;
 
   for (int g = 0; g < o.n_tool_geoms; ++g) {
     dContactGeom probe[8];
-    int n = dCollide(o.tool_geom[g], o.part_geom, 8, probe, sizeof(dContactGeom));
+    int n = dCollide(o.tool_geom[g], o.scene->geom(), 8, probe, sizeof(dContactGeom));
     for (int i = 0; i < n; ++i) {
       if (probe[i].depth > 0) {
         fail(std::string("initial interpenetration: the tool ") + (g == 0 ? "tip" : "hook") + " penetrates the " +
-             scene_name(sc.kind) + " by " + fmt("%.3g mm", probe[i].depth * 1e3));
+             scene_name(config_.scene.kind) + " by " + fmt("%.3g mm", probe[i].depth * 1e3));
         return;
       }
     }
@@ -250,25 +212,25 @@ void Simulation::build() {
 
 void Simulation::read_joint_state() {
   for (int i = 0; i < kJoints; ++i) {
-    q_[i] = dJointGetHingeAngle(ode_->hinge[i]);
-    qd_[i] = dJointGetHingeAngleRate(ode_->hinge[i]);
+    arm_.q[i] = dJointGetHingeAngle(ode_->hinge[i]);
+    arm_.qd[i] = dJointGetHingeAngleRate(ode_->hinge[i]);
   }
-  model_.kinematics(q_, kin_);
+  model_.kinematics(arm_.q, arm_.kin);
 }
 
 bool Simulation::check_state() {
   for (int i = 0; i < kJoints; ++i) {
-    if (!std::isfinite(q_[i]) || !std::isfinite(qd_[i])) {
+    if (!std::isfinite(arm_.q[i]) || !std::isfinite(arm_.qd[i])) {
       fail(fmt("blow-up: joint %d state is not finite", i + 1));
       return false;
     }
-    if (std::abs(qd_[i]) > kMaxJointSpeed) {
-      fail(fmt("blow-up: joint %d speed %.3g rad/s exceeds %g rad/s", i + 1, qd_[i], kMaxJointSpeed));
+    if (std::abs(arm_.qd[i]) > kMaxJointSpeed) {
+      fail(fmt("blow-up: joint %d speed %.3g rad/s exceeds %g rad/s", i + 1, arm_.qd[i], kMaxJointSpeed));
       return false;
     }
   }
   const dBodyID bodies[] = {ode_->link[0], ode_->link[1], ode_->link[2], ode_->link[3], ode_->link[4],
-                            ode_->link[5], ode_->link[6], ode_->tool, ode_->part};
+                            ode_->link[5], ode_->link[6], ode_->tool, ode_->scene->body()};
   for (dBodyID b : bodies) {
     Vec3 p = to_vec(dBodyGetPosition(b));
     Vec3 v = to_vec(dBodyGetLinearVel(b));
@@ -337,136 +299,38 @@ void Simulation::set_hand_wrench(const Vec6& wrench_at_tcp) { hand_wrench_ = wre
 
 Pose<double> Simulation::tcp_pose() const {
   Pose<double> p;
-  p.position = kin_.tcp_pos;
-  Quat q(kin_.tcp_R);
+  p.position = arm_.kin.tcp_pos;
+  Quat q(arm_.kin.tcp_R);
   q.normalize();
   if (q.w() < 0) q.coeffs() = -q.coeffs();  // the qw >= 0 hemisphere
   p.orientation = Eigen::Vector4d(q.w(), q.x(), q.y(), q.z());
   return p;
 }
 
-Vec6 Simulation::tcp_twist() const { return jacobian() * qd_; }
-Mat67 Simulation::jacobian() const { return model_.jacobian(kin_); }
-Mat7 Simulation::mass_matrix() const { return model_.mass_matrix(kin_); }
+Vec6 Simulation::tcp_twist() const { return jacobian() * arm_.qd; }
+Mat67 Simulation::jacobian() const { return model_.jacobian(arm_.kin); }
+Mat7 Simulation::mass_matrix() const { return model_.mass_matrix(arm_.kin); }
 Vec7 Simulation::gravity_torque() const {
-  return model_.gravity_torque(kin_, Vec3(0, 0, config_.physics.gravity));
+  return model_.gravity_torque(arm_.kin, Vec3(0, 0, config_.physics.gravity));
 }
 
 Vec7 Simulation::external_torque() const {
   Mat67 J = jacobian();
   Mat67 Jf = J;  // flange Jacobian: linear part about the flange point
   for (int i = 0; i < kJoints; ++i) {
-    Jf.block<3, 1>(0, i) = kin_.axis[i].cross(kin_.flange_pos - kin_.origin[i]);
+    Jf.block<3, 1>(0, i) = arm_.kin.axis[i].cross(arm_.kin.flange_pos - arm_.kin.origin[i]);
   }
   Vec6 hand_at_flange;
   hand_at_flange.head<3>() = hand_wrench_.head<3>();
   hand_at_flange.tail<3>() =
-      hand_wrench_.tail<3>() + (kin_.tcp_pos - kin_.flange_pos).cross(Vec3(hand_wrench_.head<3>()));
+      hand_wrench_.tail<3>() + (arm_.kin.tcp_pos - arm_.kin.flange_pos).cross(Vec3(hand_wrench_.head<3>()));
   return J.transpose() * contact_wrench_on_tool_ + Jf.transpose() * hand_at_flange;
 }
 
-// In-place Cholesky factor (lower) of a small SPD matrix, the reciprocals of its diagonal in
-// `inv_diag`; false if the matrix is not positive definite.
-template <int N>
-bool cholesky(Eigen::Matrix<double, N, N>& a, Eigen::Matrix<double, N, 1>& inv_diag) {
-  for (int j = 0; j < N; ++j) {
-    double d = a(j, j);
-    for (int k = 0; k < j; ++k) d -= a(j, k) * a(j, k);
-    if (!(d > 0)) return false;
-    a(j, j) = std::sqrt(d);
-    inv_diag[j] = 1.0 / a(j, j);
-    for (int i = j + 1; i < N; ++i) {
-      double s = a(i, j);
-      for (int k = 0; k < j; ++k) s -= a(i, k) * a(j, k);
-      a(i, j) = s * inv_diag[j];
-    }
-  }
-  return true;
-}
-
-// b := L^-1 b (forward substitution, every column), with L from cholesky().
-template <int N, int C>
-void forward_solve(const Eigen::Matrix<double, N, N>& L, const Eigen::Matrix<double, N, 1>& inv_diag,
-                   Eigen::Matrix<double, N, C>& b) {
-  for (int c = 0; c < C; ++c) {
-    for (int i = 0; i < N; ++i) {
-      double s = b(i, c);
-      for (int k = 0; k < i; ++k) s -= L(i, k) * b(k, c);
-      b(i, c) = s * inv_diag[i];
-    }
-  }
-}
-
 void Simulation::apply_controller() {
-  // With M = L L^T: Y = L^-1 J^T, J M^-1 J^T = Y^T Y = G G^T, Lambda = G^-T G^-1. Small
-  // fixed-size loops (Eigen's solvers with matrix right-hand sides take a slow blocked path).
-  const Mat67 J = jacobian();
-  Mat7 L = mass_matrix();
-  Vec7 l_inv;
-  Vec6 g_inv;
-  if (!cholesky(L, l_inv)) {
-    fail("blow-up: the mass matrix is not positive definite");
-    tau_cmd_.setConstant(std::numeric_limits<double>::quiet_NaN());
-    return;
-  }
-  Eigen::Matrix<double, 7, 6> Y = J.transpose();
-  forward_solve(L, l_inv, Y);
-  Mat6 G = Y.transpose() * Y;
-  if (!cholesky(G, g_inv)) {
-    fail("blow-up: J M^-1 J^T is not positive definite (a singular configuration)");
-    tau_cmd_.setConstant(std::numeric_limits<double>::quiet_NaN());
-    return;
-  }
-  Mat6 Ginv = Mat6::Identity();  // lower triangular
-  forward_solve(G, g_inv, Ginv);
-  const Vec6 lambda_diag = Ginv.cwiseAbs2().colwise().sum().transpose();  // diag(Lambda)
-
-  Vec6 e;
-  e.head<3>() = cmd_.pose.position - kin_.tcp_pos;
-  const Eigen::Vector4d& c = cmd_.pose.orientation;
-  e.tail<3>() = rotation_error(Quat(c[0], c[1], c[2], c[3]), Quat(kin_.tcp_R));
-  const Vec6 xd = J * qd_;
-  Vec6 F;
-  for (int i = 0; i < 6; ++i) {
-    double K = cmd_.stiffness[i];
-    double D = 2.0 * cmd_.damping[i] * std::sqrt(K * lambda_diag[i]);  // sim-ode.md
-    F[i] = K * e[i] - D * xd[i] + cmd_.wrench[i];
-  }
-  Vec7 tau = J.transpose() * F;  // (eq. 14)
-  const ControllerSettings& cs = config_.controller;
-  Vec7 tau0 = cs.null_stiffness * (q_rest_ - q_) - cs.null_damping * qd_;
-  // Dynamically consistent null space: tau0 - J^T Lambda J M^-1 tau0.
-  Eigen::Matrix<double, 7, 1> z = tau0;
-  forward_solve(L, l_inv, z);
-  const Vec6 lambda_j_minv_tau0 = Ginv.transpose() * (Ginv * (Y.transpose() * z));
-  tau += tau0 - J.transpose() * lambda_j_minv_tau0;
-  const Vec3 g(0, 0, config_.physics.gravity);
-  if (cs.compensate_gravity && cs.compensate_coriolis) {
-    tau += model_.inverse_dynamics(kin_, qd_, Vec7::Zero(), g);
-  } else if (cs.compensate_gravity) {
-    tau += model_.gravity_torque(kin_, g);
-  } else if (cs.compensate_coriolis) {
-    tau += model_.inverse_dynamics(kin_, qd_, Vec7::Zero(), Vec3::Zero());
-  }
-  if (cs.saturate) {
-    const Vec7& lim = model_.arm().tau_max;
-    for (int i = 0; i < kJoints; ++i) tau[i] = std::min(lim[i], std::max(-lim[i], tau[i]));
-  }
-  tau_cmd_ = tau;
-}
-
-void Simulation::apply_scene_forces() {
-  Ode& o = *ode_;
-  const SceneConfig& sc = config_.scene;
-  if (sc.kind == SceneKind::button) {
-    double s = dJointGetSliderPosition(o.part_joint);
-    double v = dJointGetSliderPositionRate(o.part_joint);
-    dJointAddSliderForce(o.part_joint, -(sc.button.spring_force(s) + sc.button.damping * v));
-  } else {
-    double a = dJointGetHingeAngle(o.part_joint);
-    double w = dJointGetHingeAngleRate(o.part_joint);
-    dJointAddHingeTorque(o.part_joint, -(sc.handle.return_torque(a) + sc.handle.damping * w));
-  }
+  const KrcLawResult r = krc_law(model_, law_, arm_, cmd_.pose, cmd_.wrench, cmd_.stiffness, cmd_.damping);
+  tau_cmd_ = r.tau;
+  if (r.error) fail(r.error);
 }
 
 void Simulation::collide() {
@@ -477,7 +341,7 @@ void Simulation::collide() {
   const int max = std::min(8, config_.physics.max_contacts);
   for (int g = 0; g < o.n_tool_geoms; ++g) {  // the only pairs that can touch: tool geoms x part
     dContact contact[8];
-    int n = dCollide(o.tool_geom[g], o.part_geom, max, &contact[0].geom, sizeof(dContact));
+    int n = dCollide(o.tool_geom[g], o.scene->geom(), max, &contact[0].geom, sizeof(dContact));
     for (int i = 0; i < n && o.n_contacts < kMaxContactJoints; ++i) {
       dContact& ct = contact[i];
       ct.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
@@ -555,25 +419,6 @@ Vec6 Simulation::tool_wrench() const {
   return w;
 }
 
-void Simulation::update_scene_state() {
-  const SceneConfig& sc = config_.scene;
-  if (sc.kind == SceneKind::button) {
-    double s = dJointGetSliderPosition(ode_->part_joint);
-    scene_.button_travel = s;
-    if (!scene_.clicked && s >= sc.button.click_travel) {
-      scene_.clicked = true;
-      ++scene_.click_count;
-    } else if (scene_.clicked && s < sc.button.release_travel) {
-      scene_.clicked = false;
-    }
-  } else {
-    double a = dJointGetHingeAngle(ode_->part_joint);
-    scene_.lever_angle = a;
-    scene_.at_stop = a >= sc.handle.stop_angle - sc.handle.at_stop_tolerance;
-    scene_.reached_stop = scene_.reached_stop || scene_.at_stop;
-  }
-}
-
 bool Simulation::step() {
   if (!ok()) return false;  // the state was checked after the last step (and is valid after build)
   Ode& o = *ode_;
@@ -585,12 +430,12 @@ bool Simulation::step() {
   for (int i = 0; i < kJoints; ++i) dJointAddHingeTorque(o.hinge[i], tau_cmd_[i]);
   if (hand_wrench_.squaredNorm() > 0) {
     Vec3 F = hand_wrench_.head<3>();
-    Vec3 T = hand_wrench_.tail<3>() + (kin_.tcp_pos - kin_.flange_pos).cross(F);
-    dBodyAddForceAtPos(o.link[kJoints - 1], F.x(), F.y(), F.z(), kin_.flange_pos.x(),
-                       kin_.flange_pos.y(), kin_.flange_pos.z());
+    Vec3 T = hand_wrench_.tail<3>() + (arm_.kin.tcp_pos - arm_.kin.flange_pos).cross(F);
+    dBodyAddForceAtPos(o.link[kJoints - 1], F.x(), F.y(), F.z(), arm_.kin.flange_pos.x(),
+                       arm_.kin.flange_pos.y(), arm_.kin.flange_pos.z());
     dBodyAddTorque(o.link[kJoints - 1], T.x(), T.y(), T.z());
   }
-  apply_scene_forces();
+  o.scene->apply_forces();
   collide();
   dWorldStep(o.world, config_.physics.dt);
   read_feedback();
@@ -598,7 +443,7 @@ bool Simulation::step() {
   ++steps_;
   time_ = static_cast<double>(steps_) * config_.physics.dt;
   read_joint_state();
-  update_scene_state();
+  o.scene->update_state(scene_);
   return check_state();
 }
 

@@ -19,6 +19,7 @@
 #include <string>
 
 #include "incontact/sim/arm_model.hpp"
+#include "incontact/sim/krc_law.hpp"
 #include "incontact/sim/scene.hpp"
 #include "incontact/types.hpp"
 
@@ -29,18 +30,6 @@ struct PhysicsSettings {
   double gravity = -9.81;
   int max_contacts = 4;  // per geom pair
   std::uint32_t ode_seed = 1;  // dRandSetSeed
-};
-
-// The emulated KRC (eq. 14):
-//   tau = J^T (K (x_cmd - x) - D J qd + F_cmd) + N^T (k_null (q_rest - q) - d_null qd) + tau_dyn
-// D_i = 2 zeta_i sqrt(K_i Lambda_ii), Lambda = (J M^-1 J^T)^-1, N^T = I - J^T Lambda J M^-1,
-// tau_dyn = gravity + Coriolis/centrifugal from the arm model, then saturation at tau_max.
-struct ControllerSettings {
-  bool compensate_gravity = true;   // false: the arm sags (a physics check)
-  bool compensate_coriolis = true;
-  double null_stiffness = 10.0;     // Nm/rad towards the start posture
-  double null_damping = 2.0;        // Nm s/rad
-  bool saturate = true;
 };
 
 // F/T sensor noise (seeded Gaussian per sample) and a constant bias, in the sensor frame.
@@ -113,12 +102,12 @@ class Simulation {
   const SimulationConfig& config() const { return config_; }
   const ArmModel& model() const { return model_; }
 
-  const Vec7& q() const { return q_; }
-  const Vec7& qd() const { return qd_; }
+  const Vec7& q() const { return arm_.q; }
+  const Vec7& qd() const { return arm_.qd; }
   Pose<double> tcp_pose() const;       // measured (forward kinematics of the joint angles)
   Vec6 tcp_twist() const;              // J qd
   const Command& command() const { return cmd_; }
-  const Kinematics& kinematics() const { return kin_; }
+  const Kinematics& kinematics() const { return arm_.kin; }
   Mat67 jacobian() const;
   Mat7 mass_matrix() const;
   Vec7 gravity_torque() const;
@@ -150,10 +139,8 @@ class Simulation {
   bool check_state();
   void build();
   void apply_controller();
-  void apply_scene_forces();
   void collide();
   void read_feedback();
-  void update_scene_state();
 
   SimulationConfig config_;
   ArmModel model_;
@@ -161,9 +148,9 @@ class Simulation {
   std::string error_;
   double time_ = 0;
   long steps_ = 0;
-  Vec7 q_ = Vec7::Zero(), qd_ = Vec7::Zero(), q_rest_ = Vec7::Zero();
+  ArmState arm_;
+  KrcLawParams law_;
   Vec3 flange_from_tool_com_ = Vec3::Zero(), tcp_from_tool_com_ = Vec3::Zero();  // q = 0 offsets
-  Kinematics kin_;
   Command cmd_;
   Vec6 hand_wrench_ = Vec6::Zero();
   Vec7 tau_cmd_ = Vec7::Zero();
