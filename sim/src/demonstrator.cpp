@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "incontact/sim/random.hpp"
 
@@ -90,14 +91,15 @@ double peak_force(const Demonstration& d) {
   return peak;
 }
 
-Demonstration demonstrate_button(const SceneConfig& scene, const Variation& v, const TeachOptions& opt,
-                                 SimulationConfig cfg) {
-  Simulation sim(cfg);
-  Demonstration demo;
-  if (!sim.ok()) {
-    demo.error = sim.error();
-    return demo;
-  }
+// What a scene's demonstration ends with: its success and the scene's words for the summary.
+struct Outcome {
+  bool success = false;
+  const char* verdict = "FAILED";
+  std::string detail;
+};
+
+Outcome press_button(Simulation& sim, const SceneConfig& scene, const Variation& v, const TeachOptions& opt,
+                     Demonstration& demo) {
   const Vec3 start = sim.tcp_pose().position;
   const Vec3 above = scene.button.top() + Vec3(0, 0, scene.pen.tip_radius + 0.004) + v.offset;
   const double t_dwell = 0.5 * v.timing[0], t_approach = 1.6 * v.timing[1];
@@ -138,23 +140,15 @@ Demonstration demonstrate_button(const SceneConfig& scene, const Variation& v, c
   };
   run(sim, opt, hand, script, demo, 30.0);
   const SceneState& st = sim.scene_state();
-  demo.success = demo.error.empty() && st.click_count >= 1 && !st.clicked;
-  char buf[200];
-  std::snprintf(buf, sizeof buf, "%s: clicks %d, peak force %.1f N, %zu samples (%.2f s)",
-                demo.success ? "clicked" : "FAILED", st.click_count, peak_force(demo),
-                demo.samples.size(), static_cast<double>(demo.samples.size()) * opt.sample_period);
-  demo.summary = buf;
-  return demo;
+  Outcome out;
+  out.success = demo.error.empty() && st.click_count >= 1 && !st.clicked;
+  if (out.success) out.verdict = "clicked";
+  out.detail = "clicks " + std::to_string(st.click_count);
+  return out;
 }
 
-Demonstration demonstrate_handle(const SceneConfig& scene, const Variation& v, const TeachOptions& opt,
-                                 SimulationConfig cfg) {
-  Simulation sim(cfg);
-  Demonstration demo;
-  if (!sim.ok()) {
-    demo.error = sim.error();
-    return demo;
-  }
+Outcome turn_handle(Simulation& sim, const SceneConfig& scene, const Variation& v, const TeachOptions& opt,
+                    Demonstration& demo) {
   const HandleParams& h = scene.handle;
   const Vec3 start = sim.tcp_pose().position;
   const Vec3 hinge = h.hinge();
@@ -219,14 +213,11 @@ Demonstration demonstrate_handle(const SceneConfig& scene, const Variation& v, c
   };
   run(sim, opt, hand, script, demo, 30.0);
   const SceneState& st = sim.scene_state();
-  demo.success = demo.error.empty() && st.reached_stop && st.lever_angle < 2.0 * kPi / 180;
-  char buf[200];
-  std::snprintf(buf, sizeof buf, "%s: lever %s, peak force %.1f N, %zu samples (%.2f s)",
-                demo.success ? "reached the stop" : "FAILED", st.reached_stop ? "reached its stop" : "never at its stop",
-                peak_force(demo), demo.samples.size(),
-                static_cast<double>(demo.samples.size()) * opt.sample_period);
-  demo.summary = buf;
-  return demo;
+  Outcome out;
+  out.success = demo.error.empty() && st.reached_stop && st.lever_angle < 2.0 * kPi / 180;
+  if (out.success) out.verdict = "reached the stop";
+  out.detail = st.reached_stop ? "lever reached its stop" : "lever never at its stop";
+  return out;
 }
 
 }  // namespace
@@ -238,8 +229,21 @@ Demonstration demonstrate(const SceneConfig& scene, std::uint64_t seed, int inde
   cfg.sensor = options.sensor;
   cfg.seed = seed * 0xbf58476d1ce4e5b9ULL + static_cast<std::uint64_t>(index) + 7;
   const Variation v = draw(seed, index);
-  return scene.kind == SceneKind::button ? demonstrate_button(scene, v, options, cfg)
-                                         : demonstrate_handle(scene, v, options, cfg);
+  Simulation sim(cfg);
+  Demonstration demo;
+  if (!sim.ok()) {
+    demo.error = sim.error();
+    return demo;
+  }
+  const Outcome out = scene.kind == SceneKind::button ? press_button(sim, scene, v, options, demo)
+                                                      : turn_handle(sim, scene, v, options, demo);
+  demo.success = out.success;
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "%s: %s, peak force %.1f N, %zu samples (%.2f s)", out.verdict,
+                out.detail.c_str(), peak_force(demo), demo.samples.size(),
+                static_cast<double>(demo.samples.size()) * options.sample_period);
+  demo.summary = buf;
+  return demo;
 }
 
 }  // namespace incontact::sim
