@@ -39,7 +39,7 @@ std::string train_to_file(DurationMode mode) {
   const TrainSummary s = trainer->train(seqs, o, *skill);
   EXPECT_TRUE(s.ok()) << to_string(s.error);
   auto model = std::make_unique<Model<Spec>>();
-  EXPECT_TRUE((export_model<Spec>(*skill, set->period[0], ControllerRanges{}, *model)));
+  EXPECT_TRUE((to_model<Spec>(*skill, set->period[0], ControllerRanges{}, *model)));
   const ModelCheck check = check_model(*model);
   EXPECT_TRUE(check.ok()) << to_string(check.error) << " " << check.index;
   std::vector<char> buffer(model_file_capacity<Spec>());

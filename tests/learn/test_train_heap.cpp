@@ -54,7 +54,7 @@ TEST(TrainHeap, ReadTrainExportSaveAllocateNothing) {
     em = trainer->train(seqs, o, *skill);
     o.durations = DurationMode::counted;
     counted = trainer->train(seqs, o, *skill);
-    export_model<Spec>(*skill, set->period[0], ControllerRanges{}, *model);
+    to_model<Spec>(*skill, set->period[0], ControllerRanges{}, *model);
     saved = save_model(*model, buffer.data(), buffer.size(), size);
     EXPECT_EQ(scope.allocations(), 0u);
   }
