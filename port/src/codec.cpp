@@ -1,146 +1,242 @@
-// Field-by-field little-endian encoding of the FRI 1.0 datagrams.
+// Field-by-field little-endian encoding of the FRI 1.0 datagrams. Each datagram's fields are
+// listed once, each with its byte offset (Wire<Datagram>::fields); the writer, the reader and a
+// compile-time layout check all walk that one list.
 #include "incontact/port/codec.hpp"
 
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <type_traits>
 
 namespace incontact::port::fri {
 namespace {
 
+// Bytes a field takes on the wire: u16 (and the 16-bit enums), u32, i32, f32, arrays of them.
+template <class T>
+struct WireSize {
+  static_assert(std::is_arithmetic_v<T> || std::is_enum_v<T>, "a wire field");
+  static constexpr std::size_t value = sizeof(T);
+};
+template <class T, std::size_t N>
+struct WireSize<std::array<T, N>> {
+  static constexpr std::size_t value = N * WireSize<T>::value;
+};
+
+template <class H, class V>
+constexpr void header_fields(H& h, V& v) {
+  v(layout::head + 0, h.send_seq);
+  v(layout::head + 2, h.refl_seq);
+  v(layout::head + 4, h.packet_size);
+  v(layout::head + 6, h.datagram_id);
+}
+
+template <class K, class V>
+constexpr void krl_fields(K& k, V& v) {
+  v(layout::krl + 0, k.real);
+  v(layout::krl + 64, k.integer);
+  v(layout::krl + 128, k.boolean);
+  v(layout::krl + 130, k.fill);
+}
+
+// Each datagram: its size, id and the fields after the header, in wire order.
+template <class Datagram>
+struct Wire;
+
+template <>
+struct Wire<MsrDatagram> {
+  static constexpr std::size_t size = kMsrSize;
+  static constexpr std::uint16_t id = kMsrId;
+  template <class M, class V>
+  static constexpr void body_fields(M& m, V& v) {
+    krl_fields(m.krl, v);
+    constexpr std::size_t I = layout::msr_intf, R = layout::msr_robot, D = layout::msr_data;
+    v(I + 0, m.intf.timestamp);
+    v(I + 4, m.intf.state);
+    v(I + 6, m.intf.quality);
+    v(I + 8, m.intf.desired_msr_sample_time);
+    v(I + 12, m.intf.desired_cmd_sample_time);
+    v(I + 16, m.intf.safety_limits);
+    v(I + 20, m.intf.stat.answer_rate);
+    v(I + 24, m.intf.stat.latency);
+    v(I + 28, m.intf.stat.jitter);
+    v(I + 32, m.intf.stat.miss_rate);
+    v(I + 36, m.intf.stat.miss_counter);
+    v(R + 0, m.robot.power);
+    v(R + 2, m.robot.control);
+    v(R + 4, m.robot.error);
+    v(R + 6, m.robot.warning);
+    v(R + 8, m.robot.temperature);
+    v(D + 0, m.data.msr_jnt_pos);
+    v(D + 28, m.data.msr_cart_pos);
+    v(D + 76, m.data.cmd_jnt_pos);
+    v(D + 104, m.data.cmd_jnt_pos_fri_offset);
+    v(D + 132, m.data.cmd_cart_pos);
+    v(D + 180, m.data.cmd_cart_pos_fri_offset);
+    v(D + 228, m.data.msr_jnt_trq);
+    v(D + 256, m.data.est_ext_jnt_trq);
+    v(D + 284, m.data.est_ext_tcp_ft);
+    v(D + 308, m.data.jacobian);
+    v(D + 476, m.data.mass_matrix);
+    v(D + 672, m.data.gravity);
+  }
+};
+
+template <>
+struct Wire<CmdDatagram> {
+  static constexpr std::size_t size = kCmdSize;
+  static constexpr std::uint16_t id = kCmdId;
+  template <class C, class V>
+  static constexpr void body_fields(C& c, V& v) {
+    krl_fields(c.krl, v);
+    constexpr std::size_t C0 = layout::cmd_cmd;
+    v(C0 + 0, c.cmd.cmd_flags);
+    v(C0 + 4, c.cmd.jnt_pos);
+    v(C0 + 32, c.cmd.cart_pos);
+    v(C0 + 80, c.cmd.add_jnt_trq);
+    v(C0 + 108, c.cmd.add_tcp_ft);
+    v(C0 + 132, c.cmd.jnt_stiffness);
+    v(C0 + 160, c.cmd.jnt_damping);
+    v(C0 + 188, c.cmd.cart_stiffness);
+    v(C0 + 212, c.cmd.cart_damping);
+  }
+};
+
+template <class Datagram, class V>
+constexpr void all_fields(Datagram& d, V& v) {
+  header_fields(d.head, v);
+  Wire<std::remove_const_t<Datagram>>::body_fields(d, v);
+}
+
+// The field lists at compile time: every field starts where the previous one ends, and the
+// last one ends at the datagram's size.
+struct LayoutCheck {
+  std::size_t next = 0;
+  bool ok = true;
+  template <class T>
+  constexpr void operator()(std::size_t at, const T&) {
+    ok = ok && at == next;
+    next = at + WireSize<T>::value;
+  }
+};
+
+template <class Datagram>
+constexpr bool fields_tile_the_datagram() {
+  const Datagram d{};
+  LayoutCheck check;
+  all_fields(d, check);
+  return check.ok && check.next == Wire<Datagram>::size;
+}
+static_assert(fields_tile_the_datagram<MsrDatagram>(), "msr fields: in order, no gap, 916 bytes");
+static_assert(fields_tile_the_datagram<CmdDatagram>(), "cmd fields: in order, no gap, 376 bytes");
+
 class Writer {
  public:
-  Writer(std::uint8_t* out, std::size_t at) : out_(out), at_(at) {}
-  void u16(std::uint16_t v) {
-    out_[at_] = static_cast<std::uint8_t>(v & 0xFFu);
-    out_[at_ + 1] = static_cast<std::uint8_t>(v >> 8);
-    at_ += 2;
+  explicit Writer(std::uint8_t* out) : out_(out) {}
+  void operator()(std::size_t at, std::uint16_t v) {
+    out_[at] = static_cast<std::uint8_t>(v & 0xFFu);
+    out_[at + 1] = static_cast<std::uint8_t>(v >> 8);
   }
-  void u32(std::uint32_t v) {
-    for (int i = 0; i < 4; ++i) out_[at_ + static_cast<std::size_t>(i)] = static_cast<std::uint8_t>((v >> (8 * i)) & 0xFFu);
-    at_ += 4;
+  void operator()(std::size_t at, std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) out_[at + static_cast<std::size_t>(i)] = static_cast<std::uint8_t>((v >> (8 * i)) & 0xFFu);
   }
-  void i32(std::int32_t v) {
+  void operator()(std::size_t at, std::int32_t v) {
     std::uint32_t bits;
     std::memcpy(&bits, &v, sizeof bits);
-    u32(bits);
+    (*this)(at, bits);
   }
-  void f32(float v) {
+  void operator()(std::size_t at, float v) {
     static_assert(sizeof(float) == 4, "IEEE-754 binary32");
     std::uint32_t bits;
     std::memcpy(&bits, &v, sizeof bits);
-    u32(bits);
+    (*this)(at, bits);
   }
-  template <std::size_t N>
-  void f32(const std::array<float, N>& values) {
-    for (float v : values) f32(v);
+  template <class E, std::enable_if_t<std::is_enum_v<E>, int> = 0>
+  void operator()(std::size_t at, E v) {
+    (*this)(at, static_cast<std::underlying_type_t<E>>(v));
   }
-  std::size_t at() const { return at_; }
+  template <class T, std::size_t N>
+  void operator()(std::size_t at, const std::array<T, N>& values) {
+    for (std::size_t i = 0; i < N; ++i) (*this)(at + i * WireSize<T>::value, values[i]);
+  }
 
  private:
   std::uint8_t* out_;
-  std::size_t at_;
 };
 
 class Reader {
  public:
-  Reader(const std::uint8_t* in, std::size_t at) : in_(in), at_(at) {}
-  std::uint16_t u16() {
-    const auto v = static_cast<std::uint16_t>(in_[at_] | (in_[at_ + 1] << 8));
-    at_ += 2;
-    return v;
+  explicit Reader(const std::uint8_t* in) : in_(in) {}
+  void operator()(std::size_t at, std::uint16_t& v) { v = static_cast<std::uint16_t>(in_[at] | (in_[at + 1] << 8)); }
+  void operator()(std::size_t at, std::uint32_t& v) {
+    v = 0;
+    for (int i = 0; i < 4; ++i) v |= static_cast<std::uint32_t>(in_[at + static_cast<std::size_t>(i)]) << (8 * i);
   }
-  std::uint32_t u32() {
-    std::uint32_t v = 0;
-    for (int i = 0; i < 4; ++i) v |= static_cast<std::uint32_t>(in_[at_ + static_cast<std::size_t>(i)]) << (8 * i);
-    at_ += 4;
-    return v;
-  }
-  std::int32_t i32() {
-    const std::uint32_t bits = u32();
-    std::int32_t v;
+  void operator()(std::size_t at, std::int32_t& v) {
+    std::uint32_t bits;
+    (*this)(at, bits);
     std::memcpy(&v, &bits, sizeof v);
-    return v;
   }
-  float f32() {
-    const std::size_t at = at_;
-    const std::uint32_t bits = u32();
-    float v;
+  void operator()(std::size_t at, float& v) {
+    std::uint32_t bits;
+    (*this)(at, bits);
     std::memcpy(&v, &bits, sizeof v);
     if (!std::isfinite(v)) {
       if (non_finite_ == 0) first_non_finite_ = static_cast<std::uint16_t>(at);
       ++non_finite_;
     }
-    return v;
   }
-  template <std::size_t N>
-  void f32(std::array<float, N>& values) {
-    for (float& v : values) v = f32();
+  template <class E, std::enable_if_t<std::is_enum_v<E>, int> = 0>
+  void operator()(std::size_t at, E& v) {
+    std::underlying_type_t<E> raw;
+    (*this)(at, raw);
+    v = static_cast<E>(raw);
   }
-  std::size_t at() const { return at_; }
+  template <class T, std::size_t N>
+  void operator()(std::size_t at, std::array<T, N>& values) {
+    for (std::size_t i = 0; i < N; ++i) (*this)(at + i * WireSize<T>::value, values[i]);
+  }
   std::uint16_t non_finite() const { return non_finite_; }
   std::uint16_t first_non_finite() const { return first_non_finite_; }
 
  private:
   const std::uint8_t* in_;
-  std::size_t at_;
   std::uint16_t non_finite_ = 0;
   std::uint16_t first_non_finite_ = 0;
 };
 
-void write_header(Writer& w, const Header& h, std::size_t size, std::uint16_t id) {
-  w.u16(h.send_seq);
-  w.u16(h.refl_seq);
-  w.u16(static_cast<std::uint16_t>(size));
-  w.u16(id);
+template <class Datagram>
+std::size_t encode_datagram(const Datagram& d, std::uint8_t* out, std::size_t capacity) {
+  constexpr std::size_t size = Wire<Datagram>::size;
+  if (out == nullptr || capacity < size) return 0;
+  Header head = d.head;  // packetSize and datagramId are the protocol's, whatever d holds
+  head.packet_size = static_cast<std::uint16_t>(size);
+  head.datagram_id = Wire<Datagram>::id;
+  Writer w(out);
+  header_fields(head, w);
+  Wire<Datagram>::body_fields(d, w);
+  return size;
 }
 
-void write_krl(Writer& w, const KrlData& k) {
-  w.f32(k.real);
-  for (std::int32_t v : k.integer) w.i32(v);
-  w.u16(k.boolean);
-  w.u16(k.fill);
-}
-
-Header read_header(Reader& r) {
-  Header h;
-  h.send_seq = r.u16();
-  h.refl_seq = r.u16();
-  h.packet_size = r.u16();
-  h.datagram_id = r.u16();
-  return h;
-}
-
-KrlData read_krl(Reader& r) {
-  KrlData k;
-  r.f32(k.real);
-  for (std::int32_t& v : k.integer) v = r.i32();
-  k.boolean = r.u16();
-  k.fill = r.u16();
-  return k;
-}
-
-// Size, packetSize and id checks shared by both directions.
-DecodeResult check_header(const std::uint8_t* in, std::size_t size, std::size_t expected_size,
-                          std::uint16_t expected_id, Header& head) {
+template <class Datagram>
+DecodeResult decode_datagram(const std::uint8_t* in, std::size_t size, Datagram& out) {
   DecodeResult result;
-  if (in == nullptr || size != expected_size) {
+  if (in == nullptr || size != Wire<Datagram>::size) {
     result.status = DecodeStatus::wrong_size;
     return result;
   }
-  Reader r(in, layout::head);
-  head = read_header(r);
-  if (head.packet_size != expected_size) result.status = DecodeStatus::wrong_packet_size;
-  else if (head.datagram_id != expected_id) result.status = DecodeStatus::wrong_id;
-  return result;
-}
-
-DecodeResult finish(const Reader& r, DecodeResult result) {
-  if (r.non_finite() > 0) {
+  Datagram d;
+  Reader r(in);
+  all_fields(d, r);
+  if (d.head.packet_size != Wire<Datagram>::size) {
+    result.status = DecodeStatus::wrong_packet_size;
+  } else if (d.head.datagram_id != Wire<Datagram>::id) {
+    result.status = DecodeStatus::wrong_id;
+  } else if (r.non_finite() > 0) {
     result.status = DecodeStatus::non_finite;
     result.non_finite_count = r.non_finite();
     result.first_non_finite_at = r.first_non_finite();
   }
+  if (result.ok()) out = d;
   return result;
 }
 
@@ -158,122 +254,16 @@ const char* to_string(DecodeStatus status) {
 }
 
 std::size_t encode(const MsrDatagram& m, std::uint8_t* out, std::size_t capacity) {
-  if (out == nullptr || capacity < kMsrSize) return 0;
-  Writer w(out, layout::head);
-  write_header(w, m.head, kMsrSize, kMsrId);
-  write_krl(w, m.krl);
-  // Interface state @140
-  w.f32(m.intf.timestamp);
-  w.u16(static_cast<std::uint16_t>(m.intf.state));
-  w.u16(static_cast<std::uint16_t>(m.intf.quality));
-  w.f32(m.intf.desired_msr_sample_time);
-  w.f32(m.intf.desired_cmd_sample_time);
-  w.f32(m.intf.safety_limits);
-  w.f32(m.intf.stat.answer_rate);
-  w.f32(m.intf.stat.latency);
-  w.f32(m.intf.stat.jitter);
-  w.f32(m.intf.stat.miss_rate);
-  w.u32(m.intf.stat.miss_counter);
-  // Robot state @180
-  w.u16(m.robot.power);
-  w.u16(static_cast<std::uint16_t>(m.robot.control));
-  w.u16(m.robot.error);
-  w.u16(m.robot.warning);
-  w.f32(m.robot.temperature);
-  // Robot data @216
-  const RobotData& d = m.data;
-  w.f32(d.msr_jnt_pos);
-  w.f32(d.msr_cart_pos);
-  w.f32(d.cmd_jnt_pos);
-  w.f32(d.cmd_jnt_pos_fri_offset);
-  w.f32(d.cmd_cart_pos);
-  w.f32(d.cmd_cart_pos_fri_offset);
-  w.f32(d.msr_jnt_trq);
-  w.f32(d.est_ext_jnt_trq);
-  w.f32(d.est_ext_tcp_ft);
-  w.f32(d.jacobian);
-  w.f32(d.mass_matrix);
-  w.f32(d.gravity);
-  return w.at() == kMsrSize ? kMsrSize : 0;
+  return encode_datagram(m, out, capacity);
 }
-
 std::size_t encode(const CmdDatagram& c, std::uint8_t* out, std::size_t capacity) {
-  if (out == nullptr || capacity < kCmdSize) return 0;
-  Writer w(out, layout::head);
-  write_header(w, c.head, kCmdSize, kCmdId);
-  write_krl(w, c.krl);
-  const CommandData& d = c.cmd;
-  w.u32(d.cmd_flags);
-  w.f32(d.jnt_pos);
-  w.f32(d.cart_pos);
-  w.f32(d.add_jnt_trq);
-  w.f32(d.add_tcp_ft);
-  w.f32(d.jnt_stiffness);
-  w.f32(d.jnt_damping);
-  w.f32(d.cart_stiffness);
-  w.f32(d.cart_damping);
-  return w.at() == kCmdSize ? kCmdSize : 0;
+  return encode_datagram(c, out, capacity);
 }
-
 DecodeResult decode(const std::uint8_t* in, std::size_t size, MsrDatagram& out) {
-  MsrDatagram m;
-  DecodeResult result = check_header(in, size, kMsrSize, kMsrId, m.head);
-  if (!result.ok()) return result;
-  Reader r(in, layout::krl);
-  m.krl = read_krl(r);
-  m.intf.timestamp = r.f32();
-  m.intf.state = static_cast<State>(r.u16());
-  m.intf.quality = static_cast<Quality>(r.u16());
-  m.intf.desired_msr_sample_time = r.f32();
-  m.intf.desired_cmd_sample_time = r.f32();
-  m.intf.safety_limits = r.f32();
-  m.intf.stat.answer_rate = r.f32();
-  m.intf.stat.latency = r.f32();
-  m.intf.stat.jitter = r.f32();
-  m.intf.stat.miss_rate = r.f32();
-  m.intf.stat.miss_counter = r.u32();
-  m.robot.power = r.u16();
-  m.robot.control = static_cast<Control>(r.u16());
-  m.robot.error = r.u16();
-  m.robot.warning = r.u16();
-  r.f32(m.robot.temperature);
-  RobotData& d = m.data;
-  r.f32(d.msr_jnt_pos);
-  r.f32(d.msr_cart_pos);
-  r.f32(d.cmd_jnt_pos);
-  r.f32(d.cmd_jnt_pos_fri_offset);
-  r.f32(d.cmd_cart_pos);
-  r.f32(d.cmd_cart_pos_fri_offset);
-  r.f32(d.msr_jnt_trq);
-  r.f32(d.est_ext_jnt_trq);
-  r.f32(d.est_ext_tcp_ft);
-  r.f32(d.jacobian);
-  r.f32(d.mass_matrix);
-  r.f32(d.gravity);
-  result = finish(r, result);
-  if (result.ok() && r.at() == kMsrSize) out = m;
-  return result;
+  return decode_datagram(in, size, out);
 }
-
 DecodeResult decode(const std::uint8_t* in, std::size_t size, CmdDatagram& out) {
-  CmdDatagram c;
-  DecodeResult result = check_header(in, size, kCmdSize, kCmdId, c.head);
-  if (!result.ok()) return result;
-  Reader r(in, layout::krl);
-  c.krl = read_krl(r);
-  CommandData& d = c.cmd;
-  d.cmd_flags = r.u32();
-  r.f32(d.jnt_pos);
-  r.f32(d.cart_pos);
-  r.f32(d.add_jnt_trq);
-  r.f32(d.add_tcp_ft);
-  r.f32(d.jnt_stiffness);
-  r.f32(d.jnt_damping);
-  r.f32(d.cart_stiffness);
-  r.f32(d.cart_damping);
-  result = finish(r, result);
-  if (result.ok() && r.at() == kCmdSize) out = c;
-  return result;
+  return decode_datagram(in, size, out);
 }
 
 }  // namespace incontact::port::fri
