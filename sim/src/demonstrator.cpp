@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <string>
 
-#include "incontact/sim/random.hpp"
+#include "incontact/random.hpp"
 
 namespace incontact::sim {
 

@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <sstream>
 
-#include "incontact/sim/random.hpp"
+#include "incontact/random.hpp"
 #include "scene_bodies.hpp"
 
 namespace incontact::sim {

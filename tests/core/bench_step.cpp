@@ -18,7 +18,7 @@ struct Fixture {
   Model<Spec> model;
   std::vector<Pose<typename Spec::Scalar>> poses;
   Fixture() {
-    test::Rng rng(Spec::N * 1000 + Spec::TMax);
+    Random rng(Spec::N * 1000 + Spec::TMax);
     model = test::random_model<Spec>(rng, Spec::TMax);
     for (const auto& z : test::random_poses<Spec>(rng, model, 4096)) {
       Pose<typename Spec::Scalar> p;

@@ -19,7 +19,7 @@ struct Case {
 
 template <class Spec>
 Case<Spec> make_case(std::uint64_t seed, int t_max, int steps) {
-  test::Rng rng(seed);
+  Random rng(seed);
   const Model<Spec> m = test::random_model<Spec>(rng, t_max);
   Case<Spec> c;
   EXPECT_TRUE(prepare(m, c.prepared).ok());
@@ -108,7 +108,9 @@ TEST(ForwardFilter, ComparisonDetectsTheWrongInitialSegment) {
 }
 
 TEST(ForwardFilter, SegmentEndAndOccupancyAreDifferentQuantities) {
-  const auto c = make_case<D5>(3, 15, 70);
+  // A case with transitions the filter is unsure about (most random cases are so well
+  // separated that the two beliefs agree to 1e-4).
+  const auto c = make_case<D5>(5, 15, 70);
   ForwardFilter<D5> f;
   f.reset();
   double largest = 0;

@@ -5,7 +5,7 @@
 #include "random_model.hpp"
 using namespace incontact;
 template <class Spec> void write(const char* path, std::uint64_t seed) {
-  test::Rng rng(seed);
+  Random rng(seed);
   Model<Spec> m = test::random_model<Spec>(rng, 40);
   static char buf[1 << 20];
   std::size_t n = 0;

@@ -48,7 +48,7 @@ bool bitwise_equal(const Model<Spec>& a, const Model<Spec>& b) {
 
 template <class Spec>
 void round_trip(std::uint64_t seed) {
-  test::Rng rng(seed);
+  Random rng(seed);
   const Model<Spec> m = test::random_model<Spec>(rng, 20);
   const std::string text = save(m);
   Model<Spec> back;
@@ -67,7 +67,7 @@ TEST(ModelFile, RoundTripIsBitExact) {
 }
 
 TEST(ModelFile, ReadsHexadecimalAndCommentsAndBlankLines) {
-  test::Rng rng(3);
+  Random rng(3);
   Model<D3> m = test::random_model<D3>(rng, 20);
   m.period = 0.01;
   std::string text = save(m);
@@ -159,7 +159,7 @@ const Malformed kMalformed[] = {
 };
 
 TEST(ModelFile, RefusesEveryMalformedFileWithItsMessage) {
-  test::Rng rng(7);
+  Random rng(7);
   Model<D3> m = test::random_model<D3>(rng, 20);
   const std::string good = save(m);
   for (const auto& c : kMalformed) {
@@ -176,7 +176,7 @@ TEST(ModelFile, RefusesEveryMalformedFileWithItsMessage) {
 // A value too small for the scalar reads as zero (exporting a double-trained model to float:
 // the button model's 4.5e-61 contact probability); a value too large is refused.
 TEST(ModelFile, AValueBelowTheScalarsRangeReadsAsZeroAndOneAboveItIsRefused) {
-  test::Rng rng(5);
+  Random rng(5);
   const std::string good = save(test::random_model<D3>(rng, 20));
   const std::string tiny = replace_line(good, "contact_probability", "contact_probability 4.5e-61 0x1p-200 0.0000000000000000000000000000000000000000000000000000001", 0);
   ASSERT_NE(tiny, good);
@@ -209,7 +209,7 @@ TEST(ModelFile, AValueBelowTheScalarsRangeReadsAsZeroAndOneAboveItIsRefused) {
 }
 
 TEST(ModelFile, SaveReportsATooSmallBuffer) {
-  test::Rng rng(1);
+  Random rng(1);
   const Model<D3> m = test::random_model<D3>(rng, 20);
   char small[256];
   std::size_t size = 0;

@@ -5,14 +5,14 @@
 
 #include "incontact/model.hpp"
 #include "incontact/prepared_model.hpp"
-#include "rng.hpp"
+#include "incontact/random.hpp"
 
 namespace incontact::test {
 
 // A left-to-right-ish model along a random path: states spaced a few centimetres apart,
 // covariances B B^T + diagonal at the scales of a real demonstration.
 template <class Spec>
-Model<Spec> random_model(Rng& rng, int t_max) {
+Model<Spec> random_model(Random& rng, int t_max) {
   using Scalar = typename Spec::Scalar;
   using L = typename Spec::Layout;
   constexpr int N = Spec::N;
@@ -78,7 +78,7 @@ Model<Spec> random_model(Rng& rng, int t_max) {
 // Poses [x; q] that visit the states in order, each for a random number of steps, drawn from
 // the state's pose marginal.
 template <class Spec>
-std::vector<Vec<typename Spec::Scalar, kPoseDim>> random_poses(Rng& rng, const Model<Spec>& m, int steps) {
+std::vector<Vec<typename Spec::Scalar, kPoseDim>> random_poses(Random& rng, const Model<Spec>& m, int steps) {
   using Scalar = typename Spec::Scalar;
   std::vector<Vec<Scalar, kPoseDim>> out;
   int state = 0;

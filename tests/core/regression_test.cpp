@@ -44,7 +44,7 @@ template <class Spec>
 void check_gmr_against_conditionals(std::uint64_t seed) {
   constexpr int F = Spec::ForceDim;
   using Lay = typename Spec::Layout;
-  test::Rng rng(seed);
+  Random rng(seed);
   const Model<Spec> m = test::random_model<Spec>(rng, 30);
   PreparedModel<Spec> p;
   ASSERT_TRUE(prepare(m, p).ok());
@@ -93,7 +93,7 @@ TEST(Gmr, MatchesTheConditionalGaussianFormula) {
 // state nothing changes; far outside, each state's term is the one at its radius along the same
 // ray, so the output no longer grows with the distance.
 TEST(Gmr, BoundedOffsetsChangeNothingInsideAndStopGrowingOutside) {
-  test::Rng rng(4);
+  Random rng(4);
   const Model<D4> m = test::random_model<D4>(rng, 30);
   PreparedModel<D4> p;
   ASSERT_TRUE(prepare(m, p).ok());
@@ -170,7 +170,7 @@ TEST(Contact, ProbabilityMatchesHandComputedMixture) {
 }
 
 TEST(Stiffness, FollowsContactProbabilityWithinBounds) {
-  test::Rng rng(4);
+  Random rng(4);
   Model<D4> m = test::random_model<D4>(rng, 30);
   m.stiffness_min << 100, 50, 10, 5, 5, 5;
   m.contact_probability.setZero();
@@ -205,7 +205,7 @@ TEST(Stiffness, FollowsContactProbabilityWithinBounds) {
 }
 
 TEST(Stiffness, WrenchModelModulatesRotationsToo) {
-  test::Rng rng(8);
+  Random rng(8);
   Model<W3> m = test::random_model<W3>(rng, 30);
   m.contact_probability.setZero();
   m.contact_probability(4, 0) = 1.0;  // torque about y in contact in state 0

@@ -30,7 +30,7 @@ bool command_finite(const Command<Spec>& c) {
 template <class Spec>
 void tracks_then_loses_track() {
   using Scalar = typename Spec::Scalar;
-  test::Rng rng(21);
+  Random rng(21);
   const Model<Spec> m = test::random_model<Spec>(rng, 30);
   SkillController<Spec> c;
   ASSERT_TRUE(c.load(m).ok());
@@ -69,7 +69,7 @@ TEST(SkillController, TracksThenLosesTrackWithFiniteOutputsDouble) { tracks_then
 TEST(SkillController, TracksThenLosesTrackWithFiniteOutputsFloat) { tracks_then_loses_track<F4>(); }
 
 TEST(SkillController, RefusesBadMeasurementsAndHolds) {
-  test::Rng rng(5);
+  Random rng(5);
   const Model<D4> m = test::random_model<D4>(rng, 30);
   SkillController<D4> c;
   ASSERT_TRUE(c.load(m).ok());
@@ -95,7 +95,7 @@ TEST(SkillController, RefusesBadMeasurementsAndHolds) {
 }
 
 TEST(SkillController, RefusesAnInvalidModelWithItsReason) {
-  test::Rng rng(5);
+  Random rng(5);
   Model<D4> m = test::random_model<D4>(rng, 30);
   m.transition(2, 2) = 0.1;
   SkillController<D4> c;
@@ -109,7 +109,7 @@ TEST(SkillController, RefusesAnInvalidModelWithItsReason) {
 }
 
 TEST(SkillController, FlipsMeasuredQuaternionsOntoTheModelHemisphere) {
-  test::Rng rng(6);
+  Random rng(6);
   const Model<D4> m = test::random_model<D4>(rng, 30);
   SkillController<D4> a, b;
   ASSERT_TRUE(a.load(m).ok());
@@ -140,7 +140,7 @@ namespace {
 // eq. 12 from the last commanded x*: each step adds the same tau xdot* that the measured form
 // adds to x_t (the regression sees only the measured pose), starting at the reset pose.
 TEST(SkillController, IntegratesThePositionFromTheLastCommandWhenAsked) {
-  test::Rng rng(33);
+  Random rng(33);
   const Model<D4> m = test::random_model<D4>(rng, 30);
   SkillOptions commanded_options;
   commanded_options.position_integration = PositionIntegration::commanded;
@@ -175,7 +175,9 @@ TEST(SkillController, IntegratesThePositionFromTheLastCommandWhenAsked) {
 template <class Spec>
 void rests_in_the_final_state() {
   using Scalar = typename Spec::Scalar;
-  test::Rng rng(31);
+  // A model whose first state is not so far from the last one's mean that the path through
+  // the chain falls below float's range (then the filter rightly reports lost track).
+  Random rng(32);
   Model<Spec> m = test::random_model<Spec>(rng, 30);
   m.initial.setZero();
   m.initial(0) = Scalar(1);

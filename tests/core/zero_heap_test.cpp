@@ -16,7 +16,7 @@ void no_allocation_in_the_skill() {
   using Scalar = typename Spec::Scalar;
   static char text[model_file_capacity<Spec>()];
   std::size_t size = 0;
-  test::Rng rng(1);
+  Random rng(1);
   {
     const Model<Spec> m = test::random_model<Spec>(rng, Spec::TMax);
     ASSERT_TRUE(save_model(m, text, sizeof text, size));

@@ -11,7 +11,7 @@
 namespace incontact::learn::test {
 
 inline std::string press_demo_csv(std::uint64_t seed, int samples, bool wrench = false) {
-  SplitMix rng(seed);
+  Random rng(seed);
   std::string s = wrench ? "t,x,y,z,qw,qx,qy,qz,fx,fy,fz,tx,ty,tz\n" : "t,x,y,z,qw,qx,qy,qz,fx,fy,fz\n";
   const double press_begin = 0.4 + 0.05 * rng.uniform(), press_end = 0.7 + 0.05 * rng.uniform();
   char line[320];

@@ -1,5 +1,5 @@
-// Test data for the learning tests: a seeded PRNG (splitmix64, Box-Muller normals: the
-// std:: distributions are implementation-defined) and sequences drawn from a known HSMM.
+// Test data for the learning tests: sequences drawn from a known HSMM with the project's
+// seeded generator (incontact/random.hpp).
 #pragma once
 
 #include <array>
@@ -8,29 +8,9 @@
 #include <memory>
 
 #include "incontact/learn/hsmm_train.hpp"
+#include "incontact/random.hpp"
 
 namespace incontact::learn::test {
-
-class SplitMix {
- public:
-  explicit SplitMix(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t next() {
-    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  double uniform() { return static_cast<double>(next() >> 11) * (1.0 / 9007199254740992.0); }
-  double normal() {
-    double u1 = uniform();
-    while (u1 <= 0.0) u1 = uniform();
-    const double u2 = uniform();
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
-  }
-
- private:
-  std::uint64_t state_;
-};
 
 // A known left-to-right (or branching) HSMM with diagonal covariances over the 17- or 20-dim z.
 template <int ObsDim, int MaxStates>
@@ -48,7 +28,7 @@ struct TrueHsmm {
 template <int ObsDim, int MaxStates>
 TrueHsmm<ObsDim, MaxStates> make_left_to_right(int states, std::uint64_t seed, double separation = 6.0,
                                                double duration = 40.0, double duration_stddev = 4.0) {
-  SplitMix rng(seed);
+  Random rng(seed);
   TrueHsmm<ObsDim, MaxStates> h;
   h.states = states;
   for (int i = 0; i < states; ++i) {
@@ -66,7 +46,7 @@ TrueHsmm<ObsDim, MaxStates> make_left_to_right(int states, std::uint64_t seed, d
 // Draws one sequence into z (capacity `capacity`), returns its length. The sequence visits
 // the states from `first` following the transitions until a state without successors ends.
 template <int ObsDim, int MaxStates>
-int draw_sequence(const TrueHsmm<ObsDim, MaxStates>& h, SplitMix& rng, Vec<double, ObsDim>* z, int capacity) {
+int draw_sequence(const TrueHsmm<ObsDim, MaxStates>& h, Random& rng, Vec<double, ObsDim>* z, int capacity) {
   int t = 0;
   int state = h.first;
   for (int segment = 0; segment < 10 * MaxStates; ++segment) {
@@ -105,7 +85,7 @@ template <int ObsDim, int MaxStates, int MaxDemos, int MaxSamples>
 std::unique_ptr<SyntheticSet<ObsDim, MaxDemos, MaxSamples>> draw_set(const TrueHsmm<ObsDim, MaxStates>& h, int demos,
                                                                      std::uint64_t seed) {
   auto set = std::make_unique<SyntheticSet<ObsDim, MaxDemos, MaxSamples>>();
-  SplitMix rng(seed);
+  Random rng(seed);
   set->list.count = demos;
   for (int d = 0; d < demos; ++d) {
     Vec<double, ObsDim>* z = &set->z[static_cast<std::size_t>(d) * MaxSamples];

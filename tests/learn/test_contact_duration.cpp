@@ -18,7 +18,7 @@ ContactFitResult fit(const std::vector<double>& f, const ContactFitOptions& o = 
 }
 
 TEST(ContactEm, RecoversAKnownMixture) {
-  test::SplitMix rng(5);
+  Random rng(5);
   const double phi = 0.3, rate = 2.0, mean = 15.0, stddev = 2.0;
   std::vector<double> f(40000);
   for (double& v : f) {
@@ -42,7 +42,7 @@ TEST(ContactEm, RecoversAKnownMixture) {
 }
 
 TEST(ContactEm, AxisThatNeverSeesContact) {
-  test::SplitMix rng(6);
+  Random rng(6);
   std::vector<double> noise(5000);
   for (double& v : noise) v = 0.05 * rng.normal();
   ContactFitResult r = fit(noise);
@@ -59,7 +59,7 @@ TEST(ContactEm, AxisThatNeverSeesContact) {
 
 TEST(ContactEm, NoiseAboveTheFloorStillGivesNegligibleContact) {
   // Exponential noise of mean 0.3 N, occasionally above mean_min = 1 N, never in contact.
-  test::SplitMix rng(7);
+  Random rng(7);
   std::vector<double> f(20000);
   for (double& v : f) v = -0.3 * std::log(1 - rng.uniform());
   const ContactFitResult r = fit(f);
@@ -71,7 +71,7 @@ TEST(ContactEm, NoiseAboveTheFloorStillGivesNegligibleContact) {
 }
 
 TEST(ContactEm, LikelihoodDoesNotDecrease) {
-  test::SplitMix rng(8);
+  Random rng(8);
   std::vector<double> f(3000);
   for (double& v : f) v = rng.uniform() < 0.5 ? 8 + 3 * rng.normal() : -std::log(1 - rng.uniform());
   double previous = -kInfinity;
@@ -119,7 +119,7 @@ TEST(DurationFit, ExactMStepMatchesTruncatedMoments) {
 }
 
 TEST(DurationFit, NeverLowersTheScoreAndRespectsLimits) {
-  test::SplitMix rng(9);
+  Random rng(9);
   DurationLimits limits;
   limits.variance_min = 2.0;
   for (int trial = 0; trial < 200; ++trial) {

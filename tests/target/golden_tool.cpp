@@ -20,7 +20,7 @@
 #include "golden_format.hpp"
 #include "incontact/model_file.hpp"
 #include "random_model.hpp"
-#include "rng.hpp"
+#include "incontact/random.hpp"
 
 namespace {
 
@@ -34,7 +34,7 @@ constexpr std::uint64_t kPoseSeed = 7;
 template <int N>
 bool write_model(const std::string& path, std::uint64_t seed) {
   using Spec = SkillSpec<double, N, golden::kFixtureTMax>;
-  incontact::test::Rng rng(seed);
+  incontact::Random rng(seed);
   const auto model = std::make_unique<incontact::Model<Spec>>(
       incontact::test::random_model<Spec>(rng, golden::kFixtureTMax));
   std::vector<char> text(incontact::model_file_capacity<Spec>());
@@ -61,7 +61,7 @@ std::vector<incontact::Vec<double, incontact::kPoseDim>> golden_poses(const std:
   auto model = std::make_unique<incontact::Model<Spec>>();
   incontact::ModelFileError err;
   if (!incontact::load_model(text.data(), text.size(), *model, err)) return {};
-  incontact::test::Rng rng(kPoseSeed);
+  incontact::Random rng(kPoseSeed);
   auto poses = incontact::test::random_poses<Spec>(rng, *model, kSteps);
   for (auto& p : poses) p.template tail<4>().normalize();
   poses[kSteps / 2](3) *= 1.5;

@@ -4,17 +4,10 @@
 
 namespace incontact::krc {
 
-double FaultInjector::uniform() {
-  std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  z ^= z >> 31;
-  return static_cast<double>(z >> 11) * 0x1.0p-53;
-}
-
 void FaultInjector::send(const std::uint8_t* data, std::size_t size, double t) {
   // One draw per fault kind per datagram, always in this order: the sequence is reproducible.
-  const double u_drop = uniform(), u_delay = uniform(), u_dup = uniform(), u_reorder = uniform();
+  const double u_drop = random_.uniform(), u_delay = random_.uniform();
+  const double u_dup = random_.uniform(), u_reorder = random_.uniform();
   if (in_outage(t)) {
     ++counters_.outage;
     return;
@@ -65,7 +58,7 @@ double FaultInjector::next_release() const {
 }
 
 bool FaultInjector::pass_answer(double t) {
-  const double u = uniform();
+  const double u = random_.uniform();
   if (in_outage(t)) {
     ++counters_.outage;
     return false;

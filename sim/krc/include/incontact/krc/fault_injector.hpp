@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "incontact/random.hpp"
+
 namespace incontact::krc {
 
 struct FaultConfig {
@@ -31,7 +33,7 @@ class FaultInjector {
     std::vector<std::uint8_t> bytes;
   };
 
-  explicit FaultInjector(const FaultConfig& config) : config_(config), state_(config.seed) {}
+  explicit FaultInjector(const FaultConfig& config) : config_(config), random_(config.seed) {}
 
   // An outgoing datagram at time t (since friOpen): queued for release now or later.
   void send(const std::uint8_t* data, std::size_t size, double t);
@@ -47,9 +49,8 @@ class FaultInjector {
   const FaultCounters& counters() const { return counters_; }
 
  private:
-  double uniform();  // splitmix64 -> [0, 1)
   FaultConfig config_;
-  std::uint64_t state_;
+  Random random_;
   std::vector<Datagram> queue_;
   std::vector<std::uint8_t> held_;  // reordered: waits for the next send
   bool holding_ = false;
