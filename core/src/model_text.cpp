@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstring>
 
+#include "incontact/number_text.hpp"
+
 namespace incontact::text {
 
 namespace {
@@ -150,11 +152,6 @@ Message& Message::put(Span s) {
   return *this;
 }
 
-Message& Message::put(long v) {
-  char buf[24];
-  const auto r = std::to_chars(buf, buf + sizeof buf - 1, v);
-  *r.ptr = '\0';
-  return put(buf);
-}
+Message& Message::put(long v) { return put(NumberText(v).c_str()); }
 
 }  // namespace incontact::text

@@ -1,9 +1,9 @@
 // Number formatting for saving model files (host side; separate so that a firmware that only
 // reads models never links the floating-point formatter).
-#include <charconv>
 #include <cstring>
 
 #include "incontact/model_text.hpp"
+#include "incontact/number_text.hpp"
 
 namespace incontact::text {
 
@@ -23,31 +23,10 @@ Writer& Writer::put(const char* s) {
   return *this;
 }
 
-Writer& Writer::put(long v) {
-  char buf[24];
-  const auto r = std::to_chars(buf, buf + sizeof buf - 1, v);
-  *r.ptr = '\0';
-  return put(buf);
-}
+Writer& Writer::put(long v) { return put(NumberText(v).c_str()); }
 
-namespace {
-template <typename T>
-void format_shortest(Writer& w, T v) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf - 1, v);  // shortest round-trip form
-  *r.ptr = '\0';
-  w.put(buf);
-}
-}  // namespace
+Writer& Writer::number(double v) { return put(NumberText(v).c_str()); }
 
-Writer& Writer::number(double v) {
-  format_shortest(*this, v);
-  return *this;
-}
-
-Writer& Writer::number(float v) {
-  format_shortest(*this, v);
-  return *this;
-}
+Writer& Writer::number(float v) { return put(NumberText(v).c_str()); }
 
 }  // namespace incontact::text

@@ -1,14 +1,14 @@
 #include "incontact/sim/recording.hpp"
 
-#include <charconv>
 #include <cstdio>
+
+#include "incontact/number_text.hpp"
 
 namespace incontact::sim {
 
 void append_number(std::string& out, double v) {
-  char buf[64];
-  auto res = std::to_chars(buf, buf + sizeof buf, v);
-  out.append(buf, res.ptr);
+  const NumberText text(v);
+  out.append(text.begin(), text.end());
 }
 
 bool write_demonstration_csv(const std::string& path, const std::vector<DemoSample>& samples,

@@ -2,11 +2,11 @@
 //   make_synthetic_fixture fixtures/models/synthetic_press.model fixtures/poses/synthetic_press.csv
 // Four states, tool pointing down: approach (moving down, free), press (-15 N along z, in
 // contact), release, retreat. The pose sequence goes down 10 cm, holds, comes back up.
-#include <charconv>
 #include <cstdio>
 #include <string>
 
 #include "incontact/model_file.hpp"
+#include "incontact/number_text.hpp"
 
 using Spec = incontact::SkillSpec<double, 4, 100>;
 using L = Spec::Layout;
@@ -80,8 +80,8 @@ int main(int argc, char** argv) {
     const double v[8] = {t, 0.5, 0.0, zk, 0.0, 1.0, 0.0, 0.0};
     std::string line;
     for (int c = 0; c < 8; ++c) {
-      char buf[32];
-      line.append(buf, std::to_chars(buf, buf + sizeof buf, v[c]).ptr);
+      const incontact::NumberText text(v[c]);
+      line.append(text.begin(), text.end());
       line += c < 7 ? ',' : '\n';
     }
     std::fputs(line.c_str(), f);

@@ -1,11 +1,11 @@
 #include "incontact/experiment/closed_loop.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 
 #include "incontact/krc/simulated_robot.hpp"
+#include "incontact/number_text.hpp"
 #include "incontact/port/skill_client.hpp"
 
 namespace incontact::experiment {
@@ -72,9 +72,8 @@ bool run_closed_loop(cli::AnySkill& skill, const sim::SimulationConfig& config, 
 
 namespace {
 void put(std::string& line, double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  line.append(buf, r.ptr);
+  const NumberText text(v);
+  line.append(text.begin(), text.end());
   line.push_back(',');
 }
 }  // namespace

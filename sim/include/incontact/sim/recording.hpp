@@ -1,6 +1,6 @@
 // CSV output of the simulator: demonstrations (the learning issue's format) and open-loop
 // simulation recordings. Numbers are written in the shortest form that parses back to the
-// same double (std::to_chars), so files round-trip bit for bit.
+// same double (incontact/number_text.hpp), so files round-trip bit for bit.
 #pragma once
 
 #include <string>
