@@ -193,8 +193,8 @@ Vec7 ArmModel::gravity_torque(const Kinematics& k, const Vec3& g_vec) const {
   return inverse_dynamics(k, Vec7::Zero(), Vec7::Zero(), g_vec);
 }
 
-Vec3 rotation_error(const Quat& to, const Quat& from) {
-  Quat e = to * from.conjugate();
+Vec3 rotation_error(const Eigen::Quaterniond& to, const Eigen::Quaterniond& from) {
+  Eigen::Quaterniond e = to * from.conjugate();
   if (e.w() < 0) e.coeffs() = -e.coeffs();
   Vec3 v = e.vec();
   double s = v.norm();
@@ -202,7 +202,7 @@ Vec3 rotation_error(const Quat& to, const Quat& from) {
   return (2.0 * std::atan2(s, e.w()) / s) * v;
 }
 
-double ArmModel::inverse_kinematics(const Vec3& pos, const Quat& orient, const Vec7& q_seed,
+double ArmModel::inverse_kinematics(const Vec3& pos, const Eigen::Quaterniond& orient, const Vec7& q_seed,
                                     Vec7& q) const {
   q = q_seed;
   Kinematics k;
@@ -211,7 +211,7 @@ double ArmModel::inverse_kinematics(const Vec3& pos, const Quat& orient, const V
     kinematics(q, k);
     Vec6 e;
     e.head<3>() = pos - k.tcp_pos;
-    e.tail<3>() = rotation_error(orient, Quat(k.tcp_R));
+    e.tail<3>() = rotation_error(orient, Eigen::Quaterniond(k.tcp_R));
     err = e.head<3>().norm() + e.tail<3>().norm();
     Mat67 J = jacobian(k);
     const double lambda2 = 1e-4;

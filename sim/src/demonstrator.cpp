@@ -13,6 +13,10 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
+Eigen::Quaterniond turn_about(const Vec3& axis, double angle) {
+  return Eigen::Quaterniond(Eigen::AngleAxisd(angle, axis));
+}
+
 double min_jerk(double u) {
   u = std::min(1.0, std::max(0.0, u));
   return u * u * u * (10 - 15 * u + 6 * u * u);
@@ -23,13 +27,14 @@ double min_jerk(double u) {
 struct Hand {
   double k = 1000.0, d = 80.0;  // N/m, N s/m
   double kr = 30.0, dr = 2.0;   // Nm/rad, Nm s/rad
-  Vec6 wrench(const Simulation& sim, const Vec3& target, const Vec3& target_vel, const Quat& orient) const {
+  Vec6 wrench(const Simulation& sim, const Vec3& target, const Vec3& target_vel,
+              const Eigen::Quaterniond& orient) const {
     const Pose<double> p = sim.tcp_pose();
     const Vec6 v = sim.tcp_twist();
     const Eigen::Vector4d& q = p.orientation;
     Vec6 w;
     w.head<3>() = k * (target - p.position) + d * (target_vel - v.head<3>());
-    w.tail<3>() = kr * rotation_error(orient, Quat(q[0], q[1], q[2], q[3])) - dr * v.tail<3>();
+    w.tail<3>() = kr * rotation_error(orient, Eigen::Quaterniond(q[0], q[1], q[2], q[3])) - dr * v.tail<3>();
     return w;
   }
 };
@@ -39,7 +44,7 @@ struct Variation {
   double force;                  // in [0.8, 1.2]
   Vec3 offset;                   // contact point offset
   double bulge;                  // lateral bulge of the approach, m
-  Quat tilt;
+  Eigen::Quaterniond tilt;
 };
 
 Variation draw(std::uint64_t seed, int index) {
@@ -50,7 +55,7 @@ Variation draw(std::uint64_t seed, int index) {
   v.offset = Vec3(r.uniform(-0.003, 0.003), r.uniform(-0.003, 0.003), 0);
   v.bulge = r.uniform(-0.004, 0.004);
   double ax = r.uniform(-1.0, 1.0) * kPi / 180, ay = r.uniform(-1.0, 1.0) * kPi / 180;
-  v.tilt = Quat(Eigen::AngleAxisd(ax, Vec3::UnitX())) * Quat(Eigen::AngleAxisd(ay, Vec3::UnitY()));
+  v.tilt = turn_about(Vec3::UnitX(), ax) * turn_about(Vec3::UnitY(), ay);
   for (int i = 7; i < 9; ++i) v.timing[i] = r.uniform(0.8, 1.2);  // drawn last: the button's draws stay
   return v;
 }
@@ -65,7 +70,7 @@ void run(Simulation& sim, const TeachOptions& opt, const Hand& hand, Script scri
   long k = 0;
   while (sim.time() < max_time) {
     Vec3 target;
-    Quat orient;
+    Eigen::Quaterniond orient;
     if (!script(sim.time(), target, orient)) break;
     const Vec3 target_vel = (target - prev_target) / sim.dt();
     prev_target = target;
@@ -105,11 +110,11 @@ Outcome press_button(Simulation& sim, const SceneConfig& scene, const Variation&
   const double t_dwell = 0.5 * v.timing[0], t_approach = 1.6 * v.timing[1];
   const double press_speed = 0.012 * v.force;  // m/s of the hand target
   const double t_hold = 0.3 * v.timing[2], t_retreat = 1.5 * v.timing[3], t_end = 0.4 * v.timing[4];
-  const Quat orient = v.tilt;
+  const Eigen::Quaterniond orient = v.tilt;
   double t_click = -1, t_press_start = t_dwell + t_approach;
   Vec3 press_target = above, retreat_from = above;
   Hand hand;
-  auto script = [&](double t, Vec3& target, Quat& q) {
+  auto script = [&](double t, Vec3& target, Eigen::Quaterniond& q) {
     q = orient;
     if (t < t_dwell) {
       target = start;
@@ -159,7 +164,7 @@ Outcome turn_handle(Simulation& sim, const SceneConfig& scene, const Variation& 
   const Vec3 grip(v.offset.x(), h.grip + 2 * v.offset.y(), 0);
   auto on_lever = [&](double angle, double below) {  // hand target on the turned lever
     Vec3 r = grip + Vec3(0, 0, surface - below);
-    return Vec3(hinge + Quat(Eigen::AngleAxisd(angle, -Vec3::UnitX())) * r);
+    return Vec3(hinge + turn_about(-Vec3::UnitX(), angle) * r);
   };
   // Beside the lever: the jaw's finger clears the lever's -x side by 5 mm.
   const Vec3 slide(-(scene.hook.finger_to + scene.hook.finger_radius + 0.5 * h.width + 0.005), 0, 0);
@@ -176,7 +181,7 @@ Outcome turn_handle(Simulation& sim, const SceneConfig& scene, const Variation& 
   // Approach: sideways in the first third (the finger clears the lever's top), down beside the
   // lever; hook: slide the jaw over it; turn it down with the pad to the stop, hold, bring it
   // back up in the jaw; release: slide out; retreat: up, sideways in the last third.
-  auto script = [&](double t, Vec3& target, Quat& q) {
+  auto script = [&](double t, Vec3& target, Eigen::Quaterniond& q) {
     double angle = 0;
     if (t < t_dwell) {
       target = start;
@@ -208,7 +213,7 @@ Outcome turn_handle(Simulation& sim, const SceneConfig& scene, const Variation& 
       Vec3 d = start - beside;
       target = beside + Vec3(min_jerk(3 * u - 2) * d.x(), min_jerk(u) * d.y(), min_jerk(u) * d.z());
     }
-    q = Quat(Eigen::AngleAxisd(angle, -Vec3::UnitX())) * v.tilt;
+    q = turn_about(-Vec3::UnitX(), angle) * v.tilt;
     return t < t8;
   };
   run(sim, opt, hand, script, demo, 30.0);

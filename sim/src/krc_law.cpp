@@ -73,7 +73,7 @@ KrcLawResult krc_law(const ArmModel& model, const KrcLawParams& params, const Ar
   Vec6 e;
   e.head<3>() = x_cmd.position - kin.tcp_pos;
   const Eigen::Vector4d& c = x_cmd.orientation;
-  e.tail<3>() = rotation_error(Quat(c[0], c[1], c[2], c[3]), Quat(kin.tcp_R));
+  e.tail<3>() = rotation_error(Eigen::Quaterniond(c[0], c[1], c[2], c[3]), Eigen::Quaterniond(kin.tcp_R));
   const Vec6 xd = J * arm.qd;
   Vec6 F;
   for (int i = 0; i < 6; ++i) {

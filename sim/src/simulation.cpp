@@ -96,7 +96,7 @@ Vec7 start_posture(const SceneConfig& scene) {
   Vec7 seed;
   seed << 0.0, -0.56, 0.0, 1.54, 0.0, -1.05, 0.0;  // elbow up, arm in the x-z plane
   Vec7 q;
-  model.inverse_kinematics(scene.start_tcp(), Quat::Identity(), seed, q);
+  model.inverse_kinematics(scene.start_tcp(), Eigen::Quaterniond::Identity(), seed, q);
   return q;
 }
 
@@ -300,7 +300,7 @@ void Simulation::set_hand_wrench(const Vec6& wrench_at_tcp) { hand_wrench_ = wre
 Pose<double> Simulation::tcp_pose() const {
   Pose<double> p;
   p.position = arm_.kin.tcp_pos;
-  Quat q(arm_.kin.tcp_R);
+  Eigen::Quaterniond q(arm_.kin.tcp_R);
   q.normalize();
   if (q.w() < 0) q.coeffs() = -q.coeffs();  // the qw >= 0 hemisphere
   p.orientation = Eigen::Vector4d(q.w(), q.x(), q.y(), q.z());

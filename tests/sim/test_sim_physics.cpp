@@ -193,7 +193,7 @@ namespace {
 // by `angle` about the hinge.
 Pose<double> hand_at_lever(const SceneConfig& scene, double dx, double height, double angle) {
   const HandleParams& h = scene.handle;
-  const Quat turn(Eigen::AngleAxisd(angle, -Vec3::UnitX()));
+  const Eigen::Quaterniond turn(Eigen::AngleAxisd(angle, -Vec3::UnitX()));
   const Vec3 local(dx, h.grip, 0.5 * h.thickness + scene.hand.tip_radius + height);
   Pose<double> p;
   p.position = h.hinge() + turn * local;

@@ -23,7 +23,6 @@ using Vec7 = Eigen::Matrix<double, 7, 1>;
 using Mat6 = Eigen::Matrix<double, 6, 6>;
 using Mat7 = Eigen::Matrix<double, 7, 7>;
 using Mat67 = Eigen::Matrix<double, 6, 7>;
-using Quat = Eigen::Quaterniond;
 
 inline constexpr int kJoints = 7;
 
@@ -96,7 +95,7 @@ class ArmModel {
   // Damped least-squares IK for the TCP pose, from q_seed, fixed iteration count
   // (deterministic); a weak pull towards q_seed resolves the redundancy. Returns the
   // remaining position error (m) + orientation error (rad).
-  double inverse_kinematics(const Vec3& pos, const Quat& orient, const Vec7& q_seed, Vec7& q) const;
+  double inverse_kinematics(const Vec3& pos, const Eigen::Quaterniond& orient, const Vec7& q_seed, Vec7& q) const;
 
  private:
   ArmParams arm_;
@@ -106,6 +105,6 @@ class ArmModel {
 };
 
 // Orientation error as a rotation vector (base frame) taking `from` to `to` the short way.
-Vec3 rotation_error(const Quat& to, const Quat& from);
+Vec3 rotation_error(const Eigen::Quaterniond& to, const Eigen::Quaterniond& from);
 
 }  // namespace incontact::sim
