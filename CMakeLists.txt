@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.25)
 project(incontact VERSION 0.1.0 LANGUAGES C CXX)
 
 # C++17 without GNU extensions: with gnu++17 Eigen's blocked paths use alloca
-# (../shared/notes/embedded.md).
+# (docs/porting.md, "Embedded recipes").
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)

@@ -1,5 +1,5 @@
 # incontact::sim: the ODE desktop simulator, and the desktop CLI `incontact` (sim/cli).
-# Debian's libode is double precision and links libccd (../shared/notes/sim-ode.md).
+# Debian's libode is double precision and links libccd (docs/simulator.md, "ODE settings").
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 

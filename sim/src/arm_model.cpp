@@ -54,7 +54,7 @@ ArmParams ArmParams::lwr4() {
     p.q_min[i] = -lim[i] * kDeg;
     p.tau_max[i] = tau[i];
   }
-  // sim-ode.md: ~0.05 kg m^2 per joint keeps the explicit controller stable on the wrist.
+  // docs/simulator.md: ~0.05 kg m^2 per joint keeps the explicit controller stable on the wrist.
   p.rotor_inertia << 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05;
   return p;
 }

@@ -57,7 +57,7 @@ inline LiteralBelief literal_eq8(const std::vector<std::vector<double>>& log_q, 
                             log_product(i, t - d + 1, t));
           }
         }
-        if (initial == InitialSegment::standard && t <= t_max) {  // initial segment (method.md)
+        if (initial == InitialSegment::standard && t <= t_max) {  // initial segment (docs/method.md)
           terms.push_back(safe_log(pi[i]) + safe_log(pmf[t - 1][i]) + log_product(i, 1, t));
         }
       }

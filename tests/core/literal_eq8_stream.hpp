@@ -45,7 +45,7 @@ class LiteralEq8 {
             for (int s = start; s <= t; ++s) prod *= history_[s - 1].q[i];
             sum += history_[t - d - 1].alpha[j] * double(p_.transition(j, i)) * double(p_.duration_pmf(d - 1, i)) * prod;
           }
-        } else {  // the initial segment (method.md)
+        } else {  // the initial segment (docs/method.md)
           double prod = 1;
           for (int s = 1; s <= t; ++s) prod *= history_[s - 1].q[i];
           sum = double(p_.initial(i)) * double(p_.duration_pmf(t - 1, i)) * prod;

@@ -160,7 +160,7 @@ TEST(Contact, ProbabilityMatchesHandComputedMixture) {
   EXPECT_NEAR(c.contact_probability(9.0), 0.9314, 1e-4);
   EXPECT_NEAR(c.contact_probability(-9.0), c.contact_probability(9.0), 0.0);  // |f| (eq. 19)
   EXPECT_LT(c.contact_probability(0.1), 0.01);
-  // No contact ever seen on the axis: phi = 0 gives eta = 0 (method.md).
+  // No contact ever seen on the axis: phi = 0 gives eta = 0 (docs/method.md).
   EXPECT_EQ((ContactMixture<double>{0.0, 3.0, 1.0, 1.0}).contact_probability(50.0), 0.0);
   // Far in the tail neither density underflows into 0/0.
   EXPECT_NEAR(c.contact_probability(1e4), 0.0, 1e-300);

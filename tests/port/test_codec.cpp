@@ -1,4 +1,4 @@
-// FRI codec: every field at the offset of ../shared/notes/fri-lwr4.md, hand-built golden
+// FRI codec: every field at the offset of docs/fri-wire.md, hand-built golden
 // datagrams, and rejection of malformed ones without side effects.
 #include <gtest/gtest.h>
 

@@ -136,7 +136,7 @@ TEST(Limits, ASetpointRunningAheadOfTheArmIsPulledBackToTheTrackingBound) {
 }
 
 TEST(Limits, AHoldAtTheArmMovesThereNoFasterThanTheStepLimit) {
-  // The KRC refuses a jumping setpoint (fri-lwr4.md), so a hold at the measured pose walks
+  // The KRC refuses a jumping setpoint (docs/fri-wire.md), so a hold at the measured pose walks
   // there from the last target; the tracking bound keeps that walk short (8 cycles at most).
   Limits<double> limits(config());
   Cmd last = safe();

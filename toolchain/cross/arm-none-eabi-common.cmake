@@ -1,4 +1,4 @@
-# Shared by the bare-metal Cortex-M toolchain files (../shared/notes/embedded.md, Flags).
+# Shared by the bare-metal Cortex-M toolchain files (docs/porting.md, "Embedded recipes").
 # The including file sets INCONTACT_CPU_FLAGS and INCONTACT_BOARD before including this one.
 set(CMAKE_SYSTEM_NAME Generic)
 set(CMAKE_SYSTEM_PROCESSOR arm)
@@ -21,7 +21,7 @@ set(CMAKE_C_FLAGS_INIT "${INCONTACT_TARGET_FLAGS}")
 set(CMAKE_CXX_FLAGS_INIT
   "${INCONTACT_TARGET_FLAGS} -fno-exceptions -fno-rtti -fno-threadsafe-statics -fno-use-cxa-atexit")
 set(CMAKE_ASM_FLAGS_INIT "${INCONTACT_CPU_FLAGS}")
-# -O2, not -Os: with Eigen -Os doubled the instructions per step (embedded.md).
+# -O2, not -Os: with Eigen -Os doubled the instructions per step (docs/porting.md).
 set(CMAKE_C_FLAGS_RELEASE_INIT "-O2 -DNDEBUG")
 set(CMAKE_CXX_FLAGS_RELEASE_INIT "-O2 -DNDEBUG")
 set(CMAKE_EXE_LINKER_FLAGS_INIT

@@ -1,5 +1,5 @@
 /* MPS2 (AN386 Cortex-M4, AN500 Cortex-M7) under QEMU: 4 MiB at 0x0 used as flash, 4 MiB at
-   0x20000000 as RAM (../shared/notes/embedded.md). The program stack (PSP) sits at the bottom
+   0x20000000 as RAM (docs/porting.md). The program stack (PSP) sits at the bottom
    of RAM above an MPU guard (startup.cpp), so an overflow faults instead of silently
    corrupting .bss; exceptions run on their own small handler stack (MSP).
    No heap section and no `end` symbol: nothing may allocate (see target.cmake, the link guard). */

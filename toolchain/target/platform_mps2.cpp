@@ -1,6 +1,6 @@
 // The MPS2 boards under qemu-system-arm: console, exit code and host files over ARM
 // semihosting (`bkpt 0xAB`, r0 = operation, r1 = argument block), instruction counting with
-// SysTick under -icount (../shared/notes/embedded.md).
+// SysTick under -icount (docs/porting.md, "Embedded recipes").
 #include <cstdint>
 
 #include "platform.hpp"

@@ -1,5 +1,5 @@
 // Reset and fault handling for the MPS2 boards (Cortex-M4F / M7) under QEMU
-// (../shared/notes/embedded.md, Startup): FPU on before any float instruction, .data copied,
+// (docs/porting.md, "Embedded recipes"): FPU on before any float instruction, .data copied,
 // .bss zeroed, the program stack painted and guarded by the MPU, static constructors run,
 // firmware_main() on the program stack (PSP), exit through semihosting. Exceptions use the
 // handler stack (MSP), so a program-stack overflow still reaches its fault handler, which

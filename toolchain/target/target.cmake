@@ -5,7 +5,7 @@ set(INCONTACT_TARGET_DIR ${CMAKE_CURRENT_LIST_DIR})
 
 # Every heap entry point of newlib and libstdc++ (size_t = unsigned int on ARM). Linking with
 # --wrap=SYM and no __wrap_SYM defined turns any reference into an undefined-symbol error
-# (../shared/notes/embedded.md, No heap). check-no-heap.sh checks the same list with nm.
+# (docs/porting.md, "Embedded recipes"). check-no-heap.sh checks the same list with nm.
 set(INCONTACT_HEAP_SYMBOLS
   malloc free calloc realloc reallocf memalign aligned_alloc posix_memalign valloc pvalloc
   _malloc_r _free_r _calloc_r _realloc_r _memalign_r _valloc_r _pvalloc_r _sbrk _sbrk_r sbrk

@@ -1,6 +1,6 @@
 // A tiny line formatter for the firmware console: strings, integers, hex, floats in
 // scientific notation and exact hex bits. Replaces printf, which pulls in the heap
-// (../shared/notes/embedded.md). Lines longer than the buffer are cut.
+// (docs/porting.md). Lines longer than the buffer are cut.
 #pragma once
 
 #include <cstdint>

@@ -1,6 +1,6 @@
 // The online forward variable of the HSMM (eq. 6-8) by the residual-duration recursion of
 // Yu and Kobayashi (2003): O(N t_max + N^2) per step with an N x t_max table, normalised
-// every step (method.md, eq. 6-8 pinned).
+// every step (docs/method.md, eq. 6-8 pinned).
 //
 // R(r-1, i) is the probability, jointly with the poses so far, that state i is active now and
 // its segment ends r - 1 steps from now (r = 1..t_max). With b_i the probability that a
@@ -23,11 +23,11 @@
 
 namespace incontact {
 
-// What the belief h means (method.md): the paper's "segment of i ends at t" (eq. 8,
+// What the belief h means (docs/method.md): the paper's "segment of i ends at t" (eq. 8,
 // default) or "state i is active at t" (occupancy).
 enum class BeliefKind : std::uint8_t { segment_end, occupancy };
 
-// The first segment (method.md): the standard initial-segment term (default), or eq. 6-8 as
+// The first segment (docs/method.md): the standard initial-segment term (default), or eq. 6-8 as
 // printed, which forces the first segment to end at t = 1.
 enum class InitialSegment : std::uint8_t { standard, printed };
 

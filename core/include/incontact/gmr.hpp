@@ -10,7 +10,7 @@
 namespace incontact {
 
 // eq. 11 adds two separate conditionings (default); joint conditioning on [x; q] is the
-// textbook form (method.md, an option).
+// textbook form (docs/method.md, an option).
 enum class Conditioning : std::uint8_t { separate, joint };
 
 template <class Spec>

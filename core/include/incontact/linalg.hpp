@@ -1,6 +1,6 @@
 // Small fixed-size dense linear algebra written out as bounded loops: Cholesky, triangular
 // solves, log-determinant. No Eigen decomposition objects, so no hidden heap fallback on a
-// target (../shared/notes/embedded.md) and the same operation order on every platform.
+// target (docs/porting.md, "Embedded recipes") and the same operation order on every platform.
 #pragma once
 
 #include <cmath>
@@ -58,7 +58,7 @@ Scalar log_determinant_from_cholesky(const Mat<Scalar, M, M>& l) {
 }
 
 // G = S_ab S_bb^-1 (a regression gain), from the Cholesky factor of S_bb, column by column of
-// G^T = S_bb^-1 S_ba (vector right-hand sides only: embedded.md).
+// G^T = S_bb^-1 S_ba (vector right-hand sides only: docs/porting.md).
 template <typename Scalar, int A, int B>
 Mat<Scalar, A, B> regression_gain(const Mat<Scalar, A, B>& s_ab, const Mat<Scalar, B, B>& l_bb) {
   Mat<Scalar, A, B> g;

@@ -26,7 +26,7 @@ struct Model {
   Mat<Scalar, ObsDim, N> mean = Mat<Scalar, ObsDim, N>::Zero();  // column i = mu_i over z
   std::array<Mat<Scalar, ObsDim, ObsDim>, N> covariance{};       // Sigma_i over z
   Vec<Scalar, N> duration_mean = Vec<Scalar, N>::Ones();      // muD_i, steps
-  Vec<Scalar, N> duration_variance = Vec<Scalar, N>::Ones();  // sigmaD_i, a variance (method.md)
+  Vec<Scalar, N> duration_variance = Vec<Scalar, N>::Ones();  // sigmaD_i, a variance (docs/method.md)
   std::array<ContactMixture<Scalar>, ForceDim> contact{};     // per force axis (eq. 17)
   Mat<Scalar, ForceDim, N> contact_probability = Mat<Scalar, ForceDim, N>::Zero();  // eta (eq. 19)
   Vec<Scalar, 6> stiffness_min = Vec<Scalar, 6>::Zero();   // k_min: N/m (3), Nm/rad (3)

@@ -1,5 +1,5 @@
 // log Q_i(x, q), the pose marginal of each state (eq. 7), in the log domain so that a pose
-// far from every state never underflows (method.md, eq. 6-8 pinned).
+// far from every state never underflows (docs/method.md, eq. 6-8 pinned).
 #pragma once
 
 #include "incontact/linalg.hpp"

@@ -46,19 +46,19 @@ struct PreparedModel {
   std::array<Mat<Scalar, 4, 4>, N> gain_rate_orientation;      // S_qdot,q S_qq^-1   (eq. 10)
   std::array<Mat<Scalar, F, 4>, N> gain_force_orientation;     // S_f,q S_qq^-1      (eq. 11)
   std::array<Mat<Scalar, F, 3>, N> gain_force_position;        // S_f,x S_xx^-1      (eq. 11)
-  // Joint conditioning on [x; q] (the textbook form, an option; method.md).
+  // Joint conditioning on [x; q] (the textbook form, an option; docs/method.md).
   std::array<Mat<Scalar, 3, kPoseDim>, N> joint_gain_velocity;
   std::array<Mat<Scalar, 4, kPoseDim>, N> joint_gain_rate;
   std::array<Mat<Scalar, F, kPoseDim>, N> joint_gain_force;
 
-  // pD_i(d) at (d - 1, i), normalised over d = 1..t_max, zero beyond (eq. 2, method.md).
+  // pD_i(d) at (d - 1, i), normalised over d = 1..t_max, zero beyond (eq. 2, docs/method.md).
   Mat<Scalar, TMax, N> duration_pmf;
 
   Mat<Scalar, F, N> contact_probability;  // eta (eq. 19)
   Vec<Scalar, 6> stiffness_min;
   Vec<Scalar, 6> stiffness_max;
   Vec<Scalar, 6> damping;
-  Vec<Scalar, 4> hemisphere;  // reference quaternion of the demonstrations (method.md, Data)
+  Vec<Scalar, 4> hemisphere;  // reference quaternion of the demonstrations (docs/method.md, Data)
 };
 
 // Validates a model: finite values, probabilities, zero-diagonal stochastic transitions (a row
@@ -221,7 +221,7 @@ ModelCheck prepare(const Model<Spec>& m, PreparedModel<Spec>& p) {
   }
 
   // Hemisphere reference: the normalised sum of the states' mean quaternions, each put on the
-  // hemisphere of the first (method.md, Data).
+  // hemisphere of the first (docs/method.md, Data).
   const Quat<Scalar> first = p.pose_mean.template block<4, 1>(3, 0);
   Quat<Scalar> sum = Quat<Scalar>::Zero();
   for (int i = 0; i < N; ++i) sum += on_hemisphere<Scalar>(p.pose_mean.template block<4, 1>(3, i), first);

@@ -1,4 +1,4 @@
-// Unit quaternions as Vec4 (w, x, y, z), the convention of method.md, and the commanded pose
+// Unit quaternions as Vec4 (w, x, y, z), the convention of docs/method.md, and the commanded pose
 // integration of eq. 12-13.
 #pragma once
 
@@ -37,14 +37,14 @@ Quat<Scalar> quat_exp_pure(const Vec<Scalar, 3>& v) {
   return Quat<Scalar>(std::cos(angle), s * v(0), s * v(1), s * v(2));
 }
 
-// Flips q onto the hemisphere of ref (method.md, Data: dot(q, ref) >= 0).
+// Flips q onto the hemisphere of ref (docs/method.md, Data: dot(q, ref) >= 0).
 template <typename Scalar>
 Quat<Scalar> on_hemisphere(const Quat<Scalar>& q, const Quat<Scalar>& ref) {
   return q.dot(ref) < Scalar(0) ? Quat<Scalar>(-q) : q;
 }
 
 // Angular velocity (base frame) from a quaternion derivative at q: omega = 2 vec(qdot (x) conj(q))
-// (method.md, eq. 13 pinned). The scalar part (the radial component of qdot) is dropped.
+// (docs/method.md, eq. 13 pinned). The scalar part (the radial component of qdot) is dropped.
 template <typename Scalar>
 Vec<Scalar, 3> angular_velocity(const Quat<Scalar>& qdot, const Quat<Scalar>& q) {
   const Quat<Scalar> w = quat_multiply(qdot, quat_conjugate(q));
@@ -52,7 +52,7 @@ Vec<Scalar, 3> angular_velocity(const Quat<Scalar>& qdot, const Quat<Scalar>& q)
 }
 
 // One step of eq. 13: q*_{t+1} = exp(tau omega / 2) (x) q*_t, renormalised and kept on the
-// hemisphere of ref (method.md).
+// hemisphere of ref (docs/method.md).
 template <typename Scalar>
 Quat<Scalar> integrate_orientation(const Quat<Scalar>& q_cmd, const Vec<Scalar, 3>& omega, Scalar tau,
                                    const Quat<Scalar>& ref) {

@@ -26,7 +26,7 @@ inline constexpr std::uint8_t not_ready = 1u << 3;        // no model, or reset(
 
 // What eq. 12 integrates the commanded position from.
 enum class PositionIntegration : std::uint8_t {
-  measured,   // x*_{t+1} = x_t + tau xdot*_t: eq. 12 as pinned (method.md)
+  measured,   // x*_{t+1} = x_t + tau xdot*_t: eq. 12 as pinned (docs/method.md)
   commanded,  // x*_{t+1} = x*_t + tau xdot*_t: as eq. 13 does for q* (docs/method.md)
 };
 

@@ -1,9 +1,8 @@
 // Stiffness modulation from the belief and each state's contact probability (eq. 20).
 //
-// The paper's text, its Fig. 6 and method.md's "an axis that never sees contact ... stays
-// stiff" all ask for a compliant axis in contact and a stiff one in free space; eq. 20 as
-// printed (and its pinned restatement k_min + sum_i h_i eta_i (k_max - k_min)) does the
-// opposite. The default follows the text (docs/method.md, eq. 20):
+// The paper's text, its Fig. 6 and an axis that never sees contact staying stiff all ask for
+// a compliant axis in contact and a stiff one in free space; eq. 20 as printed (read as
+// k_min + sum_i h_i eta_i (k_max - k_min)) does the opposite. The default follows the text (docs/method.md, eq. 20):
 //   k = k_max - sum_i h_i diag(eta_i) (k_max - k_min)
 // and the printed form stays available as an option. Per axis, always within [k_min, k_max].
 #pragma once
@@ -26,7 +25,7 @@ Vec<typename Spec::Scalar, 6> modulated_stiffness(const PreparedModel<Spec>& p,
   using Scalar = typename Spec::Scalar;
   constexpr int F = Spec::ForceDim;
   const Vec<Scalar, F> contact = p.contact_probability * h;  // sum_i h_i eta_i, per force axis
-  Vec<Scalar, 6> k = p.stiffness_max;  // 3-force model: rotations keep k_max (method.md)
+  Vec<Scalar, 6> k = p.stiffness_max;  // 3-force model: rotations keep k_max (docs/method.md)
   for (int a = 0; a < F; ++a) {
     const Scalar range = p.stiffness_max(a) - p.stiffness_min(a);
     k(a) = law == StiffnessLaw::compliant_in_contact ? p.stiffness_max(a) - contact(a) * range

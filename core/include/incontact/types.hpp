@@ -7,7 +7,7 @@
 
 namespace incontact {
 
-// Layout of the observation z = [x; xdot; q; qdot; f] (method.md, Data).
+// Layout of the observation z = [x; xdot; q; qdot; f] (docs/method.md, Data).
 template <int ForceDim>
 struct ObservationLayout {
   static_assert(ForceDim == 3 || ForceDim == 6, "force is 3 forces (paper) or a 6-wrench");
@@ -40,7 +40,7 @@ using Mat = Eigen::Matrix<Scalar, Rows, Cols>;
 
 inline constexpr int kPoseDim = 7;  // [x; q], the marginal the belief uses (eq. 7)
 
-// A measured or commanded Cartesian pose, base frame. Quaternion w first (method.md).
+// A measured or commanded Cartesian pose, base frame. Quaternion w first (docs/method.md).
 template <typename Scalar>
 struct Pose {
   Vec<Scalar, 3> position = Vec<Scalar, 3>::Zero();

@@ -40,7 +40,7 @@ int parse_int(const char* s) {
 }
 
 // A symmetric positive definite matrix from a fixed recipe, solved column by column (a matrix
-// right-hand side would link Eigen's malloc fallback, embedded.md).
+// right-hand side would link Eigen's malloc fallback, docs/porting.md).
 template <typename Scalar, int D>
 Scalar llt_residual() {
   using M = incontact::Mat<Scalar, D, D>;

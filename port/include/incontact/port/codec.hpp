@@ -1,5 +1,5 @@
 // FRI 1.0 codec: datagrams <-> little-endian byte buffers, field by field (never a struct
-// memcpy), layout of ../shared/notes/fri-lwr4.md. Pure: no heap, no exceptions, no sockets.
+// memcpy), layout of docs/fri-wire.md. Pure: no heap, no exceptions, no sockets.
 #pragma once
 
 #include <cstddef>

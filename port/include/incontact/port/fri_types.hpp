@@ -1,5 +1,5 @@
 // FRI 1.0 (KUKA LWR 4+) datagrams as the project's own types, declared from
-// ../shared/notes/fri-lwr4.md (never from KUKA's header). These are wire-level values: arrays
+// docs/fri-wire.md (never from KUKA's header). These are wire-level values: arrays
 // keep the wire's order (wrench Fx Fy Fz Tz Ty Tx, frames 3x4 row-major). The mapping to the
 // project's base-frame types lives in wire_map.hpp alone.
 #pragma once

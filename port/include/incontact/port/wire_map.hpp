@@ -2,8 +2,8 @@
 //
 // Project (everywhere else): robot BASE frame, positions m, quaternions w first, wrench
 // [fx fy fz tx ty tz] = what the tool exerts on the environment, stiffness/damping
-// [x y z rx ry rz] (method.md, eq. 14).
-// Wire (../shared/notes/fri-lwr4.md): frames are 3x4 row-major, translation at 3, 7, 11;
+// [x y z rx ry rz] (docs/method.md, eq. 14).
+// Wire (docs/fri-wire.md): frames are 3x4 row-major, translation at 3, 7, 11;
 // wrench Fx Fy Fz Tz Ty Tx and stiffness/damping X Y Z RZ RY RX, all in the TCP frame, whose
 // orientation R (base <- TCP) is the measured frame's rotation (msrCartPos).
 // Sign of the two wire wrenches (the project's documented choice, docs/fri-port.md):

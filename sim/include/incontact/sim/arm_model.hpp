@@ -1,6 +1,6 @@
 // KUKA LWR 4+ rigid-body model: the one parameter table that both the ODE bodies and the
 // emulated controller's dynamics (gravity, Coriolis, mass matrix) are built from
-// (../shared/notes/sim-ode.md, "Building the arm").
+// (docs/simulator.md, "The arm" and "ODE settings").
 //
 // Frames: everything in the robot base frame. At q = 0 the arm stands straight up along +z
 // and every link frame coincides with the base frame, so each link's centre of mass, inertia
@@ -52,7 +52,7 @@ struct ArmParams {
   Vec7 tau_max;                             // Nm
   Vec7 rotor_inertia;  // kg m^2 reflected rotor inertia, added to each link about its own axis
 
-  // LWR 4+: kinematics, limits and identified masses from sim-ode.md; inertias of solid
+  // LWR 4+: kinematics, limits and identified masses (docs/simulator.md); inertias of solid
   // cylinders fitted to each link's size (the published inertias are not consistent).
   static ArmParams lwr4();
 };

@@ -79,7 +79,7 @@ struct SceneConfig {
   ToolParams hand = ToolParams{0.5, 0.06, 0.14, 0.012, 0.03};  // the handle tool: a fixed-finger hand
   HookParams hook;  // the hand's hook (handle scene only)
   double start_height = 0.05;  // m, the start TCP is this far above the nominal contact point
-  // Contact for the tool tip (soft pen tip / finger pad): sim-ode.md's 2e5 N/m, 400 N s/m.
+  // Contact for the tool tip (soft pen tip / finger pad): 2e5 N/m, 400 N s/m (docs/simulator.md).
   double contact_kp = 2e5;
   double contact_kd = 400.0;
   double friction = 0.5;

@@ -26,7 +26,7 @@
 namespace incontact::sim {
 
 struct PhysicsSettings {
-  double dt = 0.001;  // s, one dWorldStep (exact Dantzig solver, sim-ode.md)
+  double dt = 0.001;  // s, one dWorldStep (exact Dantzig solver, docs/simulator.md)
   double gravity = -9.81;
   int max_contacts = 4;  // per geom pair
   std::uint32_t ode_seed = 1;  // dRandSetSeed

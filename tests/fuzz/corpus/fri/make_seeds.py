@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes the fuzz_fri seed corpus (layout: ../../../../../shared/notes/fri-lwr4.md)."""
+"""Writes the fuzz_fri seed corpus (layout: docs/fri-wire.md)."""
 import struct
 
 def frame(x, y, z):

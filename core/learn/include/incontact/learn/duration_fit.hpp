@@ -1,5 +1,5 @@
 // Gaussian durations on the support 1..t_max (eq. 2, sigmaD a variance, the table normalised
-// over its support: method.md). Such a table is an exponential family in (d, d^2), so its
+// over its support: docs/method.md). Such a table is an exponential family in (d, d^2), so its
 // exact M-step is moment matching of the *truncated discrete* distribution, not of the
 // untruncated Gaussian (docs/training.md).
 #pragma once

@@ -1,4 +1,4 @@
-// The one velocity filter of the project (method.md, Data): xdot and qdot are derived from the
+// The one velocity filter of the project (docs/method.md, Data): xdot and qdot are derived from the
 // recorded pose by a causal first-order backward difference, the same at training and at
 // reproduction:
 //   v_0 = 0                       (a demonstration starts at rest)
