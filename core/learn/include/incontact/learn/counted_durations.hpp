@@ -149,13 +149,7 @@ TrainSummary run_counted(W& w, const typename W::Sequences& seqs, const TrainOpt
     if (iteration == o.max_iterations) break;
     previous = objective;
     w.gaussian_mstep(p);
-    for (int i = 0; i < n; ++i) {
-      double row = 0;
-      for (int j = 0; j < n; ++j) row += w.transition_count(i, j);
-      if (row > 1e-300) {
-        for (int j = 0; j < n; ++j) w.hmm_transition(i, j) = w.transition_count(i, j) / row;
-      }
-    }
+    w.transitions_from_counts(w.hmm_transition, n);
     for (int j = 0; j < n; ++j) w.hmm_initial(j) = w.initial_count(j) / seqs.count;
   }
   // Decode and count: durations (moments of the run lengths), transitions, initial states.

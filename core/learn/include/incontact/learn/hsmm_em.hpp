@@ -172,14 +172,8 @@ void hsmm_mstep(W& w, const TrainOptions& o, typename W::Params& p, int demos) {
   constexpr int MaxDuration = W::MaxDuration;
   const int n = p.states;
   w.gaussian_mstep(p);
-  for (int i = 0; i < n; ++i) {
-    double row = 0;
-    for (int j = 0; j < n; ++j) row += w.transition_count(i, j);
-    if (row > 1e-300) {
-      for (int j = 0; j < n; ++j) p.transition(i, j) = w.transition_count(i, j) / row;
-    }
-    p.transition(i, i) = 0;
-  }
+  w.transitions_from_counts(p.transition, n);
+  for (int i = 0; i < n; ++i) p.transition(i, i) = 0;
   for (int j = 0; j < n; ++j) p.initial(j) = w.initial_count(j) / demos;
   const double total = p.initial.head(n).sum();
   for (int j = 0; j < n; ++j) p.initial(j) /= total;

@@ -97,6 +97,17 @@ struct TrainWorkspace {
     }
   }
 
+  // Each row of transition_count normalised into `a`; a row without counts keeps its values.
+  void transitions_from_counts(Mat<double, MaxStates, MaxStates>& a, int n) const {
+    for (int i = 0; i < n; ++i) {
+      double row = 0;
+      for (int j = 0; j < n; ++j) row += transition_count(i, j);
+      if (row > 1e-300) {
+        for (int j = 0; j < n; ++j) a(i, j) = transition_count(i, j) / row;
+      }
+    }
+  }
+
   // ---- Per-model constants and emissions ----
 
   bool prepare(const Params& p) {
