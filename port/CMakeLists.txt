@@ -1,6 +1,8 @@
-# incontact::port: the FRI 1.0 wire protocol, the remote-side session, transports, the
-# board-side controller application. Codec, session and limits are pure (no heap, no
-# exceptions, no RTTI); the POSIX UDP transport is the only part that touches sockets.
+# incontact::port: the FRI 1.0 wire protocol, the remote-side session, transports. Codec,
+# session and limits are pure (no heap, no exceptions, no RTTI); the POSIX UDP transport is
+# the only part that touches sockets. port/host (the host runtime: AnySkill, model files,
+# training, the flash-header writer) and port/app (the controller application and the
+# `incontact` executable's frame) build on it, without the simulator.
 add_library(incontact_port STATIC
   src/codec.cpp
   src/udp_transport.cpp
@@ -20,3 +22,8 @@ include(GNUInstallDirs)
 install(TARGETS incontact_port EXPORT incontactTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/incontact DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+if(INCONTACT_APP)
+  add_subdirectory(host)
+  add_subdirectory(app)
+endif()

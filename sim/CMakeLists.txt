@@ -1,4 +1,5 @@
-# incontact::sim: the ODE desktop simulator, and the desktop CLI `incontact` (sim/cli).
+# incontact::sim: the ODE desktop simulator; sim/krc, sim/experiment and the simulator's
+# subcommands of `incontact` (sim/cli) build on it.
 # Debian's libode is double precision and links libccd (docs/simulator.md, "ODE settings").
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)

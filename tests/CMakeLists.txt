@@ -21,7 +21,7 @@ if(NOT INCONTACT_BUILD_TESTS)
   return()
 endif()
 
-foreach(area support core cli learn sim experiment port target fuzz bench install golden)
+foreach(area support layers core cli learn host sim experiment port target fuzz bench install golden)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

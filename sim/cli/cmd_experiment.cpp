@@ -11,19 +11,19 @@
 #include <string>
 #include <vector>
 
-#include "any_skill.hpp"
-#include "args.hpp"
+#include "incontact/app/args.hpp"
+#include "incontact/host/any_skill.hpp"
 #include "incontact/experiment/closed_loop.hpp"
 #include "incontact/experiment/fri_loop.hpp"
 #include "incontact/experiment/metrics.hpp"
 
-extern const incontact::cli::Command incontact_cmd_train;
+extern const incontact::app::Command incontact_cmd_train;
 
 namespace {
 
-using incontact::cli::Args;
-using incontact::cli::Command;
-using incontact::cli::usage_error;
+using incontact::app::Args;
+using incontact::app::Command;
+using incontact::app::usage_error;
 namespace sim = incontact::sim;
 namespace ex = incontact::experiment;
 namespace fs = std::filesystem;
@@ -308,7 +308,7 @@ int run(int argc, char** argv) {
                   {{"demos", true}, {"out", true}, {"model", true}, {"plots", true}, {"no-plots", false}, {"quiet", false},
                    {"fri", false}, {"period-ms", true}, {"conditioning-radius", true}, {"covariance-prior", true},
                    {"covariance-prior-relative", true}}))
-    return incontact::cli::kExitUsage;
+    return incontact::app::kExitUsage;
   if (args.help()) return 0;
   if (name != "button" && name != "handle") return usage_error(self(), "name the experiment: button or handle");
   const bool button = name == "button";
@@ -318,10 +318,10 @@ int run(int argc, char** argv) {
   const bool quiet = args.has("quiet");
   const bool fri = args.has("fri");
   double conditioning_radius = 3.0;
-  if (!args.get_double(self(), "conditioning-radius", 3.0, conditioning_radius)) return incontact::cli::kExitUsage;
+  if (!args.get_double(self(), "conditioning-radius", 3.0, conditioning_radius)) return incontact::app::kExitUsage;
   if (!(conditioning_radius > 0)) return usage_error(self(), "--conditioning-radius must be positive");
   long fri_period_ms = 10;
-  if (!args.get_int(self(), "period-ms", 10, fri_period_ms)) return incontact::cli::kExitUsage;
+  if (!args.get_int(self(), "period-ms", 10, fri_period_ms)) return incontact::app::kExitUsage;
   if (fri_period_ms < 1 || fri_period_ms > 100) return usage_error(self(), "--period-ms must be 1..100 (friOpen)");
   std::vector<std::string> train_options;
   std::string training = "Model trained with `incontact train`'s defaults.";
@@ -388,7 +388,7 @@ int run(int argc, char** argv) {
       options.conditioning = v.conditioning;
       options.position_integration = v.integration;
       if (v.bounded) options.conditioning_radius = conditioning_radius;
-      auto skill = incontact::cli::load_skill(model, options, error);
+      auto skill = incontact::host::load_skill(model, options, error);
       if (!skill) {
         std::fprintf(stderr, "incontact experiment: %s\n", error.c_str());
         return 1;
@@ -500,7 +500,7 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-extern const incontact::cli::Command incontact_cmd_experiment = {
+extern const incontact::app::Command incontact_cmd_experiment = {
     "experiment", "the paper's experiments in simulation: train, reproduce, tables, REPORT.md and plots",
     "usage: incontact experiment button|handle [options]\n"
     "  button          D demonstrations, N = 10; conditions 1, 2, 3, 4a (button -2 cm), 4b (+2 cm)\n"

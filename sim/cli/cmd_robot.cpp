@@ -8,16 +8,16 @@
 
 #include <arpa/inet.h>
 
-#include "args.hpp"
-#include "line_log.hpp"
+#include "incontact/app/args.hpp"
+#include "incontact/host/line_log.hpp"
 #include "incontact/krc/simulated_robot.hpp"
 #include "incontact/sim/scene.hpp"
 
 namespace {
 
-using incontact::cli::Args;
-using incontact::cli::Command;
-using incontact::cli::usage_error;
+using incontact::app::Args;
+using incontact::app::Command;
+using incontact::app::usage_error;
 namespace krc = incontact::krc;
 namespace port = incontact::port;
 
@@ -40,7 +40,7 @@ int run(int argc, char** argv) {
                    {"drop", true}, {"delay", true}, {"delay-ms", true}, {"duplicate", true}, {"reorder", true},
                    {"drop-answers", true}, {"outage-at", true}, {"outage-ms", true}, {"seed", true},
                    {"status-period", true}, {"rt-priority", true}})) {
-    return incontact::cli::kExitUsage;
+    return incontact::app::kExitUsage;
   }
   if (args.help()) return 0;
   krc::RobotConfig config;
@@ -48,7 +48,7 @@ int run(int argc, char** argv) {
   const std::string scene = args.get("scene", "button");
   if (!incontact::sim::parse_scene_kind(scene, kind)) return usage_error(self(), "unknown --scene '" + scene + "'");
   double z_offset = 0;
-  if (!args.get_double(self(), "z-offset", 0.0, z_offset)) return incontact::cli::kExitUsage;
+  if (!args.get_double(self(), "z-offset", 0.0, z_offset)) return incontact::app::kExitUsage;
   if (kind == incontact::sim::SceneKind::button) {
     config.sim.scene = incontact::sim::SceneConfig::button_scene(z_offset);
   } else {
@@ -65,7 +65,7 @@ int run(int argc, char** argv) {
       !args.get_double(self(), "outage-at", -1.0, config.faults.outage_start) ||
       !args.get_double(self(), "outage-ms", 0.0, outage_ms) || !args.get_double(self(), "delay-ms", 5.0, delay_ms) ||
       !args.get_double(self(), "status-period", 1.0, config.status_period)) {
-    return incontact::cli::kExitUsage;
+    return incontact::app::kExitUsage;
   }
   if (period_ms < 1 || period_ms > 100) return usage_error(self(), "--period-ms must be 1..100 (friOpen)");
   if (port_number < 1 || port_number > 65535 || local_port < 0 || local_port > 65535) {
@@ -80,7 +80,7 @@ int run(int argc, char** argv) {
       !get_probability(args, "duplicate", config.faults.duplicate) ||
       !get_probability(args, "reorder", config.faults.reorder) ||
       !get_probability(args, "drop-answers", config.faults.drop_answers)) {
-    return incontact::cli::kExitUsage;
+    return incontact::app::kExitUsage;
   }
   config.period = static_cast<double>(period_ms) * 1e-3;
   config.max_starts = static_cast<int>(max_starts);
@@ -109,7 +109,7 @@ int run(int argc, char** argv) {
     }
   }
   std::fflush(stdout);
-  incontact::cli::LineLog log(stdout);  // the loop never blocks on a write
+  incontact::host::LineLog log(stdout);  // the loop never blocks on a write
   const krc::RobotReport r =
       krc::run_simulated_robot(config, link, [&log](const std::string& line) { log.write("robot: " + line); });
   log.stop();

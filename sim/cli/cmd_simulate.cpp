@@ -6,15 +6,15 @@
 #include <string>
 #include <vector>
 
-#include "args.hpp"
-#include "csv.hpp"
+#include "incontact/app/args.hpp"
+#include "incontact/host/csv.hpp"
 #include "incontact/sim/playback.hpp"
 
 namespace {
 
-using incontact::cli::Args;
-using incontact::cli::Command;
-using incontact::cli::usage_error;
+using incontact::app::Args;
+using incontact::app::Command;
+using incontact::app::usage_error;
 namespace sim = incontact::sim;
 
 extern const Command& self();
@@ -25,8 +25,8 @@ const char* const kColumns[] = {"t",  "x",  "y",  "z",  "qw", "qx",  "qy",  "qz"
 constexpr int kNumColumns = sizeof kColumns / sizeof kColumns[0];
 
 bool read_commands(const std::string& path, std::vector<sim::TimedCommand>& out, std::string& error) {
-  incontact::cli::CsvTable table;
-  if (!incontact::cli::read_numeric_csv(path, table, error)) return false;
+  incontact::host::CsvTable table;
+  if (!incontact::host::read_numeric_csv(path, table, error)) return false;
   int col[kNumColumns];
   for (int i = 0; i < kNumColumns; ++i) {
     col[i] = table.column(kColumns[i]);
@@ -59,14 +59,14 @@ bool read_commands(const std::string& path, std::vector<sim::TimedCommand>& out,
 int run(int argc, char** argv) {
   Args args;
   if (!args.parse(self(), argc, argv, {{"scene", true}, {"commands", true}, {"out", true}, {"z-offset", true}}))
-    return incontact::cli::kExitUsage;
+    return incontact::app::kExitUsage;
   if (args.help()) return 0;
   if (!args.require(self(), "scene") || !args.require(self(), "commands") || !args.require(self(), "out"))
-    return incontact::cli::kExitUsage;
+    return incontact::app::kExitUsage;
   sim::SceneKind kind;
   if (!sim::parse_scene_kind(args.get("scene"), kind)) return usage_error(self(), "--scene must be button or handle");
   double z_offset = 0;
-  if (!args.get_double(self(), "z-offset", 0.0, z_offset)) return incontact::cli::kExitUsage;
+  if (!args.get_double(self(), "z-offset", 0.0, z_offset)) return incontact::app::kExitUsage;
   if (std::abs(z_offset) > 0.03) return usage_error(self(), "--z-offset must be within +-0.03 m");
   if (kind == sim::SceneKind::handle && z_offset != 0) return usage_error(self(), "--z-offset is for the button scene");
 
@@ -109,7 +109,7 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-extern const incontact::cli::Command incontact_cmd_simulate = {
+extern const incontact::app::Command incontact_cmd_simulate = {
     "simulate", "play a command file open-loop in the simulator and record the result",
     "usage: incontact simulate --scene button|handle --commands FILE --out DIR [options]\n"
     "  --scene S       button or handle\n"

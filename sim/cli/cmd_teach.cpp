@@ -5,14 +5,14 @@
 #include <filesystem>
 #include <string>
 
-#include "args.hpp"
+#include "incontact/app/args.hpp"
 #include "incontact/sim/demonstrator.hpp"
 
 namespace {
 
-using incontact::cli::Args;
-using incontact::cli::Command;
-using incontact::cli::usage_error;
+using incontact::app::Args;
+using incontact::app::Command;
+using incontact::app::usage_error;
 namespace sim = incontact::sim;
 
 extern const Command& self();
@@ -22,9 +22,9 @@ int run(int argc, char** argv) {
   if (!args.parse(self(), argc, argv,
                   {{"scene", true}, {"count", true}, {"seed", true}, {"out", true}, {"wrench", false},
                    {"z-offset", true}, {"noise", true}}))
-    return incontact::cli::kExitUsage;
+    return incontact::app::kExitUsage;
   if (args.help()) return 0;
-  if (!args.require(self(), "scene") || !args.require(self(), "out")) return incontact::cli::kExitUsage;
+  if (!args.require(self(), "scene") || !args.require(self(), "out")) return incontact::app::kExitUsage;
   sim::SceneKind kind;
   if (!sim::parse_scene_kind(args.get("scene"), kind)) return usage_error(self(), "--scene must be button or handle");
   long count = 0, seed = 0;
@@ -32,7 +32,7 @@ int run(int argc, char** argv) {
   if (!args.get_int(self(), "count", 4, count) || !args.get_int(self(), "seed", 1, seed) ||
       !args.get_double(self(), "z-offset", 0.0, z_offset) ||
       !args.get_double(self(), "noise", sim::TeachOptions::default_sensor().force_noise, noise))
-    return incontact::cli::kExitUsage;
+    return incontact::app::kExitUsage;
   if (count < 1 || count > 99) return usage_error(self(), "--count must be 1..99");
   if (seed < 0) return usage_error(self(), "--seed must be >= 0");
   if (std::abs(z_offset) > 0.03) return usage_error(self(), "--z-offset must be within +-0.03 m");
@@ -75,7 +75,7 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-extern const incontact::cli::Command incontact_cmd_teach = {
+extern const incontact::app::Command incontact_cmd_teach = {
     "teach", "record simulated kinesthetic demonstrations (button or handle)",
     "usage: incontact teach --scene button|handle --out DIR [options]\n"
     "  --scene S       button (press until the click) or handle (turn the lever to its stop)\n"

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# cli_contract.sh INCONTACT SOURCE_DIR WORK_DIR
+# cli_contract.sh INCONTACT SOURCE_DIR WORK_DIR SIM: SIM is ON when the simulator's subcommands
+# are built (INCONTACT_SIM), and then they must be listed; OFF: they must not be.
 set -uo pipefail
-cli=$1 src=$2 work=$3
+cli=$1 src=$2 work=$3 sim=$4
 rm -rf "$work"; mkdir -p "$work"
 source "$(dirname "${BASH_SOURCE[0]}")/../support/expect.sh"
 expect "no subcommand" 2 "usage: incontact SUBCOMMAND" "$cli"
@@ -32,7 +33,12 @@ expect "export handle double" 0 "\\(double, 15 states, t_max 128" \
   "$cli" export --model "$src/fixtures/models/handle.model" --scalar double --out "$work/handle.hpp"
 expect "export bad capacity" 2 "--capacity must be 132..1638 for this model" \
   "$cli" export --model "$src/fixtures/models/button.model" --capacity 5 --out "$work/b.hpp"
-expect "experiment prior with a model" 2 "--covariance-prior is a training option: not with --model" \
+listed=$("$cli" --help | awk '/^  [a-z]/ { print $1 }' | sort | tr '\n' ' ')
+if [ "$sim" = ON ]; then want="controller experiment export replay robot simulate teach train "
+else want="controller export replay train "; fi
+if [ "$listed" = "$want" ]; then echo "ok   subcommands: $listed"
+else echo "FAIL subcommands: listed '$listed', want '$want'"; failures=$((failures + 1)); fi
+[ "$sim" = ON ] && expect "experiment prior with a model" 2 "--covariance-prior is a training option: not with --model" \
   "$cli" experiment button --model "$src/fixtures/models/button.model" --covariance-prior 300 --out "$work/x"
 echo "$failures failures"
 [ "$failures" -eq 0 ]

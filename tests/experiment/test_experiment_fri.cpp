@@ -17,16 +17,16 @@ namespace sim = incontact::sim;
 namespace {
 const std::string kModel = std::string(SOURCE_DIR) + "/fixtures/golden/experiments/button/button.model";
 
-std::unique_ptr<incontact::cli::AnySkill> commanded_skill() {
+std::unique_ptr<incontact::host::AnySkill> commanded_skill() {
   incontact::SkillOptions options;
   options.position_integration = incontact::PositionIntegration::commanded;
   std::string error;
-  auto skill = incontact::cli::load_skill(kModel, options, error);
+  auto skill = incontact::host::load_skill(kModel, options, error);
   EXPECT_TRUE(skill) << error;
   return skill;
 }
 
-ex::LoopSettings condition_3(const incontact::cli::AnySkill& skill) {
+ex::LoopSettings condition_3(const incontact::host::AnySkill& skill) {
   ex::LoopSettings settings;
   settings.feed = ex::Feed::full;
   settings.ticks = 500;

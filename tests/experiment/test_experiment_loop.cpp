@@ -23,7 +23,7 @@ std::string read_text(const std::string& path) {
 
 std::vector<ex::TraceRow> run(ex::Feed feed, int ticks, double z_offset = 0.0) {
   std::string error;
-  auto skill = incontact::cli::load_skill(kModel, incontact::SkillOptions{}, error);
+  auto skill = incontact::host::load_skill(kModel, incontact::SkillOptions{}, error);
   EXPECT_TRUE(skill) << error;
   if (!skill) return {};
   sim::SimulationConfig config;
@@ -85,7 +85,7 @@ TEST(ExperimentLoop, RefusesAPeriodThatIsNotWholePhysicsSteps) {
   const auto end = text.find('\n', at + 1);
   text.replace(at, end - at, "\nperiod 0.0105");
   std::string error;
-  auto skill = incontact::cli::load_skill_text("odd.model", text, incontact::SkillOptions{}, error);
+  auto skill = incontact::host::load_skill_text("odd.model", text, incontact::SkillOptions{}, error);
   ASSERT_TRUE(skill) << error;
   sim::SimulationConfig config;
   config.scene = sim::SceneConfig::button_scene();

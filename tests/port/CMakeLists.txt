@@ -17,16 +17,9 @@ endif()
 if(TARGET incontact_krc)
   incontact_add_test(test_port_krc SOURCES test_krc.cpp LIBS incontact_krc LABELS port)
 endif()
-if(TARGET incontact_any_skill)
-  # The controller application's skill (sim/cli/any_skill.hpp) steps without allocating.
-  incontact_add_test(test_port_any_skill_no_heap SOURCES test_any_skill_no_heap.cpp
-    LIBS incontact_any_skill incontact::port incontact_heap_counter LABELS "port;heap")
-  target_compile_definitions(test_port_any_skill_no_heap PRIVATE
-    INCONTACT_FIXTURE_MODEL="${PROJECT_SOURCE_DIR}/fixtures/models/button.model")
-endif()
 if(TARGET incontact_krc AND TARGET incontact)
   # Two real processes over loopback UDP (`incontact robot` and `incontact controller`).
-  incontact_add_test(test_port_end_to_end SOURCES test_end_to_end.cpp LIBS incontact_cli_support LABELS "port;slow")
+  incontact_add_test(test_port_end_to_end SOURCES test_end_to_end.cpp LIBS incontact_host LABELS "port;slow")
   target_compile_definitions(test_port_end_to_end PRIVATE
     INCONTACT_CLI="$<TARGET_FILE:incontact>"
     INCONTACT_FIXTURE_MODEL="${PROJECT_SOURCE_DIR}/fixtures/models/button.model"

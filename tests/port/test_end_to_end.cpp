@@ -16,15 +16,15 @@
 #include <string>
 #include <vector>
 
-#include "process.hpp"
+#include "incontact/host/process.hpp"
 
 namespace {
 
-using incontact::cli::Process;
-using incontact::cli::read_all;
-using incontact::cli::spawn;
-using incontact::cli::summary;
-using incontact::cli::wait_for;
+using incontact::host::Process;
+using incontact::host::read_all;
+using incontact::host::spawn;
+using incontact::host::summary;
+using incontact::host::wait_for;
 
 // CPU time the hypervisor took from this VM (/proc/stat "steal", all CPUs), ms; 0 on bare
 // metal. While it is stolen no guest process runs, whatever its priority.

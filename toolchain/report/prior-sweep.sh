@@ -3,10 +3,10 @@
 # "The covariance prior"): for each (nu, rho), train from the fixture demonstrations and
 # reproduce conditions 1-4b; prints one markdown row per prior and variant: pressed or not, and
 # the force RMSE (N) of each condition.
-#   toolchain/report/prior-sweep.sh [CLI] [OUT_DIR]   (CLI default: build/golden/sim/cli/incontact)
+#   toolchain/report/prior-sweep.sh [CLI] [OUT_DIR]   (CLI default: build/golden/bin/incontact)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
-cli=${1:-$root/build/golden/sim/cli/incontact}
+cli=${1:-$root/build/golden/bin/incontact}
 out=${2:-$root/out/prior-sweep}
 mkdir -p "$out"
 echo "| nu | rho | variant | 1 | 2 | 3 | 4a | 4b | paper's pattern |"

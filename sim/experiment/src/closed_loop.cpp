@@ -15,7 +15,7 @@ void apply_feed(const LoopSettings& settings, port::CartesianCommand<double>& co
   if (settings.feed != Feed::full) command.stiffness = settings.constant_stiffness;
 }
 
-bool run_closed_loop(cli::AnySkill& skill, const sim::SimulationConfig& config, const LoopSettings& settings,
+bool run_closed_loop(host::AnySkill& skill, const sim::SimulationConfig& config, const LoopSettings& settings,
                      std::vector<TraceRow>& rows, std::string& error) {
   rows.clear();
   sim::Simulation simulation(config);
@@ -40,7 +40,7 @@ bool run_closed_loop(cli::AnySkill& skill, const sim::SimulationConfig& config, 
   held.pose = simulation.tcp_pose();
   held.stiffness = settings.constant_stiffness;
   limits.reset(held);
-  cli::SkillStep step;
+  host::SkillStep step;
   rows.reserve(static_cast<std::size_t>(settings.ticks));
   for (int k = 0; k < settings.ticks; ++k) {
     TraceRow row;

@@ -4,13 +4,13 @@
 #include <map>
 #include <memory>
 
-#include "any_skill_client.hpp"
+#include "incontact/host/any_skill_client.hpp"
+#include "incontact/host/process.hpp"
 #include "incontact/krc/simulated_robot.hpp"
 #include "incontact/port/remote_loop.hpp"
 #include "incontact/port/skill_rate.hpp"
 #include "incontact/port/udp_transport.hpp"
 #include "incontact/port/wire_map.hpp"
-#include "process.hpp"
 
 namespace incontact::experiment {
 
@@ -21,7 +21,7 @@ namespace {
 class FedClient {
  public:
   using Scalar = double;
-  FedClient(cli::AnySkillClient& client, const LoopSettings& settings) : client_(client), settings_(settings) {}
+  FedClient(host::AnySkillClient& client, const LoopSettings& settings) : client_(client), settings_(settings) {}
   void seed(const Pose<double>& mirrored) { client_.seed(mirrored); }
   port::CartesianCommand<double> command(const port::Measurement<double>& m) {
     port::CartesianCommand<double> c = client_.command(m);
@@ -30,13 +30,13 @@ class FedClient {
   }
 
  private:
-  cli::AnySkillClient& client_;
+  host::AnySkillClient& client_;
   const LoopSettings& settings_;
 };
 
 // The trace row of one skill step: the measurement as received and the reply as sent.
 template <class Session>
-TraceRow row_of(const Session& session, const cli::SkillStep& step, double t) {
+TraceRow row_of(const Session& session, const host::SkillStep& step, double t) {
   TraceRow row;
   const port::fri::MsrDatagram& m = session.last_measurement();
   const port::Mat3<double> r = port::rotation_of<double>(m.data.msr_cart_pos);
@@ -51,14 +51,14 @@ TraceRow row_of(const Session& session, const cli::SkillStep& step, double t) {
 
 }  // namespace
 
-bool run_fri_loop(cli::AnySkill& skill, const LoopSettings& settings, const FriSettings& fri, std::vector<TraceRow>& rows,
+bool run_fri_loop(host::AnySkill& skill, const LoopSettings& settings, const FriSettings& fri, std::vector<TraceRow>& rows,
                   FriOutcome& outcome, std::string& error) {
   rows.clear();
   outcome = FriOutcome{};
   port::SessionConfig<double> config;
   config.default_period = skill.period();
   config.limits = settings.limits;
-  auto client = std::make_unique<cli::AnySkillClient>(skill, config);
+  auto client = std::make_unique<host::AnySkillClient>(skill, config);
   FedClient fed(*client, settings);
   port::SkillRate<FedClient> rate(fed, skill.period());
   auto session = std::make_unique<port::Session<port::SkillRate<FedClient>>>(rate, config);
@@ -76,8 +76,8 @@ bool run_fri_loop(cli::AnySkill& skill, const LoopSettings& settings, const FriS
   std::snprintf(number[0], sizeof number[0], "%.17g", fri.z_offset);
   std::snprintf(number[1], sizeof number[1], "%.6f", run_time);
   std::snprintf(number[2], sizeof number[2], "%.3f", fri.ready_timeout);
-  const cli::Process robot =
-      cli::spawn({fri.cli, "robot", "--scene", fri.scene, "--z-offset", number[0], "--period-ms",
+  const host::Process robot =
+      host::spawn({fri.cli, "robot", "--scene", fri.scene, "--z-offset", number[0], "--period-ms",
                   std::to_string(fri.period_ms), "--port", std::to_string(transport.local_port()), "--run-time",
                   number[1], "--ready-timeout", number[2], "--max-starts", "1", "--status-period", "0"},
                  fri.robot_log);
@@ -90,7 +90,7 @@ bool run_fri_loop(cli::AnySkill& skill, const LoopSettings& settings, const FriS
   double start = -1;
   int exit_code = -1;
   std::uint32_t commanded = 0;
-  while (!cli::try_wait(robot, exit_code)) {
+  while (!host::try_wait(robot, exit_code)) {
     const port::ReceiveStatus r = port::remote_cycle(transport, *session, *buffers, &port::monotonic_seconds);
     if (r != port::ReceiveStatus::datagram || session->counters().cycles_commanded == commanded) continue;
     commanded = session->counters().cycles_commanded;
@@ -99,8 +99,8 @@ bool run_fri_loop(cli::AnySkill& skill, const LoopSettings& settings, const FriS
     if (start < 0) start = now;
     rows.push_back(row_of(*session, client->last_step(), now - start));
   }
-  const std::string log = cli::read_all(fri.robot_log);
-  const std::map<std::string, double> s = cli::summary(log, "robot summary:");
+  const std::string log = host::read_all(fri.robot_log);
+  const std::map<std::string, double> s = host::summary(log, "robot summary:");
   auto get = [&s](const char* key) { const auto it = s.find(key); return it == s.end() ? 0.0 : it->second; };
   outcome.completed = exit_code == 0 && get("completed") == 1;
   outcome.fri_starts = static_cast<int>(get("fri_starts"));

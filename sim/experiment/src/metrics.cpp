@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
-#include "csv.hpp"
+#include "incontact/host/csv.hpp"
 
 namespace incontact::experiment {
 
 bool read_demo(const std::string& path, DemoTrace& out, std::string& error) {
-  cli::CsvTable table;
-  if (!cli::read_numeric_csv(path, table, error)) return false;
+  host::CsvTable table;
+  if (!host::read_numeric_csv(path, table, error)) return false;
   const char* names[] = {"x", "y", "z", "qw", "qx", "qy", "qz", "fx", "fy", "fz"};
   int col[10];
   for (int i = 0; i < 10; ++i) {

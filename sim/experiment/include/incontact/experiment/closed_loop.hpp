@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "any_skill.hpp"
+#include "incontact/host/any_skill.hpp"
 #include "incontact/port/limits.hpp"
 #include "incontact/sim/simulation.hpp"
 
@@ -46,7 +46,7 @@ struct TraceRow {
 
 // Runs the loop; false with a message if the simulation stops with an error or the period is
 // not a whole number of physics steps (rows hold what was recorded up to then).
-bool run_closed_loop(cli::AnySkill& skill, const sim::SimulationConfig& config, const LoopSettings& settings,
+bool run_closed_loop(host::AnySkill& skill, const sim::SimulationConfig& config, const LoopSettings& settings,
                      std::vector<TraceRow>& rows, std::string& error);
 
 // CSV: t, measured pose and wrench, commanded pose, wrench, stiffness, damping, status, scene,

@@ -37,7 +37,7 @@ struct FriOutcome {
 
 // Runs settings.ticks skill periods in CMD; false with a message if the robot could not be
 // started or did not complete (rows hold what was recorded).
-bool run_fri_loop(cli::AnySkill& skill, const LoopSettings& settings, const FriSettings& fri,
+bool run_fri_loop(host::AnySkill& skill, const LoopSettings& settings, const FriSettings& fri,
                   std::vector<TraceRow>& rows, FriOutcome& outcome, std::string& error);
 
 }  // namespace incontact::experiment

@@ -1,0 +1,157 @@
+// `incontact replay --model M --input poses.csv --out steps.csv`: runs the skill over recorded
+// poses and writes one row per step (belief, commanded pose, wrench, stiffness, damping, status).
+#include <charconv>
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include "incontact/app/args.hpp"
+#include "incontact/host/any_skill.hpp"
+#include "incontact/host/csv.hpp"
+
+namespace {
+
+using incontact::app::Args;
+using incontact::app::Command;
+
+extern const Command& self();
+
+struct Request {
+  std::string model_path, input_path, out_path;
+  incontact::SkillOptions options;
+};
+
+void put(std::string& line, double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  line.append(buf, r.ptr);
+}
+
+int replay(const Request& rq, const incontact::host::CsvTable& poses) {
+  std::string error;
+  auto skill = incontact::host::load_skill(rq.model_path, rq.options, error);
+  if (!skill) {
+    std::fprintf(stderr, "incontact replay: %s\n", error.c_str());
+    return 1;
+  }
+  static const char* const kPoseColumns[] = {"t", "x", "y", "z", "qw", "qx", "qy", "qz"};
+  int col[8];
+  for (int k = 0; k < 8; ++k) col[k] = poses.column(kPoseColumns[k]);
+
+  std::ofstream out(rq.out_path, std::ios::binary);
+  if (!out) {
+    std::fprintf(stderr, "incontact replay: %s: cannot write\n", rq.out_path.c_str());
+    return 1;
+  }
+  std::string line = "t";
+  for (int i = 1; i <= skill->states(); ++i) line += ",h_" + std::to_string(i);
+  line += ",x,y,z,qw,qx,qy,qz,fx,fy,fz,tx,ty,tz,kx,ky,kz,krx,kry,krz,dx,dy,dz,drx,dry,drz,status\n";
+  out << line;
+
+  int lost = 0;
+  incontact::host::SkillStep c;
+  for (std::size_t r = 0; r < poses.rows.size(); ++r) {
+    const auto& row = poses.rows[r];
+    incontact::Pose<double> p;
+    p.position << row[col[1]], row[col[2]], row[col[3]];
+    p.orientation << row[col[4]], row[col[5]], row[col[6]], row[col[7]];
+    if (r == 0 && !skill->reset(p)) {
+      std::fprintf(stderr, "incontact replay: %s:2: the first pose is not valid (non-finite or non-unit quaternion)\n",
+                   rq.input_path.c_str());
+      return 1;
+    }
+    skill->step(p, c);
+    if (c.status & incontact::step_status::lost_track) ++lost;
+    line.clear();
+    put(line, row[col[0]]);
+    for (double h : c.belief) {
+      line += ',';
+      put(line, h);
+    }
+    const auto append = [&line](const auto& v) {
+      for (int k = 0; k < v.size(); ++k) {
+        line += ',';
+        put(line, v(k));
+      }
+    };
+    append(c.position);
+    append(c.orientation);
+    append(c.wrench);
+    append(c.stiffness);
+    append(c.damping);
+    line += ',' + std::to_string(c.status) + '\n';
+    out << line;
+  }
+  std::printf("replayed %zu steps of %s with %s (%d states): %d lost-track steps -> %s\n", poses.rows.size(),
+              rq.input_path.c_str(), rq.model_path.c_str(), skill->states(), lost, rq.out_path.c_str());
+  return 0;
+}
+
+int run(int argc, char** argv) {
+  Args args;
+  if (!args.parse(self(), argc, argv,
+                  {{"model", true}, {"input", true}, {"out", true}, {"belief", true}, {"conditioning", true},
+                   {"initial-segment", true}, {"stiffness-law", true}})) {
+    return incontact::app::kExitUsage;
+  }
+  if (args.help()) return 0;
+  if (!args.require(self(), "model") || !args.require(self(), "input") || !args.require(self(), "out")) {
+    return incontact::app::kExitUsage;
+  }
+  Request rq{args.get("model"), args.get("input"), args.get("out"), {}};
+  const std::string belief = args.get("belief", "ends");
+  const std::string conditioning = args.get("conditioning", "separate");
+  const std::string initial = args.get("initial-segment", "standard");
+  const std::string law = args.get("stiffness-law", "compliant");
+  if (belief != "ends" && belief != "occupancy") return incontact::app::usage_error(self(), "--belief takes ends or occupancy");
+  if (conditioning != "separate" && conditioning != "joint") {
+    return incontact::app::usage_error(self(), "--conditioning takes separate or joint");
+  }
+  if (initial != "standard" && initial != "printed") {
+    return incontact::app::usage_error(self(), "--initial-segment takes standard or printed");
+  }
+  if (law != "compliant" && law != "printed") return incontact::app::usage_error(self(), "--stiffness-law takes compliant or printed");
+  rq.options.belief = belief == "ends" ? incontact::BeliefKind::segment_end : incontact::BeliefKind::occupancy;
+  rq.options.conditioning = conditioning == "separate" ? incontact::Conditioning::separate : incontact::Conditioning::joint;
+  rq.options.initial_segment = initial == "standard" ? incontact::InitialSegment::standard : incontact::InitialSegment::printed;
+  rq.options.stiffness_law = law == "compliant" ? incontact::StiffnessLaw::compliant_in_contact : incontact::StiffnessLaw::printed;
+
+  std::string error;
+  incontact::host::CsvTable poses;
+  if (!incontact::host::read_numeric_csv(rq.input_path, poses, error)) {
+    std::fprintf(stderr, "incontact replay: %s\n", error.c_str());
+    return 1;
+  }
+  for (const char* c : {"t", "x", "y", "z", "qw", "qx", "qy", "qz"}) {
+    if (poses.column(c) < 0) {
+      std::fprintf(stderr, "incontact replay: %s:1: missing column '%s'\n", rq.input_path.c_str(), c);
+      return 1;
+    }
+  }
+  if (poses.rows.empty()) {
+    std::fprintf(stderr, "incontact replay: %s: no poses\n", rq.input_path.c_str());
+    return 1;
+  }
+  return replay(rq, poses);
+}
+
+const char kUsage[] =
+    "usage: incontact replay --model M --input poses.csv --out steps.csv [options]\n"
+    "  Runs the skill over recorded poses and writes one row per step.\n"
+    "  --model M             model file (docs/model-format.md)\n"
+    "  --input poses.csv     columns t,x,y,z,qw,qx,qy,qz (others, e.g. forces, are ignored)\n"
+    "  --out steps.csv       t,h_1..h_N,x,y,z,qw,qx,qy,qz,fx..tz,kx..krz,dx..drz,status\n"
+    "  --belief ends|occupancy          eq. 8 'segment ends at t' (default) or 'state active at t'\n"
+    "  --conditioning separate|joint    eq. 11 as in the paper (default) or joint on [x; q]\n"
+    "  --initial-segment standard|printed   the first segment (method.md; default standard)\n"
+    "  --stiffness-law compliant|printed    eq. 20 (docs/method.md; default compliant in contact)\n"
+    "  status bits: 1 lost track, 2 belief held, 4 bad measurement, 8 not ready\n";
+
+}  // namespace
+
+extern const incontact::app::Command incontact_cmd_replay = {"replay", "run the skill over recorded poses", kUsage,
+                                                             run};
+
+namespace {
+const Command& self() { return incontact_cmd_replay; }
+}  // namespace

@@ -1,0 +1,47 @@
+// Command-line parsing shared by every subcommand: `--key value` and `--flag` options,
+// a usage message and exit code 2 on bad arguments.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace incontact::app {
+
+struct Command {
+  const char* name;
+  const char* summary;
+  const char* usage;  // the full --help text, options one per line
+  int (*run)(int argc, char** argv);  // argv[0] is the subcommand name
+};
+
+inline constexpr int kExitUsage = 2;
+
+struct OptionSpec {
+  const char* name;     // without the leading "--"
+  bool takes_value;
+  bool repeatable = false;  // a value option may also take several values: --demos a b c
+};
+
+// Parsed options. get() returns the value of a value option or the fallback.
+class Args {
+ public:
+  // Parses argv[1..]; on error prints "incontact NAME: MESSAGE" and the usage to stderr and
+  // returns false. --help prints the usage to stdout and sets help().
+  bool parse(const Command& cmd, int argc, char** argv, const std::vector<OptionSpec>& specs);
+  bool help() const { return help_; }
+  bool has(const std::string& name) const;
+  std::string get(const std::string& name, const std::string& fallback = "") const;
+  std::vector<std::string> values(const std::string& name) const;
+  // Numeric getters: on a malformed number print a usage error and return false.
+  bool get_double(const Command& cmd, const std::string& name, double fallback, double& out) const;
+  bool get_int(const Command& cmd, const std::string& name, long fallback, long& out) const;
+  bool require(const Command& cmd, const std::string& name) const;
+
+ private:
+  std::vector<std::pair<std::string, std::vector<std::string>>> options_;
+  bool help_ = false;
+};
+
+int usage_error(const Command& cmd, const std::string& message);
+
+}  // namespace incontact::app

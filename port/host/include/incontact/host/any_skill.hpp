@@ -1,0 +1,50 @@
+// Host tools run models of any shape. AnySkill hides the compile-time SkillSpec behind one
+// interface; each supported (force dimension, states) pair is compiled once, in its own
+// translation unit (port/host/src/any_skill_spec.cpp.in), and shared by every user.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "incontact/skill_controller.hpp"
+
+namespace incontact::host {
+
+inline constexpr int kMaxStates = 20;
+// The duration capacity for N states: the largest whose N x TMax double table stays within
+// Eigen's fixed-size object limit (128 KiB); it holds t_max = 2 ceil(T / N) (eq. 3) for
+// demonstrations up to about 80 s at 100 Hz.
+constexpr int duration_capacity(int states) { return 16384 / states; }
+
+struct SkillStep {
+  Eigen::Vector3d position;
+  Eigen::Vector4d orientation;
+  Eigen::Matrix<double, 6, 1> wrench, stiffness, damping;
+  std::vector<double> belief;
+  std::uint8_t status = step_status::not_ready;
+};
+
+class AnySkill {
+ public:
+  virtual ~AnySkill() = default;
+  virtual int states() const = 0;
+  virtual int force_dim() const = 0;
+  virtual bool reset(const Pose<double>& measured) = 0;
+  virtual void step(const Pose<double>& measured, SkillStep& out) = 0;
+  // The model as loaded (for reports: means, contact model, eta).
+  virtual double period() const = 0;
+  virtual int t_max() const = 0;
+  // The demonstrated wrench envelope the limits bound F_cmd to
+  // (port::demonstrated_wrench_envelope).
+  virtual void wrench_envelope(Eigen::Matrix<double, 6, 1>& low, Eigen::Matrix<double, 6, 1>& high) const = 0;
+};
+
+// Loads a model file; on failure returns null and error is "PATH: line L: field ...".
+std::unique_ptr<AnySkill> load_skill(const std::string& path, const SkillOptions& options, std::string& error);
+std::unique_ptr<AnySkill> load_skill_text(const std::string& name, const std::string& text,
+                                          const SkillOptions& options, std::string& error);
+
+}  // namespace incontact::host

@@ -1,0 +1,32 @@
+// `incontact export`'s writer: a loaded and prepared model as a C++ header of constexpr arrays
+// that a firmware build compiles into flash (docs/porting.md). Each (states, scalar) pair is
+// instantiated once, in generated units of their own (model_export.cpp.in), so that they
+// compile beside the rest of the build.
+#pragma once
+
+#include <string>
+
+namespace incontact::host {
+
+struct ExportRequest {
+  std::string model_path, out_path;
+  std::string name;    // namespace incontact::exported::NAME
+  bool single = true;  // float, else double
+  int capacity = 0;    // 0: the model's t_max
+};
+
+struct ExportResult {
+  enum class Status { ok, bad_request, failed };
+  Status status = Status::failed;
+  // bad_request: what is wrong with the request (e.g. the capacity); failed: "PATH: ...".
+  std::string message;
+  const char* scalar = "";
+  int states = 0, t_max = 0, capacity = 0, force_dim = 0;
+};
+
+// Reads the model file (three force axes, 1..kMaxStates states: every (N, Scalar) costs a
+// load_model + prepare instantiation), loads and prepares it with the request's scalar (the
+// path a desktop run takes) and writes the header for SkillSpec<Scalar, N, capacity, 3>.
+ExportResult export_model(const ExportRequest& request);
+
+}  // namespace incontact::host

@@ -1,0 +1,13 @@
+# The host runtime (port/host): AnySkill, the train driver. Built without the simulator.
+if(NOT TARGET incontact_any_skill)
+  return()
+endif()
+# The controller application's skill steps without allocating.
+incontact_add_test(test_host_any_skill_no_heap SOURCES test_any_skill_no_heap.cpp
+  LIBS incontact_any_skill incontact::port incontact_heap_counter LABELS "host;heap")
+target_compile_definitions(test_host_any_skill_no_heap PRIVATE
+  INCONTACT_FIXTURE_MODEL="${PROJECT_SOURCE_DIR}/fixtures/models/button.model")
+# host::train_model as a library call (what `incontact train` wraps).
+incontact_add_test(test_host_train SOURCES test_train.cpp LIBS incontact_train LABELS "host;golden")
+target_compile_definitions(test_host_train PRIVATE SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/scratch")
