@@ -11,7 +11,10 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(INCONTACT_HOST "Build the host parts (port, the application, sim); OFF: cross builds" ON)
 option(INCONTACT_BUILD_TESTS "Build the tests" ON)
 option(INCONTACT_BUILD_BENCH "Build the benchmarks" ON)
-option(INCONTACT_BUILD_SIM "Build the ODE simulator, the experiments and their subcommands" ON)
+# INCONTACT_SIM=OFF: core, learn, port, the host runtime and the application (controller,
+# export, train, replay) without ODE: no find of ODE, no simulator test (preset nosim).
+option(INCONTACT_SIM "Build the ODE simulator, the experiments and their subcommands" ON)
+# INCONTACT_APP=OFF: not even the host runtime (the sanitizer presets: core, learn, port only).
 option(INCONTACT_APP "Build the host runtime and the incontact executable (port/host, port/app)" ON)
 option(INCONTACT_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 
@@ -20,12 +23,12 @@ include(toolchain/cmake/warnings.cmake)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_subdirectory(core)
-if(INCONTACT_BUILD_SIM AND NOT INCONTACT_APP)
-  message(FATAL_ERROR "INCONTACT_BUILD_SIM needs INCONTACT_APP (the experiments run the host runtime)")
+if(INCONTACT_SIM AND NOT INCONTACT_APP)
+  message(FATAL_ERROR "INCONTACT_SIM needs INCONTACT_APP (the experiments run the host runtime)")
 endif()
 if(INCONTACT_HOST)
   add_subdirectory(port)
-  if(INCONTACT_BUILD_SIM)
+  if(INCONTACT_SIM)
     add_subdirectory(sim)
   endif()
   if(INCONTACT_APP)

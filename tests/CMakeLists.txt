@@ -21,7 +21,13 @@ if(NOT INCONTACT_BUILD_TESTS)
   return()
 endif()
 
-foreach(area support layers core cli learn host sim experiment port target fuzz bench install golden)
+# The simulator's areas only with INCONTACT_SIM (their tests need ODE); the other areas skip
+# their simulator tests themselves (e.g. port's KRC and end-to-end tests).
+set(areas support layers core cli learn host port target fuzz bench install golden)
+if(INCONTACT_SIM)
+  list(APPEND areas sim experiment)
+endif()
+foreach(area ${areas})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

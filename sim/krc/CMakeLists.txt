@@ -1,5 +1,5 @@
 # incontact::krc: the KRC side of FRI (the simulated robot controller) over the ODE arm.
-# Needs the simulator library; without it (e.g. INCONTACT_BUILD_SIM off) nothing is built.
+# Needs the simulator library; without it (e.g. INCONTACT_SIM off) nothing is built.
 if(NOT TARGET incontact_sim OR NOT TARGET incontact_port)
   return()
 endif()

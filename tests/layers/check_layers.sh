@@ -3,8 +3,9 @@
 # docs/architecture.md. Each folder below may include only the layers named for it:
 #   core < learn;  core < port < host < app;  core, port < sim < krc < experiment < sim/cli
 # A quoted include without the incontact/ prefix must name a file of the including file's own
-# folder (or a generated .inc), without "..". Every source under core/, port/ and sim/ must lie in a listed
-# folder, so that a new folder cannot go unchecked. Prints each violation; exit 1 if any.
+# folder (or a generated .inc), without "..". Every source under core/, port/ and sim/ must lie
+# in a listed folder, so that a new folder cannot go unchecked. Prints each violation; exit 1
+# if any.
 set -uo pipefail
 root=${1:?usage: check_layers.sh ROOT}
 
@@ -26,52 +27,48 @@ rules=(
 violations=0
 complain() { echo "$1"; violations=$((violations + 1)); }
 
-# The layer an include names: core, learn, port, host, app, sim, krc, experiment, ode, local
-# (a quoted name without a folder prefix) or none (the standard library, Eigen, the OS).
-layer_of() {
-  local name=$1
-  case "$name" in
-    '<ode/'*) echo ode ;;
-    ?incontact/learn/*) echo learn ;;
-    ?incontact/port/*) echo port ;;
-    ?incontact/host/*) echo host ;;
-    ?incontact/app/*) echo app ;;
-    ?incontact/sim/*) echo sim ;;
-    ?incontact/krc/*) echo krc ;;
-    ?incontact/experiment/*) echo experiment ;;
-    ?incontact/*/*) echo unknown ;;
-    ?incontact/*) echo core ;;
-    '"'*) echo local ;;
-    *) echo none ;;
-  esac
+# One awk pass per folder: the layer each include names (core, learn, port, host, app, sim,
+# krc, experiment, ode; a quoted name without a folder prefix is local; the standard library,
+# Eigen and the OS are none of these) against the folder's allowed layers.
+check_folder() {  # check_folder FOLDER ALLOWED...
+  local folder=$1; shift
+  grep -rnE '^[[:space:]]*#[[:space:]]*include' "$root/$folder" \
+      --include='*.hpp' --include='*.cpp' --include='*.in' --include='*.h' |
+  awk -v root="$root/" -v folder="$folder" -v allowed=" $* " '
+    {
+      file = $0; sub(/:.*/, "", file)
+      rest = substr($0, length(file) + 2); line = rest; sub(/:.*/, "", line)
+      text = substr(rest, length(line) + 2)
+      if (!match(text, /[<"][^>"]*[>"]/)) next
+      name = substr(text, RSTART, RLENGTH)
+      where = substr(file, length(root) + 1) ":" line
+      layer = "none"
+      if (name ~ /^<ode\//) layer = "ode"
+      else if (name ~ /^.incontact\/(learn|port|host|app|sim|krc|experiment)\//) {
+        layer = substr(name, 12); sub(/\/.*/, "", layer)
+      } else if (name ~ /^.incontact\/[^\/]*\//) layer = "unknown"
+      else if (name ~ /^.incontact\//) layer = "core"
+      else if (name ~ /^"/) layer = "local"
+      if (layer == "none") next
+      if (layer == "local") {
+        bare = substr(name, 2, length(name) - 2)
+        dir = file; sub(/\/[^\/]*$/, "", dir)
+        if (bare ~ /\.\./) print where ": includes " name ", a path out of its own folder"
+        else if (bare !~ /\.inc$/ && (getline probe < (dir "/" bare)) < 0) print where ": includes " name ", not a file of its own folder"
+        close(dir "/" bare)
+        next
+      }
+      if (index(allowed, " " layer " ") == 0) {
+        list = allowed; gsub(/^ | $/, "", list)
+        print where ": includes " name " (" layer "); " folder " may include: " list
+      }
+    }'
 }
 
 for rule in "${rules[@]}"; do
   read -r folder allowed <<<"$rule"
   [ -d "$root/$folder" ] || continue
-  while IFS= read -r hit; do
-    file=${hit%%:*}
-    rest=${hit#*:}
-    line=${rest%%:*}
-    name=$(sed -E 's/^[[:space:]]*#[[:space:]]*include[[:space:]]*([<"][^>"]*[>"]).*/\1/' <<<"${rest#*:}")
-    layer=$(layer_of "$name")
-    where="${file#"$root"/}:$line"
-    case "$layer" in
-      none) ;;
-      local)
-        local_name=${name//\"/}
-        if [[ "$local_name" == *..* ]]; then
-          complain "$where: includes $name, a path out of its own folder"
-        elif [[ "$local_name" != *.inc && ! -f "$(dirname "$file")/$local_name" ]]; then
-          complain "$where: includes $name, not a file of its own folder"
-        fi ;;
-      *)
-        if [[ " $allowed " != *" $layer "* ]]; then
-          complain "$where: includes $name ($layer); $folder may include: $allowed"
-        fi ;;
-    esac
-  done < <(grep -rnE '^[[:space:]]*#[[:space:]]*include' "$root/$folder" \
-             --include='*.hpp' --include='*.cpp' --include='*.in' --include='*.h')
+  while IFS= read -r report; do complain "$report"; done < <(check_folder "$folder" $allowed)
 done
 
 # Sources outside every listed folder.
