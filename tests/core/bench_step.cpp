@@ -37,8 +37,8 @@ void BM_Step(benchmark::State& state) {
   c.reset(f.poses[0]);
   std::size_t k = 0;
   for (auto _ : state) {
-    Command<Spec> cmd = c.step(f.poses[k++ & 4095]);
-    benchmark::DoNotOptimize(cmd);
+    SkillStep<Spec> out = c.step(f.poses[k++ & 4095]);
+    benchmark::DoNotOptimize(out);
   }
   state.counters["sizeof_controller_B"] = static_cast<double>(sizeof(SkillController<Spec>));
 }

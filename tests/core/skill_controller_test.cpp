@@ -22,9 +22,8 @@ Pose<typename Spec::Scalar> pose_of(const Vec<typename Spec::Scalar, kPoseDim>& 
 }
 
 template <class Spec>
-bool command_finite(const Command<Spec>& c) {
-  return all_finite(c.position) && all_finite(c.orientation) && all_finite(c.wrench) && all_finite(c.stiffness) &&
-         all_finite(c.damping) && all_finite(c.belief);
+bool step_finite(const SkillStep<Spec>& s) {
+  return all_finite(s.command) && all_finite(s.belief);
 }
 
 template <class Spec>
@@ -36,32 +35,32 @@ void tracks_then_loses_track() {
   ASSERT_TRUE(c.load(m).ok());
   const auto poses = test::random_poses<Spec>(rng, m, 60);
   ASSERT_TRUE(c.reset(pose_of<Spec>(poses[0])));
-  Command<Spec> cmd;
+  SkillStep<Spec> cmd;
   for (const auto& z : poses) {
     cmd = c.step(pose_of<Spec>(z));
     ASSERT_EQ(cmd.status & step_status::lost_track, 0);
-    ASSERT_TRUE(command_finite(cmd));
+    ASSERT_TRUE(step_finite(cmd));
     EXPECT_NEAR(double(cmd.belief.sum()), 1.0, 1e-5);
-    EXPECT_NEAR(double(cmd.orientation.norm()), 1.0, 1e-5);
+    EXPECT_NEAR(double(cmd.command.pose.orientation.norm()), 1.0, 1e-5);
   }
   // eq. 12: the commanded position is one period of the regressed velocity from the measured one.
   const Pose<Scalar> last = pose_of<Spec>(poses.back());
-  EXPECT_LT((cmd.position - last.position).norm(), Scalar(0.01));
+  EXPECT_LT((cmd.command.pose.position - last.position).norm(), Scalar(0.01));
 
   // A pose 1 m from every state: lost track, everything finite, held still, no wrench.
   Pose<Scalar> far = last;
   far.position += Vec<Scalar, 3>(Scalar(1), Scalar(0), Scalar(0));
-  const Command<Spec> lost = c.step(far);
+  const SkillStep<Spec> lost = c.step(far);
   EXPECT_NE(lost.status & step_status::lost_track, 0);
-  EXPECT_TRUE(command_finite(lost));
-  EXPECT_EQ(lost.position, far.position);
-  EXPECT_EQ(lost.orientation, cmd.orientation);
-  EXPECT_EQ(lost.wrench, (Vec<Scalar, 6>::Zero()));
+  EXPECT_TRUE(step_finite(lost));
+  EXPECT_EQ(lost.command.pose.position, far.position);
+  EXPECT_EQ(lost.command.pose.orientation, cmd.command.pose.orientation);
+  EXPECT_EQ(lost.command.wrench, (Vec<Scalar, 6>::Zero()));
   EXPECT_EQ(lost.belief, cmd.belief);
   // The hold is stiff (k_max on every axis), whatever the belief made it before.
-  EXPECT_EQ(lost.stiffness, m.stiffness_max);
+  EXPECT_EQ(lost.command.stiffness, m.stiffness_max);
   // Back near the states it tracks again.
-  const Command<Spec> again = c.step(last);
+  const SkillStep<Spec> again = c.step(last);
   EXPECT_EQ(again.status & step_status::lost_track, 0);
 }
 
@@ -76,21 +75,21 @@ TEST(SkillController, RefusesBadMeasurementsAndHolds) {
   const auto poses = test::random_poses<D4>(rng, m, 10);
   EXPECT_EQ(c.step(pose_of<D4>(poses[0])).status, step_status::not_ready);  // before reset
   ASSERT_TRUE(c.reset(pose_of<D4>(poses[0])));
-  Command<D4> good;
+  SkillStep<D4> good;
   for (const auto& z : poses) good = c.step(pose_of<D4>(z));
   Pose<double> nan_pose = pose_of<D4>(poses.back());
   nan_pose.position(1) = std::numeric_limits<double>::quiet_NaN();
-  Command<D4> held = c.step(nan_pose);
+  SkillStep<D4> held = c.step(nan_pose);
   EXPECT_EQ(held.status, step_status::bad_measurement);
-  EXPECT_EQ(held.position, good.position);
-  EXPECT_EQ(held.stiffness, m.stiffness_max);
-  EXPECT_EQ(held.wrench, (Vec<double, 6>::Zero()));
-  EXPECT_TRUE(command_finite(held));
+  EXPECT_EQ(held.command.pose.position, good.command.pose.position);
+  EXPECT_EQ(held.command.stiffness, m.stiffness_max);
+  EXPECT_EQ(held.command.wrench, (Vec<double, 6>::Zero()));
+  EXPECT_TRUE(step_finite(held));
   Pose<double> not_unit = pose_of<D4>(poses.back());
   not_unit.orientation *= 1.1;
   held = c.step(not_unit);
   EXPECT_EQ(held.status, step_status::bad_measurement);
-  EXPECT_TRUE(command_finite(held));
+  EXPECT_TRUE(step_finite(held));
   EXPECT_FALSE(c.reset(nan_pose));
 }
 
@@ -123,8 +122,8 @@ TEST(SkillController, FlipsMeasuredQuaternionsOntoTheModelHemisphere) {
     Pose<double> p = pose_of<D4>(z), q = p;
     q.orientation = -q.orientation;  // the same rotation
     const auto ca = a.step(p), cb = b.step(q);
-    EXPECT_EQ(ca.position, cb.position);
-    EXPECT_EQ(ca.orientation, cb.orientation);
+    EXPECT_EQ(ca.command.pose.position, cb.command.pose.position);
+    EXPECT_EQ(ca.command.pose.orientation, cb.command.pose.orientation);
     EXPECT_EQ(ca.belief, cb.belief);
   }
 }
@@ -154,22 +153,22 @@ TEST(SkillController, IntegratesThePositionFromTheLastCommandWhenAsked) {
   double largest_gap = 0;
   for (const auto& z : poses) {
     const Pose<double> x = pose_of<D4>(z);
-    const Command<D4> a = measured.step(x);
-    const Command<D4> b = commanded.step(x);
+    const SkillStep<D4> a = measured.step(x);
+    const SkillStep<D4> b = commanded.step(x);
     ASSERT_EQ(a.status, b.status);
     ASSERT_EQ(a.belief, b.belief);
-    ASSERT_EQ(a.wrench, b.wrench);
-    const Vec<double, 3> step = a.position - x.position;
-    EXPECT_LT((b.position - (previous + step)).norm(), 1e-12);
-    largest_gap = std::max(largest_gap, (b.position - a.position).norm());
-    previous = b.position;
+    ASSERT_EQ(a.command.wrench, b.command.wrench);
+    const Vec<double, 3> step = a.command.pose.position - x.position;
+    EXPECT_LT((b.command.pose.position - (previous + step)).norm(), 1e-12);
+    largest_gap = std::max(largest_gap, (b.command.pose.position - a.command.pose.position).norm());
+    previous = b.command.pose.position;
   }
   EXPECT_GT(largest_gap, 1e-6);  // the two forms really differ on this sequence
 
   // Lost track holds at the measured pose, and integration restarts from there.
   Pose<double> far = pose_of<D4>(poses.back());
   far.position += Vec<double, 3>(1, 0, 0);
-  EXPECT_EQ(commanded.step(far).position, far.position);
+  EXPECT_EQ(commanded.step(far).command.pose.position, far.position);
 }
 
 template <class Spec>
@@ -190,13 +189,13 @@ void rests_in_the_final_state() {
   for (int k = 0; k < kPoseDim; ++k) last_mean(k) = m.mean(pose_index<Spec::ForceDim>(k), Spec::N - 1);
   p = pose_of<Spec>(last_mean);
   ASSERT_TRUE(c.reset(p));
-  Command<Spec> cmd;
+  SkillStep<Spec> cmd;
   for (int t = 0; t < 2000; ++t) {  // far longer than any duration (t_max = 30)
     cmd = c.step(p);
     ASSERT_EQ(cmd.status & step_status::lost_track, 0) << "step " << t;
   }
   EXPECT_GT(double(cmd.belief(Spec::N - 1)), 0.99);
-  EXPECT_TRUE(command_finite(cmd));
+  EXPECT_TRUE(step_finite(cmd));
 }
 
 TEST(SkillController, RestsInTheFinalStateDouble) { rests_in_the_final_state<D4>(); }

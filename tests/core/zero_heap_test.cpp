@@ -37,7 +37,7 @@ void no_allocation_in_the_skill() {
   ASSERT_TRUE(load_model(text, size, model, err)) << err.message;
   ASSERT_TRUE(controller.load(model).ok());
   ASSERT_TRUE(controller.reset(poses[0]));
-  for (const auto& p : poses) checksum += controller.step(p).stiffness(2);
+  for (const auto& p : poses) checksum += controller.step(p).command.stiffness(2);
   EXPECT_EQ(heap.allocations(), 0u);
   EXPECT_TRUE(std::isfinite(checksum));
 }

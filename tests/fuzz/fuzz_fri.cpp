@@ -54,10 +54,11 @@ struct FuzzSkill {
   Input* input = nullptr;
   Pose<float> seeded{};
   void seed(const Pose<float>& p) { seeded = p; }
-  CartesianCommand<float> command(const Measurement<float>&) {
-    CartesianCommand<float> c;
+  ImpedanceCommand<float> command(const Measurement<float>&) {
+    ImpedanceCommand<float> c;
     c.pose = seeded;
     c.stiffness << 500, 500, 500, 50, 50, 50;
+    c.damping.setConstant(0.7f);
     const std::uint8_t mode = input->byte();
     if (mode & 1) c.pose.position(mode % 3) += input->f32();
     if (mode & 2) c.pose.orientation(mode % 4) = input->f32();

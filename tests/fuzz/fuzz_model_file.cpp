@@ -26,12 +26,9 @@ void exercise(const char* text, std::size_t size) {
   pose.orientation = model.mean.col(0).template segment<4>(Spec::Layout::orientation).normalized();
   if (!controller.reset(pose)) return;
   for (int k = 0; k < 8; ++k) {
-    const incontact::Command<Spec> c = controller.step(pose);
-    if (!incontact::all_finite(c.position) || !incontact::all_finite(c.orientation) ||
-        !incontact::all_finite(c.wrench) || !incontact::all_finite(c.stiffness) || !incontact::all_finite(c.belief)) {
-      std::abort();
-    }
-    pose.position = c.position;
+    const incontact::SkillStep<Spec> s = controller.step(pose);
+    if (!incontact::all_finite(s.command) || !incontact::all_finite(s.belief)) std::abort();
+    pose.position = s.command.pose.position;
   }
 }
 

@@ -1,5 +1,6 @@
 // The controller application steps the shared AnySkill (incontact/host/any_skill.hpp) once per
-// measurement: with its SkillStep's belief reserved once, a step does not touch the heap.
+// measurement: with its AnySkillStep's belief reserved on construction, a step does not touch
+// the heap.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -11,7 +12,7 @@
 
 namespace {
 
-TEST(PortNoHeap, AnySkillStepsIntoAReservedStepWithoutAllocating) {
+TEST(HostNoHeap, AnySkillStepsIntoAReservedStepWithoutAllocating) {
   std::string error;
   const auto skill = incontact::host::load_skill(INCONTACT_FIXTURE_MODEL, {}, error);
   ASSERT_TRUE(skill) << error;
@@ -19,8 +20,7 @@ TEST(PortNoHeap, AnySkillStepsIntoAReservedStepWithoutAllocating) {
   pose.position << 0.55, 0.0, 0.255;              // the button scene's start TCP
   pose.orientation << 1.0, 0.0, 0.0, 0.0;         // the start orientation (the model's first mean)
   ASSERT_TRUE(skill->reset(pose));
-  incontact::host::SkillStep step;
-  step.belief.reserve(incontact::host::kMaxStates);  // what the controller application does
+  incontact::host::AnySkillStep step;  // its belief reserved for the largest model
   int ok_steps = 0;
   incontact::test::HeapScope scope;
   for (int k = 0; k < 200; ++k) {
@@ -35,7 +35,7 @@ TEST(PortNoHeap, AnySkillStepsIntoAReservedStepWithoutAllocating) {
 
 // The controller's per-measurement path at 1 kHz: SkillRate over the AnySkillClient (a skill
 // step every 10th measurement, the walk in between), no heap either.
-TEST(PortNoHeap, TheControllersClientAtOneMillisecondDoesNotAllocate) {
+TEST(HostNoHeap, TheControllersClientAtOneMillisecondDoesNotAllocate) {
   std::string error;
   const auto skill = incontact::host::load_skill(INCONTACT_FIXTURE_MODEL, {}, error);
   ASSERT_TRUE(skill) << error;
@@ -48,7 +48,7 @@ TEST(PortNoHeap, TheControllersClientAtOneMillisecondDoesNotAllocate) {
   rate.seed(m.pose);
   incontact::test::HeapScope scope;
   for (int k = 0; k < 2000; ++k) {
-    const incontact::port::CartesianCommand<double> c = rate.command(m);
+    const incontact::ImpedanceCommand<double> c = rate.command(m);
     m.pose.position(2) = c.pose.position(2) + 0.00001;  // the arm trails the setpoint
   }
   EXPECT_EQ(scope.allocations(), 0u);

@@ -15,22 +15,23 @@ struct FakeSkill {
   int commands_since_seed = 0;
   Pose<double> seeded{};
   Measurement<double> last_measurement{};
-  std::optional<CartesianCommand<double>> next;
+  std::optional<ImpedanceCommand<double>> next;
 
   void seed(const Pose<double>& mirrored) {
     ++seeds;
     seeded = mirrored;
     commands_since_seed = 0;
   }
-  CartesianCommand<double> command(const Measurement<double>& m) {
+  ImpedanceCommand<double> command(const Measurement<double>& m) {
     ++commands;
     ++commands_since_seed;
     last_measurement = m;
     if (next) return *next;
-    CartesianCommand<double> c;
+    ImpedanceCommand<double> c;
     c.pose = seeded;
     c.pose.position(2) -= 0.001 * commands_since_seed;  // 0.1 m/s at 10 ms
     c.stiffness << 1000, 1000, 1000, 100, 100, 100;
+    c.damping.setConstant(0.7);
     c.wrench.setZero();
     return c;
   }

@@ -9,13 +9,14 @@
 namespace incontact::port {
 namespace {
 
-using Cmd = CartesianCommand<double>;
+using Cmd = ImpedanceCommand<double>;
 using V6 = Vec6<double>;
 
 Cmd safe() {
   Cmd c;
   c.pose.position << 0.5, 0, 0.4;
   c.stiffness = (V6() << 1000, 1000, 1000, 100, 100, 100).finished();
+  c.damping.setConstant(0.7);
   return c;
 }
 

@@ -222,7 +222,7 @@ TEST_F(SessionTest, NonFiniteSkillOutputHoldsTheLastValidCommand) {
   feed(measurement(State::cmd, 1), 0.00);
   feed(measurement(State::cmd, 2), 0.01);
   const fri::FrameArray held = reply.cmd.cart_pos;
-  CartesianCommand<double> bad;
+  ImpedanceCommand<double> bad;
   bad.pose.position << 0.5, std::numeric_limits<double>::quiet_NaN(), 0.4;
   skill.next = bad;
   ASSERT_TRUE(feed(measurement(State::cmd, 3), 0.02));
@@ -232,9 +232,10 @@ TEST_F(SessionTest, NonFiniteSkillOutputHoldsTheLastValidCommand) {
 }
 
 TEST_F(SessionTest, FirstCommandAfterEntryCannotJumpAwayFromTheSetpoint) {
-  CartesianCommand<double> far;
+  ImpedanceCommand<double> far;
   far.pose.position << 0.9, 0.3, 0.1;
   far.stiffness << 5000, 5000, 5000, 300, 300, 300;
+  far.damping.setConstant(0.7);
   skill.next = far;
   feed(measurement(State::mon, 1, 0.5f, 0, 0.4f), 0.0);
   feed(measurement(State::cmd, 2, 0.5f, 0, 0.4f), 0.01);
@@ -262,13 +263,13 @@ TEST_F(SessionTest, MeasuredWrenchReachesTheSkillInBaseFrameToolOnEnvironment) {
   EXPECT_NEAR(skill.last_measurement.wrench(2), -4.0, 1e-6);  // tool pushes down on the button
 }
 
-// command_from_wire (limits.hpp) inverts the reply's encoding: a command inside every limit
+// command_from_wire (wire_map.hpp) inverts the reply's encoding: a command inside every limit
 // comes back from the datagram as the skill gave it, with the tool pointing down.
 TEST_F(SessionTest, AReplyDecodesBackToTheCommandTheSkillGave) {
   fri::MsrDatagram m = measurement(State::mon, 1);
   m.data.msr_cart_pos = {1, 0, 0, 0.5f, 0, -1, 0, 0, 0, 0, -1, 0.4f};  // tool pointing down
   m.data.cmd_cart_pos = m.data.msr_cart_pos;
-  CartesianCommand<double> given;
+  ImpedanceCommand<double> given;
   given.pose.position << 0.5, 0.0, 0.4;
   given.pose.orientation << 0, 1, 0, 0;  // w x y z: pi about base x, tool down
   given.wrench << 1.5, -0.5, -1.8, 0.1, -0.05, 0.15;
@@ -280,7 +281,7 @@ TEST_F(SessionTest, AReplyDecodesBackToTheCommandTheSkillGave) {
   m.intf.state = State::cmd;
   ASSERT_TRUE(feed(m, 0.01));
   ASSERT_EQ(skill.commands, 1);
-  const CartesianCommand<double> back =
+  const ImpedanceCommand<double> back =
       command_from_wire<double>(reply.cmd, rotation_of<double>(m.data.msr_cart_pos));
   EXPECT_TRUE(back.pose.position.isApprox(given.pose.position, 1e-6)) << back.pose.position.transpose();
   EXPECT_NEAR(std::abs(back.pose.orientation.dot(given.pose.orientation)), 1.0, 1e-6);

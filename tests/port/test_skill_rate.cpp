@@ -37,7 +37,7 @@ TEST(SkillRate, AtTheModelsPeriodEveryMeasurementStepsTheSkillAndPassesItsComman
   SkillRate<test::FakeSkill> rate(skill, 0.01);
   rate.seed(at(0.5, 0.1, 0.4));
   for (int k = 1; k <= 5; ++k) {
-    const CartesianCommand<double> c = rate.command(at_period(0.01));
+    const ImpedanceCommand<double> c = rate.command(at_period(0.01));
     EXPECT_TRUE(rate.stepped());
     EXPECT_EQ(skill.commands, k);
     EXPECT_DOUBLE_EQ(c.pose.position(2), 0.4 - 0.001 * k);
@@ -51,7 +51,7 @@ TEST(SkillRate, AtOneMillisecondTheSkillStepsEveryTenthAndTheSetpointWalksInTent
   rate.seed(at(0.5, 0.1, 0.4));
   for (int step = 1; step <= 3; ++step) {
     for (int j = 1; j <= 10; ++j) {
-      const CartesianCommand<double> c = rate.command(at_period(0.001));
+      const ImpedanceCommand<double> c = rate.command(at_period(0.001));
       EXPECT_EQ(rate.stepped(), j == 1);
       EXPECT_EQ(skill.commands, step);
       // from the previous skill command (the seed first) to the new one, j tenths of the way
@@ -66,14 +66,15 @@ TEST(SkillRate, AtOneMillisecondTheSkillStepsEveryTenthAndTheSetpointWalksInTent
 
 TEST(SkillRate, TheLastPeriodOfAStepSendsTheSkillsPoseExactlyAndOrientationIsSlerped) {
   test::FakeSkill skill;
-  CartesianCommand<double> target;
+  ImpedanceCommand<double> target;
   target.pose.position << 0.2, 0.0, 0.3;
   const double half = 0.1;  // a 0.2 rad turn about z
   target.pose.orientation << std::cos(half), 0, 0, std::sin(half);
+  target.damping.setConstant(0.7);
   skill.next = target;
   SkillRate<test::FakeSkill> rate(skill, 0.01);
   rate.seed(at(0.2, 0.0, 0.31));
-  CartesianCommand<double> c;
+  ImpedanceCommand<double> c;
   for (int j = 1; j <= 4; ++j) {
     c = rate.command(at_period(0.0025));
     if (j == 2) {  // half way: 0.1 rad about z, 5 mm down
@@ -92,7 +93,7 @@ TEST(SkillRate, ASeedRestartsTheWalkFromTheMirroredPose) {
   rate.seed(at(0.5, 0.1, 0.4));
   for (int j = 0; j < 4; ++j) rate.command(at_period(0.001));  // part way into a step
   rate.seed(at(0.6, 0.1, 0.4));
-  const CartesianCommand<double> c = rate.command(at_period(0.001));
+  const ImpedanceCommand<double> c = rate.command(at_period(0.001));
   EXPECT_TRUE(rate.stepped());
   EXPECT_EQ(skill.seeds, 2);
   EXPECT_NEAR(c.pose.position(0), 0.6, 1e-15);  // from the new seed, not from the old walk

@@ -1,5 +1,5 @@
 // The on-target golden files (fixtures/golden/target/*.bin): a header, then per step the
-// measured pose fed to SkillController::step and the Command the host computed, all in the
+// measured pose fed to SkillController::step and the SkillStep the host computed, all in the
 // Spec's Scalar, little-endian. Shared by the host generator (golden_tool.cpp) and the
 // firmware (firmware/skill_replay.cpp); no heap, so both can include it.
 #pragma once
@@ -33,16 +33,17 @@ constexpr int output_values() {
 
 // Where each output value comes from (one place for the layout), and its name for messages.
 template <class Spec>
-void pack(const Command<Spec>& c, typename Spec::Scalar* out) {
+void pack(const SkillStep<Spec>& s, typename Spec::Scalar* out) {
   using Scalar = typename Spec::Scalar;
+  const ImpedanceCommand<Scalar>& c = s.command;
   int k = 0;
-  for (int i = 0; i < 3; ++i) out[k++] = c.position(i);
-  for (int i = 0; i < 4; ++i) out[k++] = c.orientation(i);
+  for (int i = 0; i < 3; ++i) out[k++] = c.pose.position(i);
+  for (int i = 0; i < 4; ++i) out[k++] = c.pose.orientation(i);
   for (int i = 0; i < 6; ++i) out[k++] = c.wrench(i);
   for (int i = 0; i < 6; ++i) out[k++] = c.stiffness(i);
   for (int i = 0; i < 6; ++i) out[k++] = c.damping(i);
-  for (int i = 0; i < Spec::N; ++i) out[k++] = c.belief(i);
-  out[k++] = static_cast<Scalar>(c.status);
+  for (int i = 0; i < Spec::N; ++i) out[k++] = s.belief(i);
+  out[k++] = static_cast<Scalar>(s.status);
 }
 
 inline const char* output_name(int k) {

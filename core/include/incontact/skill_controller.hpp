@@ -8,6 +8,7 @@
 
 #include "incontact/forward_filter.hpp"
 #include "incontact/gmr.hpp"
+#include "incontact/impedance_command.hpp"
 #include "incontact/pose_likelihood.hpp"
 #include "incontact/prepared_model.hpp"
 #include "incontact/quaternion.hpp"
@@ -46,14 +47,11 @@ struct SkillOptions {
   double quaternion_norm_tolerance = 1e-3;
 };
 
+// One step's output: the impedance command (eq. 14), the belief it came from, the status.
 template <class Spec>
-struct Command {
+struct SkillStep {
   using Scalar = typename Spec::Scalar;
-  Vec<Scalar, 3> position = Vec<Scalar, 3>::Zero();  // x* (eq. 12), m, base frame
-  Vec<Scalar, 4> orientation = Vec<Scalar, 4>(Scalar(1), Scalar(0), Scalar(0), Scalar(0));  // q* (eq. 13)
-  Vec<Scalar, 6> wrench = Vec<Scalar, 6>::Zero();     // F_cmd = [f*; torque] (eq. 11, 14)
-  Vec<Scalar, 6> stiffness = Vec<Scalar, 6>::Zero();  // k_c (eq. 20)
-  Vec<Scalar, 6> damping = Vec<Scalar, 6>::Zero();    // d_c, normalised ratios
+  ImpedanceCommand<Scalar> command{};
   Vec<Scalar, Spec::N> belief = Vec<Scalar, Spec::N>::Zero();  // h
   std::uint8_t status = step_status::not_ready;
 };
@@ -84,24 +82,24 @@ class SkillController {
     if (!loaded_ || !valid_pose(measured)) return false;
     filter_.reset();
     belief_ = model_.initial;
-    last_.orientation = on_hemisphere<Scalar>(measured.orientation.normalized(), model_.hemisphere);
-    last_.position = measured.position;
-    last_.wrench.setZero();
-    last_.stiffness = modulated_stiffness(model_, belief_, options_.stiffness_law);
-    last_.damping = model_.damping;
+    last_.command.pose.orientation = on_hemisphere<Scalar>(measured.orientation.normalized(), model_.hemisphere);
+    last_.command.pose.position = measured.position;
+    last_.command.wrench.setZero();
+    last_.command.stiffness = modulated_stiffness(model_, belief_, options_.stiffness_law);
+    last_.command.damping = model_.damping;
     last_.belief = belief_;
     last_.status = step_status::ok;
     ready_ = true;
     return true;
   }
 
-  Command<Spec> step(const Pose<Scalar>& measured) {
-    Command<Spec> cmd = last_;
+  SkillStep<Spec> step(const Pose<Scalar>& measured) {
+    SkillStep<Spec> out = last_;
     if (!ready_) {
-      cmd.status = step_status::not_ready;
-      return cmd;
+      out.status = step_status::not_ready;
+      return out;
     }
-    if (!valid_pose(measured)) return hold(cmd, last_.position, step_status::bad_measurement);
+    if (!valid_pose(measured)) return hold(out, last_.command.pose.position, step_status::bad_measurement);
 
     const Vec<Scalar, 3> x = measured.position;
     const Quat<Scalar> q = on_hemisphere<Scalar>(measured.orientation.normalized(), model_.hemisphere);
@@ -112,34 +110,34 @@ class SkillController {
     const PoseLikelihood<Spec> lik = pose_likelihood(model_, pose);
     if (lik.min_mahalanobis_squared > lost_track_threshold_ ||
         !filter_.update(model_, lik.log_q, options_.initial_segment)) {
-      return hold(cmd, x, step_status::lost_track);
+      return hold(out, x, step_status::lost_track);
     }
     std::uint8_t status = step_status::ok;
     if (!filter_.belief(options_.belief, belief_)) status |= step_status::belief_held;
 
     // Regression of velocity, quaternion rate and force (eq. 9-11).
-    const GmrOutput<Spec> out =
+    const GmrOutput<Spec> regression =
         regress(model_, belief_, pose, options_.conditioning, static_cast<Scalar>(options_.conditioning_radius),
                 lik.mahalanobis_squared);
 
     // Commanded pose: x* from the measured or the last commanded x (eq. 12), q* from the
     // commanded q* (eq. 13).
     const Vec<Scalar, 3>& origin =
-        options_.position_integration == PositionIntegration::commanded ? last_.position : x;
-    cmd.position = origin + model_.period * out.velocity;
-    cmd.orientation = integrate_orientation<Scalar>(last_.orientation, angular_velocity<Scalar>(out.orientation_rate, q),
-                                                    model_.period, model_.hemisphere);
+        options_.position_integration == PositionIntegration::commanded ? last_.command.pose.position : x;
+    ImpedanceCommand<Scalar>& cmd = out.command;
+    cmd.pose.position = origin + model_.period * regression.velocity;
+    cmd.pose.orientation = integrate_orientation<Scalar>(last_.command.pose.orientation,
+                                                         angular_velocity<Scalar>(regression.orientation_rate, q),
+                                                         model_.period, model_.hemisphere);
     cmd.wrench.setZero();
-    cmd.wrench.template head<F>() = out.force;
+    cmd.wrench.template head<F>() = regression.force;
     cmd.stiffness = modulated_stiffness(model_, belief_, options_.stiffness_law);  // (eq. 20)
     cmd.damping = model_.damping;
-    cmd.belief = belief_;
-    cmd.status = status;
-    if (!all_finite(cmd.position) || !all_finite(cmd.orientation) || !all_finite(cmd.wrench)) {
-      return hold(last_, x, step_status::lost_track);  // never a NaN towards the robot
-    }
-    last_ = cmd;
-    return cmd;
+    out.belief = belief_;
+    out.status = status;
+    if (!all_finite(cmd)) return hold(last_, x, step_status::lost_track);  // never a NaN towards the robot
+    last_ = out;
+    return out;
   }
 
   const PreparedModel<Spec>& model() const { return model_; }
@@ -163,24 +161,24 @@ class SkillController {
   // Holds still: the commanded position is the given one, the orientation the last commanded,
   // no feed-forward wrench, stiffness k_max (a compliant axis, k_min = 0 in contact, would let
   // the arm drift instead of holding it); the belief is the last one.
-  Command<Spec> hold(Command<Spec> cmd, const Vec<Scalar, 3>& position, std::uint8_t status) {
-    cmd.position = position;
-    cmd.orientation = last_.orientation;
-    cmd.wrench.setZero();
-    cmd.stiffness = model_.stiffness_max;
-    cmd.damping = model_.damping;
-    cmd.belief = belief_;
-    cmd.status = status;
-    last_.position = position;
-    last_.wrench.setZero();
-    return cmd;
+  SkillStep<Spec> hold(SkillStep<Spec> out, const Vec<Scalar, 3>& position, std::uint8_t status) {
+    out.command.pose.position = position;
+    out.command.pose.orientation = last_.command.pose.orientation;
+    out.command.wrench.setZero();
+    out.command.stiffness = model_.stiffness_max;
+    out.command.damping = model_.damping;
+    out.belief = belief_;
+    out.status = status;
+    last_.command.pose.position = position;
+    last_.command.wrench.setZero();
+    return out;
   }
 
   PreparedModel<Spec> model_{};
   SkillOptions options_{};
   ForwardFilter<Spec> filter_{};
   Vec<Scalar, N> belief_ = Vec<Scalar, N>::Zero();
-  Command<Spec> last_{};
+  SkillStep<Spec> last_{};
   Scalar lost_track_threshold_ = Scalar(0);
   Scalar quaternion_tolerance_ = Scalar(0);
   bool loaded_ = false;

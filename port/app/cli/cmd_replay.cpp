@@ -49,7 +49,7 @@ int replay(const Request& rq, const incontact::host::CsvTable& poses) {
   out << line;
 
   int lost = 0;
-  incontact::host::SkillStep c;
+  incontact::host::AnySkillStep c;
   for (std::size_t r = 0; r < poses.rows.size(); ++r) {
     const auto& row = poses.rows[r];
     incontact::Pose<double> p;
@@ -74,11 +74,11 @@ int replay(const Request& rq, const incontact::host::CsvTable& poses) {
         put(line, v(k));
       }
     };
-    append(c.position);
-    append(c.orientation);
-    append(c.wrench);
-    append(c.stiffness);
-    append(c.damping);
+    append(c.command.pose.position);
+    append(c.command.pose.orientation);
+    append(c.command.wrench);
+    append(c.command.stiffness);
+    append(c.command.damping);
     line += ',' + std::to_string(c.status) + '\n';
     out << line;
   }

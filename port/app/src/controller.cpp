@@ -40,16 +40,17 @@ void trace_row(LineLog& trace, double t, const Session& s, const Client& client)
   const port::Mat3<double> r = port::rotation_of<double>(m.data.msr_cart_pos);
   const port::Vec3<double> x = port::translation_of<double>(m.data.msr_cart_pos);
   const port::Vec6<double> w = port::wrench_from_est_ext_tcp_ft<double>(m.data.est_ext_tcp_ft, r);
-  const port::CartesianCommand<double> sent = port::command_from_wire<double>(s.last_reply().cmd, r);
+  const ImpedanceCommand<double> sent = port::command_from_wire<double>(s.last_reply().cmd, r);
   const port::Vec3<double>& xc = sent.pose.position;
   const port::Vec6<double>& wc = sent.wrench;
   const port::Vec6<double>& kc = sent.stiffness;
-  const host::SkillStep& k = client.last_step();
+  const host::AnySkillStep& step = client.last_step();
+  const ImpedanceCommand<double>& k = step.command;
   char row[400];
   std::snprintf(row, sizeof row, "%.4f,%.6f,%.6f,%.6f,%.3f,%.3f,%.3f,%.6f,%.6f,%.6f,%.3f,%.1f,%.6f,%.6f,%.6f,%.3f,%.3f,%.3f,%.1f,%.1f,%.1f,%d,%u\n",
-               t, x(0), x(1), x(2), w(0), w(1), w(2), k.position(0), k.position(1), k.position(2), k.wrench(2),
-               k.stiffness(2), xc(0), xc(1), xc(2), wc(0), wc(1), wc(2), kc(0), kc(1), kc(2),
-               client.belief_argmax(), static_cast<unsigned>(k.status));
+               t, x(0), x(1), x(2), w(0), w(1), w(2), k.pose.position(0), k.pose.position(1),
+               k.pose.position(2), k.wrench(2), k.stiffness(2), xc(0), xc(1), xc(2), wc(0), wc(1), wc(2), kc(0), kc(1),
+               kc(2), client.belief_argmax(), static_cast<unsigned>(step.status));
   trace.write(row);
 }
 

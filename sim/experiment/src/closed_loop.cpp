@@ -6,11 +6,10 @@
 
 #include "incontact/krc/simulated_robot.hpp"
 #include "incontact/number_text.hpp"
-#include "incontact/port/skill_client.hpp"
 
 namespace incontact::experiment {
 
-void apply_feed(const LoopSettings& settings, port::CartesianCommand<double>& command) {
+void apply_feed(const LoopSettings& settings, ImpedanceCommand<double>& command) {
   if (settings.feed == Feed::pose_only) command.wrench.setZero();
   if (settings.feed != Feed::full) command.stiffness = settings.constant_stiffness;
 }
@@ -36,11 +35,12 @@ bool run_closed_loop(host::AnySkill& skill, const sim::SimulationConfig& config,
   // The limits start from the held pose with the constant stiffness, as the session seeds them
   // from the KRC's mirrored command on entering CMD.
   port::Limits<double> limits(settings.limits);
-  port::CartesianCommand<double> held;
+  ImpedanceCommand<double> held;
   held.pose = simulation.tcp_pose();
   held.stiffness = settings.constant_stiffness;
+  held.damping.setConstant(0.7);
   limits.reset(held);
-  host::SkillStep step;
+  host::AnySkillStep step;
   rows.reserve(static_cast<std::size_t>(settings.ticks));
   for (int k = 0; k < settings.ticks; ++k) {
     TraceRow row;
@@ -49,14 +49,13 @@ bool run_closed_loop(host::AnySkill& skill, const sim::SimulationConfig& config,
     row.measured_wrench = simulation.tool_wrench();
     row.scene = simulation.scene_state();
     skill.step(row.measured, step);
-    port::CartesianCommand<double> c = port::cartesian_command<double>(step);
-    apply_feed(settings, c);
-    if (settings.apply_limits) limits.apply(c, skill.period(), &row.measured);
-    row.command = krc::to_sim_command(c);
+    row.command = step.command;
+    apply_feed(settings, row.command);
+    if (settings.apply_limits) limits.apply(row.command, skill.period(), &row.measured);
     row.belief = step.belief;
     row.status = step.status;
     rows.push_back(row);
-    if (!simulation.set_command(row.command)) {
+    if (!simulation.set_command(krc::to_sim_command(row.command))) {
       error = simulation.error();
       return false;
     }

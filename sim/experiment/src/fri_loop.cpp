@@ -6,7 +6,6 @@
 
 #include "incontact/host/any_skill_client.hpp"
 #include "incontact/host/process.hpp"
-#include "incontact/krc/simulated_robot.hpp"
 #include "incontact/port/remote_loop.hpp"
 #include "incontact/port/skill_rate.hpp"
 #include "incontact/port/udp_transport.hpp"
@@ -23,8 +22,8 @@ class FedClient {
   using Scalar = double;
   FedClient(host::AnySkillClient& client, const LoopSettings& settings) : client_(client), settings_(settings) {}
   void seed(const Pose<double>& mirrored) { client_.seed(mirrored); }
-  port::CartesianCommand<double> command(const port::Measurement<double>& m) {
-    port::CartesianCommand<double> c = client_.command(m);
+  ImpedanceCommand<double> command(const port::Measurement<double>& m) {
+    ImpedanceCommand<double> c = client_.command(m);
     apply_feed(settings_, c);
     return c;
   }
@@ -36,14 +35,14 @@ class FedClient {
 
 // The trace row of one skill step: the measurement as received and the reply as sent.
 template <class Session>
-TraceRow row_of(const Session& session, const host::SkillStep& step, double t) {
+TraceRow row_of(const Session& session, const host::AnySkillStep& step, double t) {
   TraceRow row;
   const port::fri::MsrDatagram& m = session.last_measurement();
   const port::Mat3<double> r = port::rotation_of<double>(m.data.msr_cart_pos);
   row.t = t;
   row.measured = port::pose_from_frame<double>(m.data.msr_cart_pos);
   row.measured_wrench = port::wrench_from_est_ext_tcp_ft<double>(m.data.est_ext_tcp_ft, r);
-  row.command = krc::to_sim_command(port::command_from_wire<double>(session.last_reply().cmd, r));
+  row.command = port::command_from_wire<double>(session.last_reply().cmd, r);
   row.belief = step.belief;
   row.status = step.status;
   return row;

@@ -35,7 +35,7 @@ void put(std::array<float, N>& out, const sim::Vec7& v) {
 
 }  // namespace
 
-sim::Command to_sim_command(const port::CartesianCommand<double>& c) {
+sim::Command to_sim_command(const ImpedanceCommand<double>& c) {
   sim::Command s;
   s.pose = c.pose;
   s.wrench = c.wrench;

@@ -23,7 +23,10 @@ int main() {
   }
   incontact::Pose<double> pose;
   c.reset(pose);
-  const incontact::Command<Spec> cmd = c.step(pose);
-  std::printf("consumer: commanded z %.6f m, stiffness z %.1f N/m\n", cmd.position.z(), cmd.stiffness.z());
-  return (cmd.status == incontact::step_status::ok && cmd.position.z() < -4e-4 && cmd.position.z() > -6e-4) ? 0 : 1;
+  const incontact::SkillStep<Spec> step = c.step(pose);
+  const incontact::ImpedanceCommand<double>& cmd = step.command;
+  std::printf("consumer: commanded z %.6f m, stiffness z %.1f N/m\n", cmd.pose.position.z(), cmd.stiffness.z());
+  return (step.status == incontact::step_status::ok && cmd.pose.position.z() < -4e-4 && cmd.pose.position.z() > -6e-4)
+             ? 0
+             : 1;
 }

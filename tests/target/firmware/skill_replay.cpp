@@ -1,6 +1,6 @@
 // On-target golden test of the skill: the exported model (incontact export, compiled into
 // flash) drives a SkillController that replays the host's golden pose sequence and compares
-// every Command with the host's within Tolerance<Scalar> (golden_format.hpp); the golden file
+// every SkillStep with the host's within Tolerance<Scalar> (golden_format.hpp); the golden file
 // streams in over semihosting one step at a time, so it costs no RAM.
 //   skill_<cfg> GOLDEN.bin [fri=GOLDEN.fri] [max_instructions=N] [max_step_stack=BYTES]
 // With fri=, the same poses then go through the FRI codec and session on target
@@ -38,7 +38,7 @@ incontact::port::Session<incontact::port::SkillClient<Spec>> g_session(g_client)
 
 // The measured unit: one control step, kept out of line so its stack is a node of its own in
 // the -fcallgraph-info graph (toolchain/target/stack_report.py, root "control_step").
-[[gnu::noinline]] incontact::Command<Spec> control_step(const incontact::Pose<Scalar>& measured) {
+[[gnu::noinline]] incontact::SkillStep<Spec> control_step(const incontact::Pose<Scalar>& measured) {
   return g_controller.step(measured);
 }
 
@@ -169,13 +169,13 @@ int t::firmware_main() {
     if (k == 0 && !g_controller.reset(pose)) return fail("reset refused the first golden pose");
 
     const std::uint64_t start = t::instructions();
-    const incontact::Command<Spec> cmd = control_step(pose);
+    const incontact::SkillStep<Spec> out = control_step(pose);
     const std::uint64_t spent = t::instructions() - start;
     instructions_total += spent;
     if (spent > instructions_max) instructions_max = spent;
 
     Scalar got[kOutputs];
-    golden::pack(cmd, got);
+    golden::pack(out, got);
     for (int v = 0; v < kOutputs; ++v) {
       const bool is_status = v == kOutputs - 1;
       const bool ok = is_status ? got[v] == expected[v]

@@ -5,43 +5,16 @@
 #include <cmath>
 #include <cstdint>
 
+#include "incontact/impedance_command.hpp"
 #include "incontact/port/wire_map.hpp"
-#include "incontact/types.hpp"
 
 namespace incontact::port {
 
-// What the remote side asks of the KRC each cycle (eq. 14), project conventions (base frame).
+// Finite, with a quaternion whose norm (0.5..2) a normalisation can trust: else the limits
+// hold the last valid command.
 template <typename Scalar>
-struct CartesianCommand {
-  Pose<Scalar> pose{};
-  Vec6<Scalar> wrench = Vec6<Scalar>::Zero();     // feed-forward F_cmd [f; torque]
-  Vec6<Scalar> stiffness = Vec6<Scalar>::Zero();  // k_c: N/m (3), Nm/rad (3)
-  Vec6<Scalar> damping = Vec6<Scalar>::Constant(Scalar(0.7));  // d_c, normalised ratios
-};
-
-// A command as it crossed the wire (a reply's cmd), back in the project's conventions: the
-// inverse of the session's encoding, for the KRC side and for traces. The KRC's gains are
-// diagonal in the TCP frame; as per-base-axis gains they are the diagonal of R diag(k) R^T
-// (exact when the TCP frame is the base's, the button's tool-down pose). r_base_tcp: the
-// measured TCP orientation.
-template <typename Scalar>
-CartesianCommand<Scalar> command_from_wire(const fri::CommandData& c, const Mat3<Scalar>& r_base_tcp) {
-  CartesianCommand<Scalar> out;
-  out.pose = pose_from_frame<Scalar>(c.cart_pos);
-  out.wrench = wrench_from_add_tcp_ft<Scalar>(c.add_tcp_ft, r_base_tcp);
-  Mat3<Scalar> kt, kr, dt, dr;
-  base_gain_matrices<Scalar>(c.cart_stiffness, r_base_tcp, kt, kr);
-  base_gain_matrices<Scalar>(c.cart_damping, r_base_tcp, dt, dr);
-  out.stiffness << kt.diagonal(), kr.diagonal();
-  out.damping << dt.diagonal(), dr.diagonal();
-  return out;
-}
-
-template <typename Scalar>
-bool all_finite(const CartesianCommand<Scalar>& c) {
-  return c.pose.position.allFinite() && c.pose.orientation.allFinite() && c.wrench.allFinite() &&
-         c.stiffness.allFinite() && c.damping.allFinite() && c.pose.orientation.norm() > Scalar(0.5) &&
-         c.pose.orientation.norm() < Scalar(2);
+bool usable(const ImpedanceCommand<Scalar>& c) {
+  return all_finite(c) && c.pose.orientation.norm() > Scalar(0.5) && c.pose.orientation.norm() < Scalar(2);
 }
 
 template <typename Scalar>
@@ -85,15 +58,15 @@ class Limits {
   const LimitsConfig<Scalar>& config() const { return config_; }
   void configure(const LimitsConfig<Scalar>& config) { config_ = config; }
   const LimitCounters& counters() const { return counters_; }
-  const CartesianCommand<Scalar>& last() const { return last_; }
+  const ImpedanceCommand<Scalar>& last() const { return last_; }
 
   // Starts from a known safe command (what was sent last, e.g. the MON mirror).
-  void reset(const CartesianCommand<Scalar>& held) { last_ = held; }
+  void reset(const ImpedanceCommand<Scalar>& held) { last_ = held; }
 
   // Limits `c` in place relative to the previous output, dt seconds ago, and, given the pose
   // the command was computed from, to the tracking bound around it.
-  void apply(CartesianCommand<Scalar>& c, Scalar dt, const Pose<Scalar>* measured = nullptr) {
-    if (!all_finite(c)) {  // hold the last valid command
+  void apply(ImpedanceCommand<Scalar>& c, Scalar dt, const Pose<Scalar>* measured = nullptr) {
+    if (!usable(c)) {  // hold the last valid command
       ++counters_.non_finite_held;
       c = last_;
       return;
@@ -154,7 +127,7 @@ class Limits {
 
   LimitsConfig<Scalar> config_;
   LimitCounters counters_{};
-  CartesianCommand<Scalar> last_{};
+  ImpedanceCommand<Scalar> last_{};
 };
 
 }  // namespace incontact::port

@@ -5,7 +5,7 @@
 // incontact::SkillController) must provide:
 //   using Scalar = float or double;
 //   void seed(const Pose<Scalar>& mirrored);                   // on every entry into CMD
-//   CartesianCommand<Scalar> command(const Measurement<Scalar>&); // once per new msr in CMD
+//   ImpedanceCommand<Scalar> command(const Measurement<Scalar>&); // once per new msr in CMD
 #pragma once
 
 #include <cmath>
@@ -83,7 +83,6 @@ template <class Skill>
 class Session {
  public:
   using Scalar = typename Skill::Scalar;
-  using Command = CartesianCommand<Scalar>;
 
   explicit Session(Skill& skill, const SessionConfig<Scalar>& config = {})
       : skill_(skill), config_(config), limits_(config.limits), send_seq_(config.first_send_seq),
@@ -131,7 +130,7 @@ class Session {
     Measurement<Scalar> m = measurement(msr, now);
     m.period = period_;
     const Mat3<Scalar> r_tcp = rotation_of<Scalar>(msr.data.msr_cart_pos);
-    Command c;
+    ImpedanceCommand<Scalar> c;
     if (msr.intf.state == fri::State::cmd && ready_) {
       if (needs_seed_) enter_command(m);
       c = skill_.command(m);
@@ -201,8 +200,8 @@ class Session {
     ++counters_.seeds;
   }
 
-  Command mirror(const Measurement<Scalar>& m) const {
-    Command c;
+  ImpedanceCommand<Scalar> mirror(const Measurement<Scalar>& m) const {
+    ImpedanceCommand<Scalar> c;
     c.pose = m.commanded;
     c.wrench.setZero();
     c.stiffness = config_.safe_stiffness;
@@ -221,7 +220,7 @@ class Session {
   }
 
   // Every flagged field valid; cmdFlags is the same constant in every reply (never changes in CMD).
-  void fill_reply(const Command& c, const Mat3<Scalar>& r_tcp, RemoteStatus status) {
+  void fill_reply(const ImpedanceCommand<Scalar>& c, const Mat3<Scalar>& r_tcp, RemoteStatus status) {
     fri::CmdDatagram reply;
     reply.cmd.cmd_flags = fri::flags::cart_impedance;
     reply.cmd.add_tcp_ft = add_tcp_ft_from_wrench<Scalar>(c.wrench, r_tcp);

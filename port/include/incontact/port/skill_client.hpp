@@ -10,18 +10,6 @@
 
 namespace incontact::port {
 
-// What a skill step (Command<Spec>, or a type with the same fields) asks of the KRC.
-template <typename Scalar, class Step>
-CartesianCommand<Scalar> cartesian_command(const Step& step) {
-  CartesianCommand<Scalar> out;
-  out.pose.position = step.position;
-  out.pose.orientation = step.orientation;
-  out.wrench = step.wrench;
-  out.stiffness = step.stiffness;
-  out.damping = step.damping;
-  return out;
-}
-
 template <class Spec>
 class SkillClient {
  public:
@@ -37,12 +25,12 @@ class SkillClient {
     hold_.damping = skill_.model().damping;
   }
 
-  CartesianCommand<Scalar> command(const Measurement<Scalar>& m) {
-    const Command<Spec> c = skill_.step(m.pose);
-    last_status_ = c.status;
-    last_belief_ = c.belief;
-    if (!seeded_ || (c.status & step_status::not_ready) != 0) return hold_;  // never the zero pose
-    return cartesian_command<Scalar>(c);
+  ImpedanceCommand<Scalar> command(const Measurement<Scalar>& m) {
+    const SkillStep<Spec> s = skill_.step(m.pose);
+    last_status_ = s.status;
+    last_belief_ = s.belief;
+    if (!seeded_ || (s.status & step_status::not_ready) != 0) return hold_;  // never the zero pose
+    return s.command;
   }
 
   std::uint8_t last_status() const { return last_status_; }
@@ -55,7 +43,7 @@ class SkillClient {
 
  private:
   SkillController<Spec>& skill_;
-  CartesianCommand<Scalar> hold_{};
+  ImpedanceCommand<Scalar> hold_{};
   Vec<Scalar, Spec::N> last_belief_ = Vec<Scalar, Spec::N>::Zero();
   std::uint8_t last_status_ = step_status::not_ready;
   bool seeded_ = false;

@@ -53,7 +53,7 @@ class SkillRate {
     substep_ = 0;
   }
 
-  CartesianCommand<Scalar> command(const Measurement<Scalar>& m) {
+  ImpedanceCommand<Scalar> command(const Measurement<Scalar>& m) {
     if (substep_ == 0) {  // the skill's step is due
       decimation_ = skill_decimation(skill_period_, m.period);
       from_ = sent_;
@@ -61,7 +61,7 @@ class SkillRate {
       ++skill_steps_;
     }
     ++substep_;
-    CartesianCommand<Scalar> out = target_;
+    ImpedanceCommand<Scalar> out = target_;
     if (substep_ < decimation_) {
       out.pose = interpolate_pose<Scalar>(from_, target_.pose,
                                           static_cast<Scalar>(substep_) / static_cast<Scalar>(decimation_));
@@ -85,7 +85,7 @@ class SkillRate {
   std::uint32_t skill_steps_ = 0;
   Pose<Scalar> from_{};  // the pose sent when the step began
   Pose<Scalar> sent_{};  // the pose sent last
-  CartesianCommand<Scalar> target_{};
+  ImpedanceCommand<Scalar> target_{};
 };
 
 }  // namespace incontact::port

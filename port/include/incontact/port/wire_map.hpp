@@ -17,6 +17,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "incontact/impedance_command.hpp"
 #include "incontact/port/fri_types.hpp"
 #include "incontact/types.hpp"
 
@@ -136,6 +137,24 @@ void base_gain_matrices(const fri::CartArray& wire, const Mat3<Scalar>& r_base_t
   const Vec6<Scalar> k = from_wire_order<Scalar>(wire);
   translational = r_base_tcp * k.template head<3>().asDiagonal() * r_base_tcp.transpose();
   rotational = r_base_tcp * k.template tail<3>().asDiagonal() * r_base_tcp.transpose();
+}
+
+// A command as it crossed the wire (a reply's cmd), back in the project's conventions: the
+// inverse of the session's encoding, for the KRC side and for traces. The KRC's gains are
+// diagonal in the TCP frame; as per-base-axis gains they are the diagonal of R diag(k) R^T
+// (exact when the TCP frame is the base's, the button's tool-down pose). r_base_tcp: the
+// measured TCP orientation.
+template <typename Scalar>
+ImpedanceCommand<Scalar> command_from_wire(const fri::CommandData& c, const Mat3<Scalar>& r_base_tcp) {
+  ImpedanceCommand<Scalar> out;
+  out.pose = pose_from_frame<Scalar>(c.cart_pos);
+  out.wrench = wrench_from_add_tcp_ft<Scalar>(c.add_tcp_ft, r_base_tcp);
+  Mat3<Scalar> kt, kr, dt, dr;
+  base_gain_matrices<Scalar>(c.cart_stiffness, r_base_tcp, kt, kr);
+  base_gain_matrices<Scalar>(c.cart_damping, r_base_tcp, dt, dr);
+  out.stiffness << kt.diagonal(), kr.diagonal();
+  out.damping << dt.diagonal(), dr.diagonal();
+  return out;
 }
 
 }  // namespace incontact::port

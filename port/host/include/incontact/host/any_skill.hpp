@@ -19,10 +19,11 @@ inline constexpr int kMaxStates = 20;
 // demonstrations up to about 80 s at 100 Hz.
 constexpr int duration_capacity(int states) { return 16384 / states; }
 
-struct SkillStep {
-  Eigen::Vector3d position;
-  Eigen::Vector4d orientation;
-  Eigen::Matrix<double, 6, 1> wrench, stiffness, damping;
+// One step's output, as SkillStep<Spec> (skill_controller.hpp) with the belief of any length:
+// reserved for the largest model on construction, so that stepping into it does not allocate.
+struct AnySkillStep {
+  AnySkillStep() { belief.reserve(kMaxStates); }
+  ImpedanceCommand<double> command{};
   std::vector<double> belief;
   std::uint8_t status = step_status::not_ready;
 };
@@ -33,7 +34,7 @@ class AnySkill {
   virtual int states() const = 0;
   virtual int force_dim() const = 0;
   virtual bool reset(const Pose<double>& measured) = 0;
-  virtual void step(const Pose<double>& measured, SkillStep& out) = 0;
+  virtual void step(const Pose<double>& measured, AnySkillStep& out) = 0;
   // The model as loaded (for reports: means, contact model, eta).
   virtual double period() const = 0;
   virtual int t_max() const = 0;

@@ -10,14 +10,13 @@
 
 namespace incontact::host {
 
-// The SkillStep's belief is reserved once for the largest model, so a step does not allocate.
+// The AnySkillStep's belief is reserved once for the largest model, so a step does not allocate.
 // Until the skill is seeded (or when it is not ready) it holds the mirrored pose with the
 // session's safe MON values.
 class AnySkillClient {
  public:
   using Scalar = double;
   AnySkillClient(AnySkill& skill, const port::SessionConfig<double>& config) : skill_(skill) {
-    step_.belief.reserve(kMaxStates);
     hold_.stiffness = config.safe_stiffness;
     hold_.damping = config.safe_damping;
   }
@@ -25,13 +24,13 @@ class AnySkillClient {
     seeded_ = skill_.reset(mirrored);
     hold_.pose = mirrored;
   }
-  port::CartesianCommand<double> command(const port::Measurement<double>& m) {
+  ImpedanceCommand<double> command(const port::Measurement<double>& m) {
     skill_.step(m.pose, step_);
     if (!seeded_ || (step_.status & step_status::not_ready) != 0) return hold_;
-    return port::cartesian_command<double>(step_);
+    return step_.command;
   }
   std::uint8_t last_status() const { return step_.status; }
-  const SkillStep& last_step() const { return step_; }
+  const AnySkillStep& last_step() const { return step_; }
   int belief_argmax() const {
     std::size_t best = 0;
     for (std::size_t i = 1; i < step_.belief.size(); ++i)
@@ -41,8 +40,8 @@ class AnySkillClient {
 
  private:
   AnySkill& skill_;
-  SkillStep step_;
-  port::CartesianCommand<double> hold_{};
+  AnySkillStep step_;
+  ImpedanceCommand<double> hold_{};
   bool seeded_ = false;
 };
 

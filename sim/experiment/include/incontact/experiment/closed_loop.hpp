@@ -31,14 +31,14 @@ struct LoopSettings {
 };
 
 // What of the skill's command the condition sends (settings.feed), in place.
-void apply_feed(const LoopSettings& settings, port::CartesianCommand<double>& command);
+void apply_feed(const LoopSettings& settings, ImpedanceCommand<double>& command);
 
 // One command period: what was measured at its start and what was commanded from it.
 struct TraceRow {
   double t = 0;
   Pose<double> measured;
   sim::Vec6 measured_wrench = sim::Vec6::Zero();  // tool on environment, base frame
-  sim::Command command;                           // as sent to the robot (after the limits)
+  ImpedanceCommand<double> command;               // as sent to the robot (after the limits)
   std::vector<double> belief;                     // h_t
   unsigned status = 0;                            // step_status bits
   sim::SceneState scene;

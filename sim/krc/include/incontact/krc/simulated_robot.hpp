@@ -8,9 +8,9 @@
 #include <functional>
 #include <string>
 
+#include "incontact/impedance_command.hpp"
 #include "incontact/krc/fault_injector.hpp"
 #include "incontact/krc/krc_interface.hpp"
-#include "incontact/port/limits.hpp"
 #include "incontact/port/transport.hpp"
 #include "incontact/port/udp_transport.hpp"
 #include "incontact/sim/simulation.hpp"
@@ -19,7 +19,7 @@ namespace incontact::krc {
 
 // A command in the project's conventions (port::command_from_wire for a received one) as the
 // simulator's eq. 14 inputs: the same fields, base frame.
-sim::Command to_sim_command(const port::CartesianCommand<double>& c);
+sim::Command to_sim_command(const ImpedanceCommand<double>& c);
 
 struct RobotConfig {
   sim::SimulationConfig sim;
