@@ -20,7 +20,7 @@ set_target_properties(incontact_sim PROPERTIES EXPORT_NAME sim)
 target_include_directories(incontact_sim PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(incontact_sim PUBLIC incontact::core Eigen3::Eigen PkgConfig::ODE
+target_link_libraries(incontact_sim PUBLIC incontact::core incontact::port Eigen3::Eigen PkgConfig::ODE
                       PRIVATE incontact_warnings)
 # Eigen's vectorisation changes the layout of the fixed-size members of Simulation & co.:
 # a consumer of an installed golden build must compile with the same setting.

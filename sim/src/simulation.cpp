@@ -265,8 +265,8 @@ bool Simulation::set_command(const Pose<double>& pose, const Vec6& wrench, const
     }
     if (stiffness[i] < 0 || stiffness[i] > L.max_translational_stiffness ||
         stiffness[i + 3] < 0 || stiffness[i + 3] > L.max_rotational_stiffness) {
-      fail(fmt("bad command: stiffness %.6g / %.6g out of range [0, 5000] N/m, [0, 300] Nm/rad",
-               stiffness[i], stiffness[i + 3]));
+      fail(fmt("bad command: stiffness %.6g / %.6g out of range [0, %g] N/m, [0, %g] Nm/rad",
+               stiffness[i], stiffness[i + 3], L.max_translational_stiffness, L.max_rotational_stiffness));
       return false;
     }
     if (std::abs(wrench[i]) > L.max_force || std::abs(wrench[i + 3]) > L.max_torque) {

@@ -7,8 +7,6 @@ add_executable(target_golden golden_tool.cpp)
 target_include_directories(target_golden PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
   ${PROJECT_SOURCE_DIR}/tests/core ${PROJECT_SOURCE_DIR}/tests/support)
 target_link_libraries(target_golden PRIVATE incontact::core incontact::port incontact_warnings)
-# SYSTEM: port/'s limits.hpp warns (-Wfloat-conversion) when instantiated with float.
-target_include_directories(target_golden SYSTEM PRIVATE ${PROJECT_SOURCE_DIR}/port/include)
 
 if(TARGET incontact)
   set(generated ${CMAKE_CURRENT_BINARY_DIR}/golden)

@@ -27,10 +27,7 @@ foreach(cfg ${skill_configs})
   # POSIX UDP transport); the session and the skill client are header-only.
   incontact_add_firmware(${fw} SOURCES skill_replay.cpp ${PROJECT_SOURCE_DIR}/port/src/codec.cpp
                          LIBS incontact::core)
-  target_include_directories(${fw} PRIVATE ${golden_dir} ${PROJECT_SOURCE_DIR}/tests/target)
-  # SYSTEM: port/'s limits.hpp has -Wfloat-conversion warnings with Scalar = float (its
-  # double literals), reported to port/'s owner; the firmware keeps -Werror for its own code.
-  target_include_directories(${fw} SYSTEM PRIVATE ${PROJECT_SOURCE_DIR}/port/include)
+  target_include_directories(${fw} PRIVATE ${golden_dir} ${PROJECT_SOURCE_DIR}/tests/target ${PROJECT_SOURCE_DIR}/port/include)
   target_compile_definitions(${fw} PRIVATE INCONTACT_EXPORTED_HEADER="skill_${cfg}.hpp"
                                            INCONTACT_EXPORTED_NAME=skill_${cfg})
   if(INCONTACT_TARGET_KIND STREQUAL "baremetal")

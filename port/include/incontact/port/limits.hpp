@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "incontact/impedance_command.hpp"
+#include "incontact/port/lwr4.hpp"
 #include "incontact/port/wire_map.hpp"
 
 namespace incontact::port {
@@ -17,19 +18,26 @@ bool usable(const ImpedanceCommand<Scalar>& c) {
   return all_finite(c) && c.pose.orientation.norm() > Scalar(0.5) && c.pose.orientation.norm() < Scalar(2);
 }
 
+// [t t t r r r]: a translational and a rotational value on their three axes each.
+template <typename Scalar>
+Vec6<Scalar> per_axis(double translational, double rotational) {
+  const Scalar t = static_cast<Scalar>(translational), r = static_cast<Scalar>(rotational);
+  return (Vec6<Scalar>() << t, t, t, r, r, r).finished();
+}
+
 template <typename Scalar>
 struct LimitsConfig {
-  // The controller's accepted ranges. Defaults: LWR 4+ Cartesian impedance ranges.
-  Vec6<Scalar> stiffness_min = (Vec6<Scalar>() << 0.01, 0.01, 0.01, 0.01, 0.01, 0.01).finished();
-  Vec6<Scalar> stiffness_max = (Vec6<Scalar>() << 5000, 5000, 5000, 300, 300, 300).finished();
-  Vec6<Scalar> damping_min = Vec6<Scalar>::Constant(Scalar(0.1));
-  Vec6<Scalar> damping_max = Vec6<Scalar>::Constant(Scalar(1.0));
+  // The controller's accepted ranges. Defaults: the LWR 4+'s (lwr4.hpp).
+  Vec6<Scalar> stiffness_min = per_axis<Scalar>(lwr4::kTranslationalStiffnessMin, lwr4::kRotationalStiffnessMin);
+  Vec6<Scalar> stiffness_max = per_axis<Scalar>(lwr4::kTranslationalStiffnessMax, lwr4::kRotationalStiffnessMax);
+  Vec6<Scalar> damping_min = per_axis<Scalar>(lwr4::kDampingMin, lwr4::kDampingMin);
+  Vec6<Scalar> damping_max = per_axis<Scalar>(lwr4::kDampingMax, lwr4::kDampingMax);
   // Largest stiffness change per second (N/m/s, Nm/rad/s).
-  Vec6<Scalar> stiffness_rate_max = (Vec6<Scalar>() << 20000, 20000, 20000, 2000, 2000, 2000).finished();
+  Vec6<Scalar> stiffness_rate_max = per_axis<Scalar>(20000, 2000);
   // The demonstrated feed-forward envelope [wrench_min, wrench_max] widened by wrench_margin.
   Vec6<Scalar> wrench_min = Vec6<Scalar>::Zero();
   Vec6<Scalar> wrench_max = Vec6<Scalar>::Zero();
-  Vec6<Scalar> wrench_margin = (Vec6<Scalar>() << 2, 2, 2, 0.2, 0.2, 0.2).finished();
+  Vec6<Scalar> wrench_margin = per_axis<Scalar>(2, 0.2);
   // Largest commanded target motion per second: no jump in the setpoint.
   Scalar linear_speed_max = Scalar(0.25);   // m/s
   Scalar angular_speed_max = Scalar(1.0);   // rad/s

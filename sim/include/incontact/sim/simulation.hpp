@@ -21,6 +21,7 @@
 #include "incontact/sim/arm_model.hpp"
 #include "incontact/sim/krc_law.hpp"
 #include "incontact/sim/scene.hpp"
+#include "incontact/port/lwr4.hpp"
 #include "incontact/types.hpp"
 
 namespace incontact::sim {
@@ -39,14 +40,15 @@ struct SensorSettings {
   Vec6 bias = Vec6::Zero();
 };
 
-// Command range the emulated KRC accepts (out of range -> error, like a KRC safety stop).
+// Command range the emulated KRC accepts (out of range -> error, like a KRC safety stop): the
+// LWR 4+'s maxima (port/lwr4.hpp).
 struct CommandLimits {
   double max_position = 2.0;  // m, |x| per axis
-  double max_translational_stiffness = 5000.0;  // N/m (KRC limit)
-  double max_rotational_stiffness = 300.0;      // Nm/rad
-  double max_damping = 1.0;                     // normalised ratio
-  double max_force = 200.0;                     // N per axis
-  double max_torque = 50.0;                     // Nm per axis
+  double max_translational_stiffness = port::lwr4::kTranslationalStiffnessMax;  // N/m
+  double max_rotational_stiffness = port::lwr4::kRotationalStiffnessMax;        // Nm/rad
+  double max_damping = port::lwr4::kDampingMax;                                 // normalised ratio
+  double max_force = port::lwr4::kForceMax;                                     // N per axis
+  double max_torque = port::lwr4::kTorqueMax;                                   // Nm per axis
 };
 
 struct SimulationConfig {

@@ -10,18 +10,20 @@
 #include "incontact/krc/link_statistics.hpp"
 #include "incontact/port/codec.hpp"
 #include "incontact/port/fri_types.hpp"
+#include "incontact/port/lwr4.hpp"
 
 namespace incontact::krc {
 
 namespace fri = port::fri;
 
-// Ranges a commanded value must lie in (else friStart refuses / CMD falls back to MON).
+// Ranges a commanded value must lie in (else friStart refuses / CMD falls back to MON): from 0
+// to the LWR 4+'s maxima (port/lwr4.hpp; the remote's limits keep above the minima).
 struct CommandRanges {
-  float translational_stiffness_max = 5000.0f;  // N/m
-  float rotational_stiffness_max = 300.0f;      // Nm/rad
-  float damping_max = 1.0f;
-  float force_max = 150.0f;                     // N per axis
-  float torque_max = 30.0f;                     // Nm per axis
+  float translational_stiffness_max = static_cast<float>(port::lwr4::kTranslationalStiffnessMax);  // N/m
+  float rotational_stiffness_max = static_cast<float>(port::lwr4::kRotationalStiffnessMax);        // Nm/rad
+  float damping_max = static_cast<float>(port::lwr4::kDampingMax);
+  float force_max = static_cast<float>(port::lwr4::kForceMax);    // N per axis
+  float torque_max = static_cast<float>(port::lwr4::kTorqueMax);  // Nm per axis
   float start_position_tolerance = 0.005f;      // m: friStart's cartPos vs the current setpoint
   float start_rotation_tolerance = 0.05f;       // rad
   float setpoint_speed_max = 1.0f;              // m/s: a larger step per cycle in CMD is a jump

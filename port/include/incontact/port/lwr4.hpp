@@ -1,0 +1,29 @@
+// The KUKA LWR 4+ command ranges of Cartesian impedance control through FRI 1.0, in one
+// table. Project units and axes: base frame, [x y z | rx ry rz]; stiffness N/m and Nm/rad,
+// damping a normalised damping ratio, the feed-forward wrench (addTcpFT) N and Nm per axis.
+// Read by the remote side's limits (limits.hpp: clamps every command into the ranges), the
+// emulated KRC (sim/krc/krc_interface.hpp: friStart refuses, CMD falls back to MON, above the
+// maxima) and the simulator (sim/simulation.hpp: a command beyond them is an error).
+#pragma once
+
+namespace incontact::port::lwr4 {
+
+// Cartesian stiffness, per translational and per rotational axis. Source: KUKA's FRI 1.0
+// documentation of Cartesian impedance control (0.01 .. 5000 N/m, 0.01 .. 300 Nm/rad), as
+// restated by the public remote-side libraries; not measured on a KRC here.
+inline constexpr double kTranslationalStiffnessMin = 0.01;  // N/m
+inline constexpr double kTranslationalStiffnessMax = 5000;  // N/m
+inline constexpr double kRotationalStiffnessMin = 0.01;     // Nm/rad
+inline constexpr double kRotationalStiffnessMax = 300;      // Nm/rad
+
+// Damping, a normalised damping ratio per axis (same source: 0.1 .. 1.0; 0.7 is the usual).
+inline constexpr double kDampingMin = 0.1;
+inline constexpr double kDampingMax = 1.0;
+
+// Feed-forward wrench per axis. KUKA documents no range for addTcpFT that the project has:
+// these are the project's bounds, the emulated KRC's since its first version (docs/fri-port.md),
+// well above what the skills command (under 20 N in every experiment here).
+inline constexpr double kForceMax = 150;  // N
+inline constexpr double kTorqueMax = 30;  // Nm
+
+}  // namespace incontact::port::lwr4
