@@ -12,6 +12,8 @@
 #include <vector>
 
 #include "incontact/app/args.hpp"
+#include "incontact/sim/demonstrator.hpp"
+#include "scene_options.hpp"
 #include "incontact/host/any_skill.hpp"
 #include "incontact/experiment/closed_loop.hpp"
 #include "incontact/experiment/fri_loop.hpp"
@@ -51,29 +53,94 @@ const Condition kHandle[] = {
     {"handle", "pose + force + stiffness (eq. 20)", ex::Feed::full, 0.0, 0.023, 2.874, 6.547, "reached the stop"},
 };
 
+using incontact::PositionIntegration;
+using incontact::SkillOptions;
+
+// A skill configuration the experiment runs: the defaults, the paper's form and the steps
+// between them, and (by name, --variants) the defaults with one lever undone: the ablation.
 struct Variant {
   const char* name;
   const char* what;
-  incontact::BeliefKind belief;
-  incontact::Conditioning conditioning;
-  incontact::PositionIntegration integration;
-  bool bounded;  // conditioning offsets bounded (--conditioning-radius)
+  SkillOptions (*options)();
+  bool in_table;  // run unless --variants names others
 };
-using incontact::PositionIntegration;
+
+SkillOptions paper_with(PositionIntegration integration, incontact::BeliefKind belief,
+                        incontact::Conditioning conditioning, double radius) {
+  SkillOptions o = incontact::paper_options();
+  o.position_integration = integration;
+  o.belief = belief;
+  o.conditioning = conditioning;
+  o.conditioning_radius = radius;
+  return o;
+}
+
 const Variant kVariants[] = {
+    {"default", "the library's defaults: contact evidence from the F/T sensor, x* from x*, occupancy belief, "
+                "bounded GMR, physical covariance floors (docs/method.md)",
+     [] { return SkillOptions{}; }, true},
     {"paper", "segment-end belief (eq. 8), separate conditioning (eq. 11), x* from the measured x (eq. 12 as pinned)",
-     incontact::BeliefKind::segment_end, incontact::Conditioning::separate, PositionIntegration::measured, false},
+     [] { return incontact::paper_options(); }, true},
     {"commanded", "as paper, but x* integrated from the last commanded x* (as eq. 13 does for q*)",
-     incontact::BeliefKind::segment_end, incontact::Conditioning::separate, PositionIntegration::commanded, false},
-    {"occupancy", "occupancy belief, separate conditioning, x* from x*", incontact::BeliefKind::occupancy,
-     incontact::Conditioning::separate, PositionIntegration::commanded, false},
-    {"joint", "segment-end belief, joint conditioning on [x; q], x* from x*", incontact::BeliefKind::segment_end,
-     incontact::Conditioning::joint, PositionIntegration::commanded, false},
-    {"bounded", "as commanded, with the conditioning offsets of eq. 9-11 bounded to the states' support "
-                "(--conditioning-radius standard deviations)",
-     incontact::BeliefKind::segment_end, incontact::Conditioning::separate, PositionIntegration::commanded, true},
+     [] { return paper_with(PositionIntegration::commanded, incontact::BeliefKind::segment_end, incontact::Conditioning::separate, 0); },
+     true},
+    {"occupancy", "occupancy belief, separate conditioning, x* from x*",
+     [] { return paper_with(PositionIntegration::commanded, incontact::BeliefKind::occupancy, incontact::Conditioning::separate, 0); },
+     true},
+    {"joint", "segment-end belief, joint conditioning on [x; q], x* from x*",
+     [] { return paper_with(PositionIntegration::commanded, incontact::BeliefKind::segment_end, incontact::Conditioning::joint, 0); },
+     true},
+    {"bounded", "as commanded, with the conditioning offsets of eq. 9-11 bounded to 3 standard deviations of the "
+                "states' support",
+     [] { return paper_with(PositionIntegration::commanded, incontact::BeliefKind::segment_end, incontact::Conditioning::separate, 3); },
+     true},
+    {"no-touch-evidence", "default, but the pose-only belief (touch_evidence 0)",
+     [] { SkillOptions o; o.touch_evidence = 0; return o; }, false},
+    {"no-tempering", "default, but log Q untempered (evidence_weight 1)",
+     [] { SkillOptions o; o.evidence_weight = 1; return o; }, false},
+    {"no-measured-contact", "default, but stiffness and f* from the belief alone (measured_contact off)",
+     [] { SkillOptions o; o.measured_contact = false; return o; }, false},
+    {"no-clock", "default, but the press states' durations count down while held (contact_clock off)",
+     [] { SkillOptions o; o.contact_clock = false; return o; }, false},
+    {"no-hold", "default, but x* advances into a measured contact (hold_contact_axes off)",
+     [] { SkillOptions o; o.hold_contact_axes = false; return o; }, false},
+    {"no-mask", "default, but GMR conditions on the pushed axis (mask_pushed_axes off)",
+     [] { SkillOptions o; o.mask_pushed_axes = false; return o; }, false},
+    {"no-damping", "default, but no damping injection (contact_damping_mass 0)",
+     [] { SkillOptions o; o.contact_damping_mass = 0; return o; }, false},
+    {"measured-x", "default, but x* from the measured x (eq. 12 as pinned)",
+     [] { SkillOptions o; o.position_integration = PositionIntegration::measured; return o; }, false},
+    {"segment-end", "default, but the segment-end belief (eq. 8)",
+     [] { SkillOptions o; o.belief = incontact::BeliefKind::segment_end; return o; }, false},
+    {"unbounded", "default, but GMR offsets unbounded (conditioning_radius 0)",
+     [] { SkillOptions o; o.conditioning_radius = 0; return o; }, false},
 };
-constexpr int kVariantCount = sizeof kVariants / sizeof kVariants[0];
+// The variants a comma-separated list names (empty: those of the table), in the table's order.
+bool select_variants(const std::string& list, std::vector<const Variant*>& out, std::string& error) {
+  out.clear();
+  if (list.empty()) {
+    for (const Variant& v : kVariants)
+      if (v.in_table) out.push_back(&v);
+    return true;
+  }
+  std::string rest = list + ",";
+  for (std::size_t at = 0; at < rest.size();) {
+    const std::size_t comma = rest.find(',', at);
+    const std::string word = rest.substr(at, comma - at);
+    at = comma + 1;
+    const Variant* found = nullptr;
+    for (const Variant& v : kVariants)
+      if (word == v.name) found = &v;
+    if (found == nullptr) {
+      error = "--variants: no variant '" + word + "' (";
+      for (const Variant& v : kVariants) error += std::string(v.name) + " ";
+      error.back() = ')';
+      return false;
+    }
+    out.push_back(found);
+  }
+  return true;
+}
 
 struct Result {
   const Condition* condition;
@@ -176,6 +243,9 @@ void write_report(const std::string& path, bool button, int states, int demos, i
   f << "Success: " << (button ? "the button clicked (travel past 2.5 mm) at least once." :
                                 "the lever reached its 40 deg stop at least once.") << "\n\n";
   for (const Variant& v : kVariants) {
+    bool ran = false;
+    for (const Result& r : results) ran = ran || r.variant == &v;
+    if (!ran) continue;
     f << "## Variant `" << v.name << "`: " << v.what << "\n\n";
     f << "| condition | what is sent | position (m) | orientation (deg) | force (N) | " << (button ? "pressed" : "stop")
       << " | peak push (N) | " << (button ? "max travel (mm)" : "max angle (deg)")
@@ -206,12 +276,13 @@ void write_report(const std::string& path, bool button, int states, int demos, i
         if (std::string(r.condition->name) == c && std::string(r.variant->name) == v) return &r;
       return nullptr;
     };
-    for (const char* variant : {"paper", "commanded", "bounded"}) {
+    for (const char* variant : {"default", "paper", "commanded", "bounded"}) {
       const Result* r1 = find("1", variant);
       const Result* r2 = find("2", variant);
       const Result* r3 = find("3", variant);
       const Result* r4a = find("4a", variant);
       const Result* r4b = find("4b", variant);
+      if (!r1 || !r2 || !r3 || !r4a || !r4b) continue;
       f << "## The paper's expectations (variant `" << variant << "`)\n\n";
       f << "- conditions 1 and 2 do not press the button: " << (!r1->success && !r2->success ? "holds" : "DOES NOT HOLD")
         << " (1: " << yes_no(r1->success) << ", 2: " << yes_no(r2->success) << ")\n";
@@ -297,18 +368,20 @@ void write_report(const std::string& path, bool button, int states, int demos, i
 
 int run(int argc, char** argv) {
   // The experiment name comes first: `incontact experiment button --out DIR`.
-  std::string name;
+  std::string name, error;
   if (argc >= 2 && std::string(argv[1]).rfind("--", 0) != 0) {
     name = argv[1];
     --argc;
     ++argv;
   }
   Args args;
-  if (!args.parse(self(), argc, argv,
-                  {{"demos", true}, {"out", true}, {"model", true}, {"plots", true}, {"no-plots", false}, {"quiet", false},
-                   {"fri", false}, {"period-ms", true}, {"conditioning-radius", true}, {"covariance-prior", true},
-                   {"covariance-prior-relative", true}}))
-    return incontact::app::kExitUsage;
+  std::vector<incontact::app::OptionSpec> specs = {
+      {"demos", true},     {"out", true},        {"model", true},      {"plots", true},
+      {"no-plots", false}, {"quiet", false},     {"fri", false},       {"period-ms", true},
+      {"conditioning-radius", true}, {"covariance-prior", true}, {"covariance-prior-relative", true},
+      {"variants", true},  {"sensor-seed", true}};
+  incontact::sim_cli::add_scene_option_specs(specs);
+  if (!args.parse(self(), argc, argv, specs)) return incontact::app::kExitUsage;
   if (args.help()) return 0;
   if (name != "button" && name != "handle") return usage_error(self(), "name the experiment: button or handle");
   const bool button = name == "button";
@@ -320,6 +393,14 @@ int run(int argc, char** argv) {
   double conditioning_radius = 3.0;
   if (!args.get_double(self(), "conditioning-radius", 3.0, conditioning_radius)) return incontact::app::kExitUsage;
   if (!(conditioning_radius > 0)) return usage_error(self(), "--conditioning-radius must be positive");
+  sim::SceneChanges scene_options;
+  if (!incontact::sim_cli::parse_scene_options(self(), args, scene_options)) return incontact::app::kExitUsage;
+  long sensor_seed_arg = 1000;
+  if (!args.get_int(self(), "sensor-seed", 1000, sensor_seed_arg)) return incontact::app::kExitUsage;
+  if (sensor_seed_arg < 0) return usage_error(self(), "--sensor-seed must be >= 0");
+  const std::uint64_t sensor_seed = static_cast<std::uint64_t>(sensor_seed_arg);
+  std::vector<const Variant*> variants;
+  if (!select_variants(args.get("variants"), variants, error)) return usage_error(self(), error);
   long fri_period_ms = 10;
   if (!args.get_int(self(), "period-ms", 10, fri_period_ms)) return incontact::app::kExitUsage;
   if (fri_period_ms < 1 || fri_period_ms > 100) return usage_error(self(), "--period-ms must be 1..100 (friOpen)");
@@ -348,7 +429,6 @@ int run(int argc, char** argv) {
     return 1;
   }
   std::vector<ex::DemoTrace> demos(files.size());
-  std::string error;
   std::size_t longest = 0;
   for (std::size_t i = 0; i < files.size(); ++i) {
     if (!ex::read_demo(files[i], demos[i], error)) {
@@ -378,16 +458,14 @@ int run(int argc, char** argv) {
   const int count = button ? 5 : 1;
   std::vector<Result> results;
   double period = 0.01;
-  const int total = count * kVariantCount;
+  const int total = count * static_cast<int>(variants.size());
   int done = 0;
-  for (const Variant& v : kVariants) {
+  for (const Variant* variant : variants) {
+    const Variant& v = *variant;
     for (int c = 0; c < count; ++c) {
       const Condition& cond = conditions[c];
-      incontact::SkillOptions options;
-      options.belief = v.belief;
-      options.conditioning = v.conditioning;
-      options.position_integration = v.integration;
-      if (v.bounded) options.conditioning_radius = conditioning_radius;
+      incontact::SkillOptions options = v.options();
+      if (options.conditioning_radius > 0) options.conditioning_radius = conditioning_radius;
       auto skill = incontact::host::load_skill(model, options, error);
       if (!skill) {
         std::fprintf(stderr, "incontact experiment: %s\n", error.c_str());
@@ -396,6 +474,10 @@ int run(int argc, char** argv) {
       period = skill->period();
       sim::SimulationConfig config;
       config.scene = button ? sim::SceneConfig::button_scene(cond.z_offset) : sim::SceneConfig::handle_scene();
+      if (!scene_options.apply(config.scene, error)) return usage_error(self(), error);
+      // The same wrist sensor as the demonstrations' (noise and drift), seeded per run.
+      config.sensor = sim::TeachOptions::default_sensor();
+      config.seed = sensor_seed + static_cast<std::uint64_t>(c);
       ex::LoopSettings settings;
       settings.feed = cond.feed;
       settings.ticks = ticks;
@@ -516,12 +598,17 @@ extern const incontact::app::Command incontact_cmd_experiment = {
     "                  as its own process, this one the remote side over loopback UDP; REPORT.md\n"
     "                  compares the outcomes\n"
     "  --period-ms T   friOpen period of the FRI path, 1..100 ms (default 10)\n"
-    "  --conditioning-radius R  the variant bounded: offsets bounded to R standard deviations (default 3)\n"
+    "  --conditioning-radius R  bounded variants: offsets bounded to R standard deviations (default 3)\n"
     "  --covariance-prior NU, --covariance-prior-relative R  passed to `incontact train` (the\n"
     "                  states' breadth; docs/experiments.md, \"The covariance prior\")\n"
-    "Each condition runs in five variants: paper (segment-end belief, separate conditioning, x*\n"
-    "from the measured x), commanded (x* from the last x*), occupancy, joint and bounded (all\n"
-    "with x* from x*). Commands pass the board's limits (port/limits.hpp). See docs/experiments.md.\n",
+    "  --variants LIST comma-separated variants (default: default,paper,commanded,occupancy,joint,\n"
+    "                  bounded); the ablation's: no-touch-evidence, no-tempering, no-measured-contact,\n"
+    "                  no-clock, no-hold, no-mask, no-damping, measured-x, segment-end, unbounded\n"
+    "  --sensor-seed S seed of the F/T sensor's noise and drift in the runs (default 1000)\n"
+    INCONTACT_SCENE_OPTIONS_HELP
+    "Variant default is the library's defaults; paper the paper's form (segment-end belief,\n"
+    "separate conditioning, x* from the measured x); commanded, occupancy, joint and bounded\n"
+    "the steps between. Commands pass the board's limits (port/limits.hpp). See docs/experiments.md.\n",
     run};
 
 namespace {

@@ -7,6 +7,7 @@
 
 #include "incontact/app/args.hpp"
 #include "incontact/sim/demonstrator.hpp"
+#include "scene_options.hpp"
 
 namespace {
 
@@ -19,10 +20,11 @@ extern const Command& self();
 
 int run(int argc, char** argv) {
   Args args;
-  if (!args.parse(self(), argc, argv,
-                  {{"scene", true}, {"count", true}, {"seed", true}, {"out", true}, {"wrench", false},
-                   {"z-offset", true}, {"noise", true}}))
-    return incontact::app::kExitUsage;
+  std::vector<incontact::app::OptionSpec> specs = {{"scene", true},   {"count", true},       {"seed", true},
+                                                   {"out", true},     {"wrench", false},     {"z-offset", true},
+                                                   {"noise", true},   {"variability", true}, {"push-force", true}};
+  incontact::sim_cli::add_scene_option_specs(specs);
+  if (!args.parse(self(), argc, argv, specs)) return incontact::app::kExitUsage;
   if (args.help()) return 0;
   if (!args.require(self(), "scene") || !args.require(self(), "out")) return incontact::app::kExitUsage;
   sim::SceneKind kind;
@@ -41,7 +43,16 @@ int run(int argc, char** argv) {
 
   sim::SceneConfig scene = kind == sim::SceneKind::button ? sim::SceneConfig::button_scene(z_offset)
                                                           : sim::SceneConfig::handle_scene();
+  sim::SceneChanges changes;
+  std::string error;
+  if (!incontact::sim_cli::parse_scene_options(self(), args, changes)) return incontact::app::kExitUsage;
+  if (!changes.apply(scene, error)) return usage_error(self(), error);
   sim::TeachOptions options;
+  if (!args.get_double(self(), "variability", 1.0, options.variability) ||
+      !args.get_double(self(), "push-force", options.push_force, options.push_force))
+    return incontact::app::kExitUsage;
+  if (options.variability < 0 || options.variability > 3) return usage_error(self(), "--variability must be 0..3");
+  if (options.push_force < 5 || options.push_force > 60) return usage_error(self(), "--push-force must be 5..60 N");
   options.sensor.force_noise = noise;
   options.sensor.torque_noise = noise * (options.sensor.torque_noise / sim::TeachOptions::default_sensor().force_noise);
   const std::string out = args.get("out");
@@ -61,7 +72,6 @@ int run(int argc, char** argv) {
       ++failures;
       continue;
     }
-    std::string error;
     if (!sim::write_demonstration_csv(out + "/" + name, demo.samples, args.has("wrench"), error)) {
       std::fprintf(stderr, "incontact teach: %s\n", error.c_str());
       return 1;
@@ -84,7 +94,11 @@ extern const incontact::app::Command incontact_cmd_teach = {
     "  --seed S        seed of the per-demonstration variations and sensor noise (default 1)\n"
     "  --wrench        also record torques tx,ty,tz (the 6-wrench extension)\n"
     "  --z-offset M    move the button along z by M metres (default 0)\n"
-    "  --noise N       F/T force noise standard deviation in N (default 0.05)\n"
+    "  --noise N       F/T force noise standard deviation in N (default 0.15; drift 0.2 N, 5 s)\n"
+    "  --variability V scales every variation of the demonstrator's model (default 1: a person's;\n"
+    "                  docs/simulator.md, \"The demonstrator's variability\")\n"
+    "  --push-force N  the button press the person builds up and holds (default 22.5 N, +-20 %)\n"
+    INCONTACT_SCENE_OPTIONS_HELP
     "Prints per demonstration whether the task succeeded; exit code 1 if any failed.\n",
     run};
 

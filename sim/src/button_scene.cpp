@@ -6,13 +6,20 @@ namespace incontact::sim {
 
 namespace {
 
+constexpr double kPenShaft = 0.02;  // m, the pen's straight part above its round tip
+
 class ButtonBodies final : public SceneBodies {
  public:
   explicit ButtonBodies(const ButtonParams& button) : b_(button) {}
 
+  // The pen: a capsule along the tool axis whose lower hemisphere is centred at the TCP.
+  void add_tool_geoms(dSpaceID space, const PlaceToolGeom& place, double tip_radius) const override {
+    place(dCreateCapsule(space, tip_radius, kPenShaft), Vec3(0, 0, 0.5 * kPenShaft), Mat3::Identity());
+  }
+
   void build(dWorldID world, dSpaceID space) override {
-    create_box(world, space, b_.cap_mass, Vec3(b_.cap_size, b_.cap_size, b_.cap_height),
-               b_.top() - Vec3(0, 0, 0.5 * b_.cap_height));
+    create_cylinder(world, space, b_.cap_mass, b_.cap_radius, b_.cap_height, 3,
+                    b_.top() - Vec3(0, 0, 0.5 * b_.cap_height));
     joint_ = dJointCreateSlider(world, nullptr);
     dJointAttach(joint_, body_, nullptr);
     dJointSetSliderAxis(joint_, 0, 0, -1);

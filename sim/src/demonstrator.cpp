@@ -27,6 +27,7 @@ double min_jerk(double u) {
 struct Hand {
   double k = 1000.0, d = 80.0;  // N/m, N s/m
   double kr = 30.0, dr = 2.0;   // Nm/rad, Nm s/rad
+  double press = -1;            // N >= 0: pushes down with this force (damped), not its z spring
   Vec6 wrench(const Simulation& sim, const Vec3& target, const Vec3& target_vel,
               const Eigen::Quaterniond& orient) const {
     const Pose<double> p = sim.tcp_pose();
@@ -35,28 +36,37 @@ struct Hand {
     Vec6 w;
     w.head<3>() = k * (target - p.position) + d * (target_vel - v.head<3>());
     w.tail<3>() = kr * rotation_error(orient, Eigen::Quaterniond(q[0], q[1], q[2], q[3])) - dr * v.tail<3>();
+    if (press >= 0) w(2) = -press - d * v(2);
     return w;
   }
 };
 
+// How one demonstration differs from the next: a person's kinesthetic teaching
+// (docs/simulator.md, "The demonstrator's variability"); every half-range below is scaled by
+// TeachOptions::variability.
 struct Variation {
-  std::array<double, 9> timing;  // per-phase factors in [0.8, 1.2]
-  double force;                  // in [0.8, 1.2]
-  Vec3 offset;                   // contact point offset
-  double bulge;                  // lateral bulge of the approach, m
-  Eigen::Quaterniond tilt;
+  double tempo;                  // the whole demonstration's time scale, 1 +- 0.15
+  std::array<double, 9> timing;  // per-phase time factors, 1 +- 0.15
+  double force;                  // push force (button) / depth (handle) factor, 1 +- 0.2
+  Vec3 offset;                   // contact point offset, +-2 mm in x and y (narrow near contact)
+  Vec3 via;                      // free-space detour at mid-approach: +-1.5 cm x, y; +-0.8 cm z
+  double bulge;                  // lateral bulge of the handle's approach, +-4 mm
+  Eigen::Quaterniond tilt;       // +-2 degrees about x and y
 };
 
-Variation draw(std::uint64_t seed, int index) {
+Variation draw(std::uint64_t seed, int index, double scale) {
   Random r(seed * 0x9e3779b97f4a7c15ULL + static_cast<std::uint64_t>(index) * 0xd1b54a32d192ed03ULL + 1);
+  auto around = [&](double centre, double half) { return centre + scale * r.uniform(-half, half); };
   Variation v;
-  for (int i = 0; i < 7; ++i) v.timing[i] = r.uniform(0.8, 1.2);
-  v.force = r.uniform(0.8, 1.2);
-  v.offset = Vec3(r.uniform(-0.003, 0.003), r.uniform(-0.003, 0.003), 0);
-  v.bulge = r.uniform(-0.004, 0.004);
-  double ax = r.uniform(-1.0, 1.0) * kPi / 180, ay = r.uniform(-1.0, 1.0) * kPi / 180;
+  for (int i = 0; i < 7; ++i) v.timing[i] = around(1.0, 0.15);
+  v.force = around(1.0, 0.2);
+  v.offset = Vec3(around(0, 0.002), around(0, 0.002), 0);
+  v.bulge = around(0, 0.004);
+  const double ax = around(0, 2.0) * kPi / 180, ay = around(0, 2.0) * kPi / 180;
   v.tilt = turn_about(Vec3::UnitX(), ax) * turn_about(Vec3::UnitY(), ay);
-  for (int i = 7; i < 9; ++i) v.timing[i] = r.uniform(0.8, 1.2);  // drawn last: the button's draws stay
+  for (int i = 7; i < 9; ++i) v.timing[i] = around(1.0, 0.15);
+  v.tempo = around(1.0, 0.15);
+  v.via = Vec3(around(0, 0.015), around(0, 0.015), around(0, 0.008));
   return v;
 }
 
@@ -103,47 +113,72 @@ struct Outcome {
   std::string detail;
 };
 
+// The person's press (docs/simulator.md, "The demonstrator"): a minimum-jerk approach with a
+// free-space detour to 5 mm above the cap, a descent at 2 cm/s until the cap pushes back, then
+// a press built up to push_force over 1 s (the cap travels, clicks and stops), held 1.6 s,
+// relaxed over 0.4 s, and a retreat to the start.
 Outcome press_button(Simulation& sim, const SceneConfig& scene, const Variation& v, const TeachOptions& opt,
                      Demonstration& demo) {
   const Vec3 start = sim.tcp_pose().position;
-  const Vec3 above = scene.button.top() + Vec3(0, 0, scene.pen.tip_radius + 0.004) + v.offset;
-  const double t_dwell = 0.5 * v.timing[0], t_approach = 1.6 * v.timing[1];
-  const double press_speed = 0.012 * v.force;  // m/s of the hand target
-  const double t_hold = 0.3 * v.timing[2], t_retreat = 1.5 * v.timing[3], t_end = 0.4 * v.timing[4];
+  const Vec3 above = scene.button.top() + Vec3(0, 0, scene.pen.tip_radius + 0.005) + v.offset;
+  auto phase = [&](double seconds, int i) { return seconds * v.tempo * v.timing[i]; };
+  const double t_dwell = phase(0.5, 0), t_approach = phase(2.6, 1);
+  const double touch_speed = 0.02 / (v.tempo * v.timing[2]);  // m/s of the hand's target
+  const double t_build = phase(1.0, 3), t_hold = phase(1.6, 4), t_relax = phase(0.4, 4);
+  const double t_retreat = phase(1.6, 5), t_end = phase(0.5, 6);
+  const double push = opt.push_force * v.force;
+  const double t_press_start = t_dwell + t_approach;
   const Eigen::Quaterniond orient = v.tilt;
-  double t_click = -1, t_press_start = t_dwell + t_approach;
-  Vec3 press_target = above, retreat_from = above;
   Hand hand;
+  enum class Step { approach, descend, press, retreat } step = Step::approach;
+  double t_step = 0, z_target = above.z(), z_touch = above.z(), f_touch = 0;
+  Vec3 retreat_from = above;
   auto script = [&](double t, Vec3& target, Eigen::Quaterniond& q) {
     q = orient;
     if (t < t_dwell) {
       target = start;
       return true;
     }
-    if (t < t_press_start) {
-      double u = (t - t_dwell) / t_approach;
-      target = start + min_jerk(u) * (above - start) + Vec3(0, v.bulge * std::sin(kPi * u), 0);
-      return true;
-    }
-    if (t_click < 0) {
-      if (sim.scene_state().click_count > 0) {
-        t_click = t;
-        retreat_from = press_target;
-      } else {
-        press_target = above - Vec3(0, 0, press_speed * (t - t_press_start));
-        target = press_target;
-        return t - t_press_start < 6.0;  // gives up after 6 s
+    if (step == Step::approach) {
+      if (t < t_press_start) {
+        const double u = (t - t_dwell) / t_approach;
+        target = start + min_jerk(u) * (above - start) + std::sin(kPi * u) * v.via;
+        return true;
       }
+      step = Step::descend;
     }
-    if (t < t_click + t_hold) {
-      target = retreat_from;
-      return true;
+    if (step == Step::descend) {
+      z_target -= touch_speed * sim.dt();
+      target = Vec3(above.x(), above.y(), z_target);
+      if (sim.contact_force_on_tool().z() > 1.0) {  // the cap pushes back: the person feels the touch
+        step = Step::press;
+        t_step = t;
+        z_touch = sim.tcp_pose().position.z();
+        f_touch = hand.k * (z_touch - z_target);
+      }
+      return t - t_press_start < 8.0;  // gives up after 8 s
     }
-    double u = (t - t_click - t_hold) / t_retreat;
+    if (step == Step::press) {
+      const double u = t - t_step;
+      double f = push;
+      if (u < t_build) {
+        f = f_touch + (push - f_touch) * min_jerk(u / t_build);
+      } else if (u > t_build + t_hold) {
+        f = push * (1 - min_jerk((u - t_build - t_hold) / t_relax));
+      }
+      hand.press = f;
+      target = Vec3(above.x(), above.y(), z_touch);
+      if (u < t_build + t_hold + t_relax) return true;
+      hand.press = -1;
+      step = Step::retreat;
+      t_step = t;
+      retreat_from = sim.tcp_pose().position;
+    }
+    const double u = (t - t_step) / t_retreat;
     target = retreat_from + min_jerk(u) * (start + v.offset - retreat_from);
-    return t < t_click + t_hold + t_retreat + t_end;
+    return t < t_step + t_retreat + t_end;
   };
-  run(sim, opt, hand, script, demo, 30.0);
+  run(sim, opt, hand, script, demo, 40.0);
   const SceneState& st = sim.scene_state();
   Outcome out;
   out.success = demo.error.empty() && st.click_count >= 1 && !st.clicked;
@@ -233,7 +268,7 @@ Demonstration demonstrate(const SceneConfig& scene, std::uint64_t seed, int inde
   cfg.physics = options.physics;
   cfg.sensor = options.sensor;
   cfg.seed = seed * 0xbf58476d1ce4e5b9ULL + static_cast<std::uint64_t>(index) + 7;
-  const Variation v = draw(seed, index);
+  const Variation v = draw(seed, index, options.variability);
   Simulation sim(cfg);
   Demonstration demo;
   if (!sim.ok()) {

@@ -12,7 +12,8 @@ class HandleBodies final : public SceneBodies {
   HandleBodies(const HandleParams& handle, const HookParams& hook, double pad_radius)
       : h_(handle), hook_(hook), pad_radius_(pad_radius) {}
 
-  void add_tool_geoms(dSpaceID space, const PlaceToolGeom& place) const override {
+  void add_tool_geoms(dSpaceID space, const PlaceToolGeom& place, double tip_radius) const override {
+    SceneBodies::add_tool_geoms(space, place, tip_radius);
     const double z = hook_.finger_z(pad_radius_);
     const Mat3 along_x = Eigen::AngleAxisd(0.5 * 3.14159265358979323846, Vec3::UnitY()).toRotationMatrix();
     place(dCreateCapsule(space, hook_.finger_radius, hook_.finger_to - hook_.finger_from),
@@ -21,8 +22,8 @@ class HandleBodies final : public SceneBodies {
   }
 
   void build(dWorldID world, dSpaceID space) override {
-    create_box(world, space, h_.mass, Vec3(h_.width, h_.length, h_.thickness),
-               h_.hinge() + Vec3(0, 0.5 * h_.length, 0));
+    // The lever's grip: a round bar along y (its diameter the lever's thickness).
+    create_cylinder(world, space, h_.mass, 0.5 * h_.thickness, h_.length, 2, h_.hinge() + Vec3(0, 0.5 * h_.length, 0));
     joint_ = dJointCreateHinge(world, nullptr);
     dJointAttach(joint_, body_, nullptr);
     const Vec3 p = h_.hinge();

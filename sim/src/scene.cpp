@@ -1,5 +1,8 @@
 #include "incontact/sim/scene.hpp"
 
+#include <cmath>
+
+
 namespace incontact::sim {
 
 double ButtonParams::spring_force(double s) const {
@@ -18,9 +21,43 @@ SceneConfig SceneConfig::button_scene(double z_offset) {
   return c;
 }
 
+bool SceneChanges::apply(SceneConfig& scene, std::string& error) const {
+  ButtonParams& b = scene.button;
+  b.z_offset += button_offset;
+  if (!std::isnan(button_stiffness)) {
+    if (!(button_stiffness > 0)) return error = "the button's stiffness must be > 0 N/m", false;
+    const double click = b.click_force();
+    b.stiffness = button_stiffness;
+    if (std::isnan(click_force)) b.click_travel = (click - b.preload) / b.stiffness;  // the click force stays
+  }
+  if (!std::isnan(click_force)) {
+    if (!(click_force > b.preload)) return error = "the click force must exceed the preload (" + std::to_string(b.preload) + " N)", false;
+    b.click_travel = (click_force - b.preload) / b.stiffness;
+  }
+  b.snap_end_travel = b.click_travel + 0.001;
+  if (!std::isnan(button_travel)) b.stop_travel = button_travel;
+  else b.stop_travel = b.snap_end_travel + 0.002;
+  if (!(b.stop_travel >= b.snap_end_travel)) {
+    return error = "the button's travel must reach past its click (" + std::to_string(b.snap_end_travel) + " m)", false;
+  }
+  b.release_travel = 0.25 * b.click_travel;
+  HandleParams& h = scene.handle;
+  if (!std::isnan(lever_torque)) {
+    if (!(lever_torque > 0)) return error = "the lever's return torque must be > 0 Nm", false;
+    h.preload = lever_torque;
+  }
+  if (!std::isnan(lever_stop)) {
+    if (!(lever_stop > 0.05 && lever_stop < 1.4)) return error = "the lever's stop must be 0.05..1.4 rad", false;
+    h.stop_angle = lever_stop;
+  }
+  return true;
+}
+
 SceneConfig SceneConfig::handle_scene() {
   SceneConfig c;
   c.kind = SceneKind::handle;
+  c.contact_kp = 2e5;  // the finger pad
+  c.contact_kd = 400.0;
   return c;
 }
 

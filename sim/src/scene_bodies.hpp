@@ -19,8 +19,8 @@ class SceneBodies {
   using PlaceToolGeom = std::function<void(dGeomID geom, const Vec3& position, const Mat3& rotation)>;
 
   virtual ~SceneBodies() = default;
-  // The tool's geoms besides its tip (the hand's hook), created in `space`; none by default.
-  virtual void add_tool_geoms(dSpaceID space, const PlaceToolGeom& place) const;
+  // The tool's geoms, created in `space`: by default a sphere of tip_radius at the TCP.
+  virtual void add_tool_geoms(dSpaceID space, const PlaceToolGeom& place, double tip_radius) const;
   // Creates the part: its body (weight compensated), geom and joint to the world.
   virtual void build(dWorldID world, dSpaceID space) = 0;
   // The part's spring and damper, before each step.
@@ -32,8 +32,10 @@ class SceneBodies {
   dGeomID geom() const { return geom_; }
 
  protected:
-  // The part as a box of `mass` and `size` centred at `centre`: its body and geom.
-  void create_box(dWorldID world, dSpaceID space, double mass, const Vec3& size, const Vec3& centre);
+  // The part as a cylinder (round, collided through libccd) of `mass`, `radius` and `length`
+  // centred at `centre`, its axis along the world's `axis` (1 = x, 2 = y, 3 = z): body and geom.
+  void create_cylinder(dWorldID world, dSpaceID space, double mass, double radius, double length, int axis,
+                       const Vec3& centre);
 
   dBodyID body_ = nullptr;
   dGeomID geom_ = nullptr;

@@ -170,8 +170,7 @@ void Simulation::build() {
     dGeomSetOffsetRotation(g, r);
     o.tool_geom[o.n_tool_geoms++] = g;
   };
-  add_tool_geom(dCreateSphere(o.space, tip_radius), Vec3::Zero(), Mat3::Identity());
-  o.scene->add_tool_geoms(o.space, add_tool_geom);
+  o.scene->add_tool_geoms(o.space, add_tool_geom, tip_radius);
   o.scene->build(o.world, o.space);
 
   // Move the arm to the scene's start posture.
@@ -392,8 +391,14 @@ void Simulation::read_feedback() {
     double sigma = i < 3 ? ss.force_noise : ss.torque_noise;
     if (sigma > 0) raw[i] += sigma * rng.normal();
   }
+  // The slow bias drift: an Ornstein-Uhlenbeck step per axis.
+  const double h = config_.physics.dt;
+  for (int i = 0; i < 6; ++i) {
+    const double sd = i < 3 ? ss.force_drift : ss.torque_drift;
+    if (sd > 0) drift_[i] += -drift_[i] * h / ss.drift_time + sd * std::sqrt(2.0 * h / ss.drift_time) * rng.normal();
+  }
   rng_state_ = rng.next();
-  ft_raw_ = raw + ss.bias;
+  ft_raw_ = raw + ss.bias + drift_;
 }
 
 Vec6 Simulation::ft_compensated() const {

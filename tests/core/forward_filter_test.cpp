@@ -158,6 +158,35 @@ TEST(ForwardFilter, RefusesAStepWhenNoMassIsLeftAndKeepsItsState) {
   EXPECT_FALSE(f.update(c.prepared, lq, InitialSegment::standard));
 }
 
+// The contact clock (an extension, docs/method.md): a state held at rate 0 keeps its whole
+// occupancy for longer than t_max, as the arm resting on the cap keeps the press state; at
+// rate 1 update() is the plain filter, bit for bit; at rate 1/2 the state lasts about twice
+// as long.
+TEST(ForwardFilter, TheBeliefWaitsWhileTheStateIsHeld) {
+  auto c = make_case<D5>(5, 15, 20);
+  c.prepared.initial.setZero();
+  c.prepared.initial(0) = 1.0;
+  const Vec<double, 5> lq = Vec<double, 5>::Zero();
+  auto occupancy_of_0_after = [&](double rate, int steps, bool pass_clock) {
+    ForwardFilter<D5> f;
+    f.reset();
+    Vec<double, 5> clock = Vec<double, 5>::Ones();
+    clock(0) = rate;
+    for (int t = 0; t < steps; ++t) EXPECT_TRUE(f.update(c.prepared, lq, InitialSegment::standard, pass_clock ? &clock : nullptr));
+    Vec<double, 5> h = Vec<double, 5>::Zero();
+    EXPECT_TRUE(f.belief(BeliefKind::occupancy, h));
+    return h(0);
+  };
+  const int beyond = 2 * c.prepared.t_max;
+  EXPECT_LT(occupancy_of_0_after(1.0, beyond, true), 1e-12);  // every segment of 0 has ended
+  EXPECT_DOUBLE_EQ(occupancy_of_0_after(0.0, beyond, true), 1.0);  // held: it waits
+  for (int t : {3, 9, 14}) EXPECT_EQ(occupancy_of_0_after(1.0, t, true), occupancy_of_0_after(1.0, t, false));
+  const double half = occupancy_of_0_after(0.5, c.prepared.t_max, true);
+  EXPECT_GT(half, occupancy_of_0_after(1.0, c.prepared.t_max, true));
+  EXPECT_GT(half, 0.01);
+  EXPECT_LT(half, 1.0);
+}
+
 }  // namespace
 }  // namespace incontact
 

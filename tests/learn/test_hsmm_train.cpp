@@ -5,6 +5,8 @@
 #include <cmath>
 #include <memory>
 
+#include <Eigen/Eigenvalues>
+
 #include "incontact/learn/hsmm_train.hpp"
 #include "synthetic.hpp"
 
@@ -108,6 +110,10 @@ TrainOptions options_for(int states, DurationMode mode, test::ProgressLog* log) 
   o.durations = mode;
   o.max_iterations = 100;
   o.tolerance = 1e-9;
+  // The unconstrained estimator (the known HSMMs' spreads are unit-free): the floors and the
+  // duration cap have tests of their own (CovarianceFloors.*).
+  o.floor = CovarianceFloor::none();
+  o.duration_limits.relative_sd_max = 1e300;
   if (log) {
     o.progress = &test::ProgressLog::record;
     o.progress_context = log;
@@ -142,6 +148,40 @@ TEST(HsmmTrain, RecoversKnownLeftToRightHsmm) {
 }
 
 // t_max of eq. 3 with gamma = 2.
+// Every M-step covariance respects Sigma >= diag(floor^2): in the floor-whitened space no
+// eigenvalue is below 1. Without the floors the same data give states narrower than them.
+TEST(CovarianceFloors, EveryStateRespectsThem) {
+  const Truth truth = test::make_left_to_right<kDim, kMaxStates>(4, 21, 6.0, 40.0, 4.0);
+  auto data = draw(truth, 8, 22);
+  for (const bool floors : {false, true}) {
+    TrainOptions o = options_for(4, DurationMode::em, nullptr);
+    if (floors) {
+      o.floor = CovarianceFloor{0.12, 0.09, 0.11, 0.08, 0.15, 0.1};  // above every true spread (0.05-0.1)
+      o.duration_limits.relative_sd_max = 0.05;
+    }
+    auto trainer = std::make_unique<TrainerT>();
+    auto skill = std::make_unique<Skill>();
+    ASSERT_TRUE(trainer->train(data->list, o, *skill).ok());
+    double lowest = 1e300, widest_duration = 0;
+    for (int i = 0; i < 4; ++i) {
+      Vec<double, kDim> f;
+      for (int k = 0; k < kDim; ++k) {
+        f(k) = k < 3 ? 0.12 : k < 6 ? 0.09 : k < 10 ? 0.11 : k < 14 ? 0.08 : 0.15;
+      }
+      const Mat<double, kDim, kDim> w = f.cwiseInverse().asDiagonal() * skill->hsmm.covariance[i] * f.cwiseInverse().asDiagonal();
+      lowest = std::min(lowest, Eigen::SelfAdjointEigenSolver<Mat<double, kDim, kDim>>(w).eigenvalues().minCoeff());
+      widest_duration = std::max(widest_duration, std::sqrt(skill->hsmm.duration_variance(i)) / skill->hsmm.duration_mean(i));
+    }
+    if (floors) {
+      EXPECT_GE(lowest, 1 - 1e-9);
+      EXPECT_LE(widest_duration, 0.05 + 1e-12);
+    } else {
+      EXPECT_LT(lowest, 0.5);  // the data alone: narrower than the floors
+      EXPECT_GT(widest_duration, 0.05);
+    }
+  }
+}
+
 TEST(HsmmTrain, TMaxFromEquation3) {
   const Truth truth = test::make_left_to_right<kDim, kMaxStates>(4, 31, 6.0, 30.0, 3.0);
   auto data = draw(truth, 3, 32);

@@ -4,6 +4,7 @@ if(NOT TARGET incontact_sim)
 endif()
 incontact_add_test(test_sim_physics SOURCES test_sim_physics.cpp LIBS incontact_sim LABELS sim)
 incontact_add_test(test_sim_safety SOURCES test_sim_safety.cpp LIBS incontact_sim LABELS sim)
+incontact_add_test(test_sim_demonstrator SOURCES test_sim_demonstrator.cpp LIBS incontact_sim LABELS sim)
 incontact_add_test(test_sim_reproduction SOURCES test_sim_reproduction.cpp LIBS incontact_sim LABELS "sim;slow")
 
 if(INCONTACT_BUILD_BENCH)

@@ -66,7 +66,7 @@ TEST(SimPhysics, HeldPressForceEqualsFeedForwardMinusStiffnessTimesOffset) {
   Simulation sim(cfg);
   ASSERT_TRUE(sim.ok());
   const double top = cfg.scene.button.top().z() + cfg.scene.pen.tip_radius;
-  const double kz = 300.0, fz = -18.0, z_cmd = top - 0.006;
+  const double kz = 300.0, fz = -18.0, z_cmd = top - cfg.scene.button.stop_travel - 0.006;
   press(sim, z_cmd, fz, kz, 6000);
   ASSERT_TRUE(sim.ok()) << sim.error();
   EXPECT_NEAR(sim.scene_state().button_travel, cfg.scene.button.stop_travel, 2e-4);  // at the stop
@@ -75,6 +75,36 @@ TEST(SimPhysics, HeldPressForceEqualsFeedForwardMinusStiffnessTimesOffset) {
   EXPECT_LT(expected, -15.0);  // a real press, not a touch
   EXPECT_NEAR(sim.tool_wrench()[2], expected, 0.1);
   EXPECT_NEAR(-sim.contact_force_on_tool().z(), expected, 0.1);
+}
+
+// The round cap (a cylinder, collided with the pen's capsule through libccd): resting on it
+// with 5 N, the contact force is along the cap's normal (+z on the tool), the tip sinks by
+// force / contact stiffness, and the tool stays still.
+TEST(SimScene, TheRoundCapsContactIsNormalAsDeepAsItsStiffnessAndStill) {
+  SimulationConfig cfg;
+  Simulation sim(cfg);
+  ASSERT_TRUE(sim.ok());
+  const ButtonParams& b = cfg.scene.button;
+  const double top = b.top().z() + cfg.scene.pen.tip_radius;
+  press(sim, top - 0.002, -5.0, 0.0, 4000);  // k_z = 0: the feed-forward 5 N alone
+  ASSERT_TRUE(sim.ok()) << sim.error();
+  double z_sum = 0, z_sq = 0, f_sum = 0, f_sq = 0;
+  const int n = 500;
+  for (int i = 0; i < n; ++i) {
+    sim.step();
+    const double z = sim.tcp_pose().position.z(), f = sim.contact_force_on_tool().z();
+    z_sum += z, z_sq += z * z, f_sum += f, f_sq += f * f;
+  }
+  const double z_mean = z_sum / n, f_mean = f_sum / n;
+  const Vec3 f = sim.contact_force_on_tool();
+  EXPECT_NEAR(f_mean, 5.0, 0.2);
+  EXPECT_LT(std::hypot(f.x(), f.y()), 0.02 * f.z());  // along the normal
+  const double travel = sim.scene_state().button_travel;
+  EXPECT_NEAR(travel, (5.0 - b.preload) / b.stiffness, 2e-4);  // the spring carries the push
+  const double depth = (b.top().z() - travel) - (z_mean - cfg.scene.pen.tip_radius);
+  EXPECT_NEAR(depth, 5.0 / cfg.scene.contact_kp, 0.3 * 5.0 / cfg.scene.contact_kp);
+  EXPECT_LT(std::sqrt(std::max(0.0, z_sq / n - z_mean * z_mean)), 2e-6);  // no jitter at rest
+  EXPECT_LT(std::sqrt(std::max(0.0, f_sq / n - f_mean * f_mean)), 0.05);
 }
 
 TEST(SimPhysics, SensorReadingEqualsTheSummedContactForces) {

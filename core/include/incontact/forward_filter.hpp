@@ -48,7 +48,8 @@ class ForwardFilter {
   // Advances one step with the pose log-likelihoods log Q_i(t). Returns false, changing
   // nothing, when the pose is impossible under every reachable state (the normaliser
   // vanishes): the caller treats that as lost track.
-  bool update(const PreparedModel<Spec>& p, const Vec<Scalar, N>& log_q, InitialSegment initial) {
+  bool update(const PreparedModel<Spec>& p, const Vec<Scalar, N>& log_q, InitialSegment initial,
+              const Vec<Scalar, N>* clock = nullptr) {
     const bool first = steps_ == 0;
     Vec<Scalar, N> entry;  // b_i: a segment of i starts now
     if (first) {
@@ -85,7 +86,13 @@ class ForwardFilter {
         carried_(i) = Scalar(0);
       }
     } else {
-      for (int i = 0; i < N; ++i) shift_state(p, i, q_scaled(i) / total, entry(i));
+      for (int i = 0; i < N; ++i) {
+        if (clock != nullptr && (*clock)(i) < Scalar(1)) {
+          wait_state(p, i, q_scaled(i) / total, entry(i), (*clock)(i));
+        } else {
+          shift_state(p, i, q_scaled(i) / total, entry(i));
+        }
+      }
     }
     ++steps_;
     return true;
@@ -140,6 +147,27 @@ class ForwardFilter {
     m0 += r[t_max - 1];
     alpha_(i) = r[0];
     carried_(i) = (m0 + m1) + (m2 + m3);
+  }
+
+  // As shift_state, but the segment in progress advances with probability `rate` and waits
+  // (its residual duration does not count down) otherwise: the belief waits in a state whose
+  // progress is held (an extension, docs/method.md).
+  void wait_state(const PreparedModel<Spec>& p, int i, Scalar scale, Scalar b, Scalar rate) {
+    const int t_max = p.t_max;
+    Scalar* r = residual_.col(i).data();
+    const Scalar* pmf = p.duration_pmf.col(i).data();
+    const Scalar hold = Scalar(1) - rate;
+    Scalar carried = Scalar(0);
+    // r[0] (ends now) from segments with residual 1 that advanced; the rest advance or wait.
+    const Scalar r1 = t_max > 1 ? r[1] : Scalar(0);
+    r[0] = scale * (b * pmf[0] + rate * r1);
+    for (int k = 1; k < t_max; ++k) {
+      const Scalar next = k + 1 < t_max ? r[k + 1] : Scalar(0);
+      r[k] = scale * (b * pmf[k] + rate * next + hold * r[k]);
+      carried += r[k];
+    }
+    alpha_(i) = r[0];
+    carried_(i) = carried;
   }
 
   Mat<Scalar, TMax, N> residual_;

@@ -29,7 +29,8 @@ template <class Spec>
 GmrOutput<Spec> regress(const PreparedModel<Spec>& p, const Vec<typename Spec::Scalar, Spec::N>& h,
                         const Vec<typename Spec::Scalar, kPoseDim>& pose, Conditioning conditioning,
                         typename Spec::Scalar offset_radius,
-                        const Vec<typename Spec::Scalar, Spec::N>& mahalanobis_squared) {
+                        const Vec<typename Spec::Scalar, Spec::N>& mahalanobis_squared,
+                        const Mat<typename Spec::Scalar, Spec::ForceDim, Spec::N>* pushed = nullptr) {
   using Scalar = typename Spec::Scalar;
   GmrOutput<Spec> out;
   out.velocity.setZero();
@@ -40,6 +41,9 @@ GmrOutput<Spec> regress(const PreparedModel<Spec>& p, const Vec<typename Spec::S
     if (offset_radius > Scalar(0)) {
       const Scalar d2 = mahalanobis_squared(i);
       if (d2 > offset_radius * offset_radius) dz *= offset_radius / std::sqrt(d2);
+    }
+    if (pushed != nullptr) {  // where a state pushes, the position along the push is not an input
+      for (int a = 0; a < 3 && a < Spec::ForceDim; ++a) dz(a) *= Scalar(1) - (*pushed)(a, i);
     }
     const Vec<Scalar, 3> dx = dz.template head<3>();
     const Vec<Scalar, 4> dq = dz.template tail<4>();

@@ -29,4 +29,40 @@ PoseLikelihood<Spec> pose_likelihood(const PreparedModel<Spec>& p, const Vec<typ
   return out;
 }
 
+// log Q_i with measured contact g (per force axis, touch_function of the measured force) as
+// evidence (docs/method.md, "Measured contact", an extension): the touch a state expects (tau)
+// is seen with error rate epsilon, and along the axes the state pushes, the position is the
+// push's doing: its whitened residual counts with weight 1 - tau g (the pushed axes are
+// ordered last in touch_pose_cholesky, so their residual is conditional on the others).
+template <class Spec>
+Vec<typename Spec::Scalar, Spec::N> touch_log_likelihood(const PreparedModel<Spec>& p,
+                                                         const Vec<typename Spec::Scalar, kPoseDim>& pose,
+                                                         const Vec<typename Spec::Scalar, Spec::ForceDim>& g,
+                                                         typename Spec::Scalar epsilon) {
+  using Scalar = typename Spec::Scalar;
+  Vec<Scalar, Spec::N> log_q;
+  for (int i = 0; i < Spec::N; ++i) {
+    int order[kPoseDim];
+    touch_pose_order(p, i, order);
+    const auto& l = p.touch_pose_cholesky[i];  // inverse diagonal
+    Scalar y[kPoseDim];
+    Scalar m2 = Scalar(0);
+    for (int r = 0; r < kPoseDim; ++r) {
+      const int k = order[r];
+      Scalar v = pose(k) - p.pose_mean(k, i);
+      for (int c = 0; c < r; ++c) v -= l(r, c) * y[c];
+      y[r] = v * l(r, r);
+      const Scalar w = pushes_along(p, k, i) ? Scalar(1) - p.touch_expectation(k, i) * g(k) : Scalar(1);
+      m2 += w * y[r] * y[r];
+    }
+    Scalar touch = Scalar(0);
+    for (int a = 0; a < Spec::ForceDim; ++a) {
+      const Scalar tau = p.touch_expectation(a, i);
+      touch += std::log(epsilon + (Scalar(1) - Scalar(2) * epsilon) * (g(a) * tau + (Scalar(1) - g(a)) * (Scalar(1) - tau)));
+    }
+    log_q(i) = p.pose_log_normaliser(i) - Scalar(0.5) * m2 + touch;
+  }
+  return log_q;
+}
+
 }  // namespace incontact

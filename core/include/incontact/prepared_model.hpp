@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <cmath>
 
 #include "incontact/linalg.hpp"
@@ -55,11 +56,46 @@ struct PreparedModel {
   Mat<Scalar, TMax, N> duration_pmf;
 
   Mat<Scalar, F, N> contact_probability;  // eta (eq. 19)
+  // Contact evidence (docs/method.md, "Measured contact"). touch_scale: per force axis the
+  // force spread of the quietest state (free space: sensor noise and drift). tau (touch
+  // expectation): each state's mean force through touch_function. Onset: tau of the state times
+  // 1 - tau of the state it is mostly entered from. touch_pose_cholesky: the pose marginal with
+  // the axes the state pushes along (pushes_along) ordered last (touch_pose_order).
+  Vec<Scalar, F> touch_scale;
+  Mat<Scalar, F, N> touch_expectation;
+  Mat<Scalar, F, N> touch_onset;
+  std::array<Mat<Scalar, kPoseDim, kPoseDim>, N> touch_pose_cholesky;
   Vec<Scalar, 6> stiffness_min;
   Vec<Scalar, 6> stiffness_max;
   Vec<Scalar, 6> damping;
   Vec<Scalar, 4> hemisphere;  // reference quaternion of the demonstrations (docs/method.md, Data)
 };
+
+// Measured touch along one axis: 0 below 3 free-space spreads, 1 beyond 6, smooth between.
+template <typename Scalar>
+Scalar touch_function(Scalar scale, Scalar abs_force) {
+  Scalar u = (abs_force - Scalar(3) * scale) / (Scalar(3) * scale);
+  u = u < Scalar(0) ? Scalar(0) : (u > Scalar(1) ? Scalar(1) : u);
+  return u * u * (Scalar(3) - Scalar(2) * u);
+}
+
+// Whether state i pushes along pose axis k (a position axis with a touch expectation > 1/2).
+template <class Spec>
+bool pushes_along(const PreparedModel<Spec>& p, int k, int i) {
+  return k < 3 && k < Spec::ForceDim && p.touch_expectation(k, i) > typename Spec::Scalar(0.5);
+}
+
+// The pose axes of state i with those it pushes along last.
+template <class Spec>
+void touch_pose_order(const PreparedModel<Spec>& p, int i, int (&order)[kPoseDim]) {
+  int n = 0;
+  for (int k = 0; k < kPoseDim; ++k) {
+    if (!pushes_along(p, k, i)) order[n++] = k;
+  }
+  for (int k = 0; k < kPoseDim; ++k) {
+    if (pushes_along(p, k, i)) order[n++] = k;
+  }
+}
 
 // Validates a model: finite values, probabilities, zero-diagonal stochastic transitions (a row
 // of zeros marks a final state), symmetric positive-definite covariances, t_max within the
@@ -127,6 +163,48 @@ ModelCheck check_model(const Model<Spec>& m) {
     if (m.damping(a) < Scalar(0)) return {ModelError::damping_negative, a};
   }
   return {};
+}
+
+// The contact-evidence constants of p from m (after p's transitions).
+template <class Spec>
+void prepare_touch(const Model<Spec>& m, PreparedModel<Spec>& p) {
+  using Scalar = typename Spec::Scalar;
+  using L = typename Spec::Layout;
+  constexpr int N = Spec::N;
+  constexpr int F = Spec::ForceDim;
+  for (int a = 0; a < F; ++a) {
+    Scalar quiet = std::numeric_limits<Scalar>::infinity();
+    for (int i = 0; i < N; ++i) {
+      const Scalar v = m.covariance[i](L::force + a, L::force + a);
+      if (v < quiet) quiet = v;
+    }
+    p.touch_scale(a) = std::sqrt(quiet);
+  }
+  for (int i = 0; i < N; ++i) {
+    for (int a = 0; a < F; ++a) {
+      p.touch_expectation(a, i) = touch_function(p.touch_scale(a), std::fabs(m.mean(L::force + a, i)));
+    }
+  }
+  for (int i = 0; i < N; ++i) {
+    int from = -1;  // the state i is mostly entered from
+    Scalar best = Scalar(0);
+    for (int j = 0; j < N; ++j) {
+      if (j != i && m.transition(j, i) > best) best = m.transition(j, i), from = j;
+    }
+    for (int a = 0; a < F; ++a) {
+      const Scalar before = from >= 0 ? p.touch_expectation(a, from) : Scalar(0);
+      p.touch_onset(a, i) = p.touch_expectation(a, i) * (Scalar(1) - before);
+    }
+    int order[kPoseDim];
+    touch_pose_order(p, i, order);
+    Mat<Scalar, kPoseDim, kPoseDim> s, l;
+    for (int r = 0; r < kPoseDim; ++r) {
+      for (int c = 0; c < kPoseDim; ++c) s(r, c) = m.covariance[i](pose_index<F>(order[r]), pose_index<F>(order[c]));
+    }
+    // A permutation of a positive-definite marginal (checked by prepare) stays positive definite.
+    cholesky_lower<Scalar, kPoseDim>(s, l);
+    p.touch_pose_cholesky[i] = inverse_diagonal_cholesky<Scalar, kPoseDim>(l);
+  }
 }
 
 // Validates m and fills p with the constants of the step. p is untouched on failure.
@@ -227,6 +305,7 @@ ModelCheck prepare(const Model<Spec>& m, PreparedModel<Spec>& p) {
   for (int i = 0; i < N; ++i) sum += on_hemisphere<Scalar>(p.pose_mean.template block<4, 1>(3, i), first);
   const Scalar norm = sum.norm();
   p.hemisphere = norm > Scalar(0.5) ? Quat<Scalar>(sum / norm) : Quat<Scalar>(first / first.norm());
+  prepare_touch(m, p);
   return {};
 }
 

@@ -31,21 +31,68 @@ enum class PositionIntegration : std::uint8_t {
   commanded,  // x*_{t+1} = x*_t + tau xdot*_t: as eq. 13 does for q* (docs/method.md)
 };
 
+// The defaults are the combination the campaign supports (docs/experiments.md, "Ablation");
+// paper_options() is the paper's form. Every departure is an extension documented in
+// docs/method.md.
 struct SkillOptions {
-  BeliefKind belief = BeliefKind::segment_end;
+  BeliefKind belief = BeliefKind::occupancy;
   Conditioning conditioning = Conditioning::separate;
   InitialSegment initial_segment = InitialSegment::standard;
   StiffnessLaw stiffness_law = StiffnessLaw::compliant_in_contact;
-  PositionIntegration position_integration = PositionIntegration::measured;
+  PositionIntegration position_integration = PositionIntegration::commanded;
   // > 0: GMR's conditioning offsets bounded to this many standard deviations of each state's
   // pose marginal (gmr.hpp, an extension); 0: eq. 9-11 as printed.
-  double conditioning_radius = 0;
+  double conditioning_radius = 3;
+  // Measured contact g_a = touch_function(|f_a|) from the measured wrench (docs/method.md,
+  // "Measured contact"). touch_evidence > 0: the belief sees touch with this error rate and
+  // discounts the position along the axes a touching state pushes (0: the pose-only belief).
+  double touch_evidence = 0.02;
+  // log Q of every step scaled by this: 100 Hz samples are strongly correlated, and at 1 the
+  // evidence compounds and shortens the belief's durations (1: eq. 7 as printed).
+  double evidence_weight = 0.03;
+  // The stiffness drop (eq. 20 with sum h eta g) and the feed-forward force (f* g) wait for
+  // measured contact.
+  bool measured_contact = true;
+  // A state that expects touch (its onset) waits, its duration not counting down, until touch
+  // is measured.
+  bool contact_clock = true;
+  // x* does not advance into a measured contact (the force channel pushes there); it may move
+  // out of it.
+  bool hold_contact_axes = true;
+  // GMR does not condition on the position along the axes a touching state pushes.
+  bool mask_pushed_axes = true;
+  // > 0 (kg): where the stiffness is released, the wrench adds the damping the release took
+  // away (the KRC's damping is a ratio, D = 2 zeta sqrt(k Lambda); Lambda about this mass).
+  double contact_damping_mass = 4;
   // Lost track when the smallest squared Mahalanobis distance of the pose to any state's
   // pose marginal exceeds this (7 degrees of freedom; 1e3 is about 30 standard deviations).
   double lost_track_mahalanobis_squared = 1e3;
   // A measured quaternion is refused when | |q| - 1 | exceeds this.
   double quaternion_norm_tolerance = 1e-3;
 };
+
+// The paper's form (Racca et al., IROS 2016): pose-only belief at segment ends, x* from the
+// measured x (eq. 12), unbounded GMR, the stiffness and f* from the belief alone.
+inline SkillOptions paper_options() {
+  SkillOptions o;
+  o.belief = BeliefKind::segment_end;
+  o.position_integration = PositionIntegration::measured;
+  o.conditioning_radius = 0;
+  o.touch_evidence = 0;
+  o.evidence_weight = 1;
+  o.measured_contact = false;
+  o.contact_clock = false;
+  o.hold_contact_axes = false;
+  o.mask_pushed_axes = false;
+  o.contact_damping_mass = 0;
+  return o;
+}
+
+// Whether any option reads the measured wrench.
+inline bool reads_wrench(const SkillOptions& o) {
+  return o.touch_evidence > 0 || o.measured_contact || o.contact_clock || o.hold_contact_axes || o.mask_pushed_axes ||
+         o.contact_damping_mass > 0;
+}
 
 // One step's output: the impedance command (eq. 14), the belief it came from, the status.
 template <class Spec>
@@ -81,6 +128,7 @@ class SkillController {
   bool reset(const Pose<Scalar>& measured) {
     if (!loaded_ || !valid_pose(measured)) return false;
     filter_.reset();
+    has_previous_ = false;
     belief_ = model_.initial;
     last_.command.pose.orientation = on_hemisphere<Scalar>(measured.orientation.normalized(), model_.hemisphere);
     last_.command.pose.position = measured.position;
@@ -93,46 +141,93 @@ class SkillController {
     return true;
   }
 
-  SkillStep<Spec> step(const Pose<Scalar>& measured) {
+  // A step without a force measurement: the contact options see no contact.
+  SkillStep<Spec> step(const Pose<Scalar>& measured) { return step(measured, Vec<Scalar, 6>::Zero().eval()); }
+
+  // measured: the pose; wrench: the measured wrench [f; t] in the base frame (what the tool
+  // exerts), read only by the contact options.
+  SkillStep<Spec> step(const Pose<Scalar>& measured, const Vec<Scalar, 6>& wrench) {
     SkillStep<Spec> out = last_;
     if (!ready_) {
       out.status = step_status::not_ready;
       return out;
     }
-    if (!valid_pose(measured)) return hold(out, last_.command.pose.position, step_status::bad_measurement);
+    if (!valid_pose(measured) || (reads_wrench_ && !all_finite(wrench))) {
+      return hold(out, last_.command.pose.position, step_status::bad_measurement);
+    }
 
     const Vec<Scalar, 3> x = measured.position;
     const Quat<Scalar> q = on_hemisphere<Scalar>(measured.orientation.normalized(), model_.hemisphere);
     Vec<Scalar, kPoseDim> pose;
     pose << x, q;
 
-    // Belief over the states from the pose marginal (eq. 6-8).
+    // Measured contact per force axis (touch_function, docs/method.md).
+    Vec<Scalar, F> g = Vec<Scalar, F>::Ones();
+    if (reads_wrench_) {
+      for (int a = 0; a < F; ++a) g(a) = touch_function(model_.touch_scale(a), std::fabs(wrench(a)));
+    }
+
+    // Belief over the states from the pose marginal (eq. 6-8), with measured touch as evidence.
     const PoseLikelihood<Spec> lik = pose_likelihood(model_, pose);
+    Vec<Scalar, N> log_q = lik.log_q;
+    if (options_.touch_evidence > 0) {
+      log_q = touch_log_likelihood(model_, pose, g, static_cast<Scalar>(options_.touch_evidence));
+    }
+    if (options_.evidence_weight != 1.0) log_q *= static_cast<Scalar>(options_.evidence_weight);
+    Vec<Scalar, N> clock = Vec<Scalar, N>::Ones();  // the rate at which each state's segment advances
+    if (options_.contact_clock) {
+      for (int i = 0; i < N; ++i) {
+        for (int a = 0; a < F; ++a) clock(i) *= Scalar(1) - model_.touch_onset(a, i) * (Scalar(1) - g(a));
+      }
+    }
     if (lik.min_mahalanobis_squared > lost_track_threshold_ ||
-        !filter_.update(model_, lik.log_q, options_.initial_segment)) {
+        !filter_.update(model_, log_q, options_.initial_segment, options_.contact_clock ? &clock : nullptr)) {
       return hold(out, x, step_status::lost_track);
     }
     std::uint8_t status = step_status::ok;
     if (!filter_.belief(options_.belief, belief_)) status |= step_status::belief_held;
 
     // Regression of velocity, quaternion rate and force (eq. 9-11).
+    Mat<Scalar, F, N> pushed;  // how much each state pushes along each axis now: tau g
+    for (int i = 0; i < N; ++i) pushed.col(i) = model_.touch_expectation.col(i).cwiseProduct(g);
     const GmrOutput<Spec> regression =
         regress(model_, belief_, pose, options_.conditioning, static_cast<Scalar>(options_.conditioning_radius),
-                lik.mahalanobis_squared);
+                lik.mahalanobis_squared, options_.mask_pushed_axes ? &pushed : nullptr);
 
     // Commanded pose: x* from the measured or the last commanded x (eq. 12), q* from the
     // commanded q* (eq. 13).
     const Vec<Scalar, 3>& origin =
         options_.position_integration == PositionIntegration::commanded ? last_.command.pose.position : x;
+    Vec<Scalar, 3> velocity = regression.velocity;
+    if (options_.hold_contact_axes) {
+      for (int a = 0; a < 3 && a < F; ++a) {
+        if (velocity(a) * wrench(a) > Scalar(0)) velocity(a) *= Scalar(1) - g(a);
+      }
+    }
     ImpedanceCommand<Scalar>& cmd = out.command;
-    cmd.pose.position = origin + model_.period * regression.velocity;
+    cmd.pose.position = origin + model_.period * velocity;
     cmd.pose.orientation = integrate_orientation<Scalar>(last_.command.pose.orientation,
                                                          angular_velocity<Scalar>(regression.orientation_rate, q),
                                                          model_.period, model_.hemisphere);
     cmd.wrench.setZero();
     cmd.wrench.template head<F>() = regression.force;
-    cmd.stiffness = modulated_stiffness(model_, belief_, options_.stiffness_law);  // (eq. 20)
+    if (options_.measured_contact) {
+      for (int a = 0; a < F; ++a) cmd.wrench(a) *= g(a);
+    }
+    cmd.stiffness = modulated_stiffness(model_, belief_, options_.stiffness_law,
+                                        options_.measured_contact ? &g : nullptr);  // (eq. 20)
     cmd.damping = model_.damping;
+    if (options_.contact_damping_mass > 0 && has_previous_) {
+      const Scalar mass = static_cast<Scalar>(options_.contact_damping_mass);
+      for (int a = 0; a < 3 && a < F; ++a) {
+        const Scalar v = (x(a) - previous_x_(a)) / model_.period;
+        const Scalar lost = Scalar(2) * model_.damping(a) * std::sqrt(mass) *
+                            (std::sqrt(model_.stiffness_max(a)) - std::sqrt(cmd.stiffness(a)));
+        cmd.wrench(a) -= lost * v;
+      }
+    }
+    previous_x_ = x;
+    has_previous_ = true;
     out.belief = belief_;
     out.status = status;
     if (!all_finite(cmd)) return hold(last_, x, step_status::lost_track);  // never a NaN towards the robot
@@ -149,6 +244,7 @@ class SkillController {
     options_ = options;
     lost_track_threshold_ = static_cast<Scalar>(options.lost_track_mahalanobis_squared);
     quaternion_tolerance_ = static_cast<Scalar>(options.quaternion_norm_tolerance);
+    reads_wrench_ = reads_wrench(options);
     loaded_ = true;
     ready_ = false;
   }
@@ -181,6 +277,9 @@ class SkillController {
   SkillStep<Spec> last_{};
   Scalar lost_track_threshold_ = Scalar(0);
   Scalar quaternion_tolerance_ = Scalar(0);
+  Vec<Scalar, 3> previous_x_ = Vec<Scalar, 3>::Zero();  // the last measured position
+  bool has_previous_ = false;
+  bool reads_wrench_ = false;
   bool loaded_ = false;
   bool ready_ = false;
 };

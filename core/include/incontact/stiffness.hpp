@@ -21,10 +21,12 @@ enum class StiffnessLaw : std::uint8_t {
 template <class Spec>
 Vec<typename Spec::Scalar, 6> modulated_stiffness(const PreparedModel<Spec>& p,
                                                   const Vec<typename Spec::Scalar, Spec::N>& h,
-                                                  StiffnessLaw law = StiffnessLaw::compliant_in_contact) {
+                                                  StiffnessLaw law = StiffnessLaw::compliant_in_contact,
+                                                  const Vec<typename Spec::Scalar, Spec::ForceDim>* measured = nullptr) {
   using Scalar = typename Spec::Scalar;
   constexpr int F = Spec::ForceDim;
-  const Vec<Scalar, F> contact = p.contact_probability * h;  // sum_i h_i eta_i, per force axis
+  Vec<Scalar, F> contact = p.contact_probability * h;  // sum_i h_i eta_i, per force axis
+  if (measured != nullptr) contact = contact.cwiseProduct(*measured);
   Vec<Scalar, 6> k = p.stiffness_max;  // 3-force model: rotations keep k_max (docs/method.md)
   for (int a = 0; a < F; ++a) {
     const Scalar range = p.stiffness_max(a) - p.stiffness_min(a);

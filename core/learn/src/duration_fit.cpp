@@ -28,6 +28,9 @@ void clamp(const DurationLimits& limits, double& mean, double& variance) {
   if (!(variance >= limits.variance_min)) variance = limits.variance_min;
   if (variance > limits.variance_max) variance = limits.variance_max;
   if (!(mean >= limits.mean_min)) mean = limits.mean_min;
+  if (mean > limits.mean_max) mean = limits.mean_max;
+  const double cap = limits.relative_sd_max * mean;
+  if (variance > cap * cap) variance = cap * cap > limits.variance_min ? cap * cap : limits.variance_min;
 }
 
 }  // namespace

@@ -48,7 +48,7 @@ bool run_closed_loop(host::AnySkill& skill, const sim::SimulationConfig& config,
     row.measured = simulation.tcp_pose();
     row.measured_wrench = simulation.tool_wrench();
     row.scene = simulation.scene_state();
-    skill.step(row.measured, step);
+    skill.step(row.measured, row.measured_wrench, step);
     row.command = step.command;
     apply_feed(settings, row.command);
     if (settings.apply_limits) limits.apply(row.command, skill.period(), &row.measured);

@@ -26,7 +26,7 @@ class SkillClient {
   }
 
   ImpedanceCommand<Scalar> command(const Measurement<Scalar>& m) {
-    const SkillStep<Spec> s = skill_.step(m.pose);
+    const SkillStep<Spec> s = skill_.step(m.pose, m.wrench);
     last_status_ = s.status;
     last_belief_ = s.belief;
     if (!seeded_ || (s.status & step_status::not_ready) != 0) return hold_;  // never the zero pose

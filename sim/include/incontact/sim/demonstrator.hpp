@@ -22,10 +22,14 @@ struct TeachOptions {
   double sample_period = 0.01;  // s: the demonstration rate, 100 Hz
   SensorSettings sensor = default_sensor();
   PhysicsSettings physics;
+  double variability = 1.0;    // scales every variation of the documented model
+  double push_force = 22.5;    // N, the button press held on the stopped cap (paper: 20-25 N)
   static SensorSettings default_sensor() {
     SensorSettings s;
-    s.force_noise = 0.05;   // N
-    s.torque_noise = 0.002; // Nm
+    s.force_noise = 0.15;   // N
+    s.torque_noise = 0.006; // Nm
+    s.force_drift = 0.2;    // N
+    s.torque_drift = 0.008; // Nm
     return s;
   }
 };

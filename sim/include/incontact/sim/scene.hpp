@@ -2,6 +2,9 @@
 // Units: m, kg, N, Nm, rad, s. Positions in the robot base frame.
 #pragma once
 
+#include <limits>
+#include <string>
+
 #include <string>
 
 #include "incontact/sim/arm_model.hpp"
@@ -20,16 +23,16 @@ enum class SceneKind { button, handle };
 struct ButtonParams {
   Vec3 cap_top = Vec3(0.55, 0.0, 0.20);  // centre of the cap's top surface at rest (no offset)
   double z_offset = 0.0;   // m, moves the whole button along z (the paper moves it +-2 cm)
-  double cap_size = 0.03;  // m, square cap side
+  double cap_radius = 0.015;  // m, a round cap (a cylinder along z)
   double cap_height = 0.012;
   double cap_mass = 0.03;
-  double preload = 5.0;          // N at s = 0
-  double stiffness = 4000.0;     // N/m
-  double click_travel = 0.0025;  // m: click_force = preload + stiffness * click_travel = 15 N
-  double snap_end_travel = 0.003;
-  double snap_force = 7.0;       // N right after the snap
-  double stop_travel = 0.004;    // m, hard stop
-  double release_travel = 0.001;
+  double preload = 3.0;          // N at s = 0
+  double stiffness = 1000.0;     // N/m
+  double click_travel = 0.012;   // m: click_force = preload + stiffness * click_travel = 15 N
+  double snap_end_travel = 0.013;
+  double snap_force = 9.0;       // N right after the snap
+  double stop_travel = 0.015;    // m, hard stop
+  double release_travel = 0.003;
   double damping = 2.0;          // N s/m, viscous
   double click_force() const { return preload + stiffness * click_travel; }
   double spring_force(double s) const;  // the curve above
@@ -71,6 +74,22 @@ struct HookParams {
   double finger_z(double pad_radius) const { return -(pad_radius + jaw + finger_radius); }
 };
 
+struct SceneConfig;
+
+// Scene parameters a reproduction can be tried on that the demonstrations did not see (the
+// options of incontact teach, experiment and campaign; docs/simulator.md, "Scene options").
+// NaN keeps the scene's value.
+struct SceneChanges {
+  double button_offset = 0;  // m, added to the button's height (every condition's)
+  double click_force = std::numeric_limits<double>::quiet_NaN();       // N: the click travel follows
+  double button_stiffness = std::numeric_limits<double>::quiet_NaN();  // N/m of the spring
+  double button_travel = std::numeric_limits<double>::quiet_NaN();     // m to the hard stop
+  double lever_torque = std::numeric_limits<double>::quiet_NaN();      // Nm, the return spring's preload
+  double lever_stop = std::numeric_limits<double>::quiet_NaN();        // rad, the stop angle
+  // Applies the changes; false with a message when the result is not a working scene.
+  bool apply(SceneConfig& scene, std::string& error) const;
+};
+
 struct SceneConfig {
   SceneKind kind = SceneKind::button;
   ButtonParams button;
@@ -79,9 +98,10 @@ struct SceneConfig {
   ToolParams hand = ToolParams{0.5, 0.06, 0.14, 0.012, 0.03};  // the handle tool: a fixed-finger hand
   HookParams hook;  // the hand's hook (handle scene only)
   double start_height = 0.05;  // m, the start TCP is this far above the nominal contact point
-  // Contact for the tool tip (soft pen tip / finger pad): 2e5 N/m, 400 N s/m (docs/simulator.md).
-  double contact_kp = 2e5;
-  double contact_kd = 400.0;
+  // Contact of the tool tip: the pen's soft tip 2e4 N/m, 150 N s/m (1 mm per 20 N); the
+  // handle scene's finger pad 2e5 N/m, 400 N s/m (docs/simulator.md).
+  double contact_kp = 2e4;
+  double contact_kd = 150.0;
   double friction = 0.5;
 
   static SceneConfig button_scene(double z_offset = 0.0);

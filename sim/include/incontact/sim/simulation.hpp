@@ -38,6 +38,12 @@ struct SensorSettings {
   double force_noise = 0.0;   // N, standard deviation
   double torque_noise = 0.0;  // Nm
   Vec6 bias = Vec6::Zero();
+  // Slow bias drift (a tared sensor wanders): an Ornstein-Uhlenbeck process per axis, zero at
+  // the start, stationary standard deviation force_drift (N) / torque_drift (Nm), time constant
+  // drift_time (s).
+  double force_drift = 0.0;
+  double torque_drift = 0.0;
+  double drift_time = 5.0;
 };
 
 // Command range the emulated KRC accepts (out of range -> error, like a KRC safety stop): the
@@ -162,6 +168,7 @@ class Simulation {
   int contact_count_ = 0;
   SceneState scene_;
   std::uint64_t rng_state_ = 0;
+  Vec6 drift_ = Vec6::Zero();  // the F/T sensor's bias drift
 };
 
 // The start posture of a scene (IK of start_tcp with the tool pointing down); the same for

@@ -10,6 +10,10 @@ struct DurationLimits {
   double variance_min = 1.0;    // steps^2
   double variance_max = 1e8;    // steps^2
   double mean_min = 1.0;        // steps
+  double mean_max = 1e300;      // steps; the trainer caps it at t_max (the mean stays on the support)
+  // sqrt(variance) <= this * mean: a phase's duration varies like a person's phase speed
+  // (20-30 %), not over the whole support (docs/training.md, "Floors"). 1e300 = no cap.
+  double relative_sd_max = 0.2;
 };
 
 // p(d) for d = 1..t_max into table[0..t_max), normalised to sum to 1.

@@ -177,9 +177,11 @@ void hsmm_mstep(W& w, const TrainOptions& o, typename W::Params& p, int demos) {
   for (int j = 0; j < n; ++j) p.initial(j) = w.initial_count(j) / demos;
   const double total = p.initial.head(n).sum();
   for (int j = 0; j < n; ++j) p.initial(j) /= total;
+  DurationLimits limits = o.duration_limits;
+  if (limits.mean_max > p.t_max) limits.mean_max = p.t_max;
   for (int j = 0; j < n; ++j) {
     double mean = p.duration_mean(j), var = p.duration_variance(j);
-    fit_duration(&w.duration_weight[j * MaxDuration], p.t_max, o.duration_limits, mean, var);
+    fit_duration(&w.duration_weight[j * MaxDuration], p.t_max, limits, mean, var);
     p.duration_mean(j) = mean;
     p.duration_variance(j) = var;
   }

@@ -53,6 +53,19 @@ struct IterationReport {
   double change;
 };
 
+struct CovarianceFloor {
+  double position = 0.003;         // m (pbdlib's metre-scale HSMM demo: 3 mm)
+  double velocity = 0.01;          // m/s
+  double orientation = 0.005;      // quaternion component
+  double orientation_rate = 0.02;  // 1/s
+  double force = 0.5;              // N (3x the wrist sensor's 0.15 N noise)
+  double torque = 0.02;            // Nm (6-axis models)
+  static CovarianceFloor none() { return {0, 0, 0, 0, 0, 0}; }
+  bool any() const {
+    return position > 0 || velocity > 0 || orientation > 0 || orientation_rate > 0 || force > 0 || torque > 0;
+  }
+};
+
 struct TrainOptions {
   int states = 10;
   DurationMode durations = DurationMode::em;
@@ -67,6 +80,10 @@ struct TrainOptions {
   double covariance_prior_weight = 1.0;     // nu, in samples
   double covariance_prior_relative = 1e-3;  // of each dimension's variance over all data
   double covariance_prior_absolute = 1e-10;
+  // Covariance floors in physical units (docs/training.md, "Floors"): each M-step covariance is
+  // the likelihood's maximiser subject to Sigma >= diag(floor^2). Defaults from the sensor
+  // noise and the spread a person's demonstrations keep even where they narrow. 0 = none.
+  CovarianceFloor floor{};
   DurationLimits duration_limits{};
   double duration_initial_spread = 0.25;  // k-bins: initial duration stddev >= this * bin length
   ContactFitOptions contact{};

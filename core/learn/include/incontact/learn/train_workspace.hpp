@@ -4,6 +4,7 @@
 // hsmm_em.hpp, counted_durations.hpp; hsmm_train.hpp runs them.
 #pragma once
 
+#include <Eigen/Eigenvalues>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -49,6 +50,33 @@ struct TrainWorkspace {
     for (int k = 0; k < ObsDim; ++k) {
       prior_scale(k) = o.covariance_prior_relative * var(k) + o.covariance_prior_absolute;
     }
+    floor_active = o.floor.any();
+    for (int k = 0; k < ObsDim; ++k) {
+      double f = k < Layout::force + 3 ? o.floor.force : o.floor.torque;
+      if (k < Layout::velocity) f = o.floor.position;
+      else if (k < Layout::orientation) f = o.floor.velocity;
+      else if (k < Layout::orientation_rate) f = o.floor.orientation;
+      else if (k < Layout::force) f = o.floor.orientation_rate;
+      floor_sd(k) = f > 0 ? f : 1e-300;
+    }
+  }
+
+  // Sigma := the maximiser of the Gaussian likelihood subject to Sigma >= diag(floor^2): in the
+  // space whitened by the floor, eigenvalues below 1 are raised to 1 (an exact constrained M-step).
+  void apply_floor(Mat<double, ObsDim, ObsDim>& s) const {
+    Mat<double, ObsDim, ObsDim> w;
+    for (int c = 0; c < ObsDim; ++c)
+      for (int r = 0; r < ObsDim; ++r) w(r, c) = s(r, c) / (floor_sd(r) * floor_sd(c));
+    const Eigen::SelfAdjointEigenSolver<Mat<double, ObsDim, ObsDim>> eig(w);
+    Obs lambda = eig.eigenvalues();
+    bool raised = false;
+    for (int k = 0; k < ObsDim; ++k) {
+      if (lambda(k) < 1) lambda(k) = 1, raised = true;
+    }
+    if (!raised) return;
+    w = eig.eigenvectors() * lambda.asDiagonal() * eig.eigenvectors().transpose();
+    for (int c = 0; c < ObsDim; ++c)
+      for (int r = 0; r < ObsDim; ++r) s(r, c) = 0.5 * (w(r, c) + w(c, r)) * floor_sd(r) * floor_sd(c);
   }
 
   // ---- Accumulators of the M-step ----
@@ -93,6 +121,7 @@ struct TrainWorkspace {
         }
       }
       p.mean[j] = reference[j] + ybar;
+      if (floor_active) apply_floor(s);
       p.covariance[j] = s;
     }
   }
@@ -152,8 +181,9 @@ struct TrainWorkspace {
 
   // ---- The storage ----
 
-  // Covariance prior (TrainOptions) and its log density at the current model.
   Obs prior_scale = Obs::Zero();
+  Obs floor_sd = Obs::Ones();
+  bool floor_active = false;
   double prior_weight = 1;
   double log_prior = 0;
   // Per-model constants: Cholesky factors, normalisers, means, duration tables and supports.

@@ -34,7 +34,9 @@ class AnySkill {
   virtual int states() const = 0;
   virtual int force_dim() const = 0;
   virtual bool reset(const Pose<double>& measured) = 0;
-  virtual void step(const Pose<double>& measured, AnySkillStep& out) = 0;
+  // measured: the pose; wrench: the measured wrench [f; t] in the base frame (SkillController::step).
+  virtual void step(const Pose<double>& measured, const Vec<double, 6>& wrench, AnySkillStep& out) = 0;
+  void step(const Pose<double>& measured, AnySkillStep& out) { step(measured, Vec<double, 6>::Zero().eval(), out); }
   // The model as loaded (for reports: means, contact model, eta).
   virtual double period() const = 0;
   virtual int t_max() const = 0;

@@ -25,7 +25,7 @@ class AnySkillClient {
     hold_.pose = mirrored;
   }
   ImpedanceCommand<double> command(const port::Measurement<double>& m) {
-    skill_.step(m.pose, step_);
+    skill_.step(m.pose, m.wrench, step_);
     if (!seeded_ || (step_.status & step_status::not_ready) != 0) return hold_;
     return step_.command;
   }

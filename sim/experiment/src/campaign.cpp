@@ -1,0 +1,336 @@
+#include "incontact/experiment/campaign.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "incontact/host/csv.hpp"
+
+namespace incontact::experiment {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  std::string cell;
+  while (std::getline(ss, cell, ',')) out.push_back(cell);
+  return out;
+}
+
+// The largest |f| over the demonstrations in `demos`.
+bool demonstrated_peak(const std::string& demos, double& peak, std::string& error) {
+  peak = 0;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(demos, ec)) {
+    if (entry.path().extension() != ".csv") continue;
+    host::CsvTable t;
+    if (!host::read_numeric_csv(entry.path().string(), t, error)) return false;
+    int fx = -1;
+    for (std::size_t c = 0; c < t.header.size(); ++c)
+      if (t.header[c] == "fx") fx = static_cast<int>(c);
+    if (fx < 0 || fx + 2 >= static_cast<int>(t.header.size())) {
+      error = entry.path().string() + ": no fx, fy, fz columns";
+      return false;
+    }
+    for (const auto& row : t.rows) {
+      const double f = std::sqrt(row[fx] * row[fx] + row[fx + 1] * row[fx + 1] + row[fx + 2] * row[fx + 2]);
+      peak = std::max(peak, f);
+    }
+  }
+  if (ec) {
+    error = demos + ": " + ec.message();
+    return false;
+  }
+  return true;
+}
+
+bool read_table(const std::string& path, long seed, double demo_peak, std::vector<CampaignRow>& rows,
+                std::string& error) {
+  std::ifstream f(path);
+  std::string line;
+  if (!std::getline(f, line) || line.rfind("condition,variant,position_m", 0) != 0) {
+    error = path + ":1: not an experiment table.csv";
+    return false;
+  }
+  int number = 1;
+  while (std::getline(f, line)) {
+    ++number;
+    if (line.empty()) continue;
+    const std::vector<std::string> c = split(line);
+    if (c.size() < 10) {
+      error = path + ":" + std::to_string(number) + ": " + std::to_string(c.size()) + " fields, expected 13";
+      return false;
+    }
+    CampaignRow r;
+    r.seed = seed;
+    r.condition = c[0];
+    r.variant = c[1];
+    char* end = nullptr;
+    const double v[] = {std::strtod(c[2].c_str(), &end), std::strtod(c[3].c_str(), &end),
+                        std::strtod(c[4].c_str(), &end), std::strtod(c[7].c_str(), &end),
+                        std::strtod(c[8].c_str(), &end)};
+    r.position = v[0], r.orientation = v[1], r.force = v[2], r.peak_push = v[3], r.extreme = v[4];
+    r.success = c[5] == "1";
+    r.completed = c[6] == "1";
+    r.lost_track_ticks = std::atoi(c[9].c_str());
+    r.demo_peak = demo_peak;
+    rows.push_back(r);
+  }
+  return true;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+std::string fmt(const char* f, ...) __attribute__((format(printf, 1, 2)));
+std::string fmt(const char* f, ...) {
+  char buf[512];
+  va_list a;
+  va_start(a, f);
+  std::vsnprintf(buf, sizeof buf, f, a);
+  va_end(a);
+  return buf;
+}
+
+// Rows of one variant, and the names in order of first appearance.
+std::vector<std::string> names(const std::vector<CampaignRow>& rows, bool variants) {
+  std::vector<std::string> out;
+  for (const CampaignRow& r : rows) {
+    const std::string& n = variants ? r.variant : r.condition;
+    if (std::find(out.begin(), out.end(), n) == out.end()) out.push_back(n);
+  }
+  return out;
+}
+
+struct Count {
+  int k = 0, n = 0;
+};
+
+Count successes(const std::vector<CampaignRow>& rows, const std::string& variant, const std::string& condition) {
+  Count c;
+  for (const CampaignRow& r : rows) {
+    if (r.variant != variant || r.condition != condition) continue;
+    ++c.n;
+    c.k += r.success ? 1 : 0;
+  }
+  return c;
+}
+
+// Seeds whose force RMSE orders 3 < 2 < 1 (button).
+Count force_order(const std::vector<CampaignRow>& rows, const std::string& variant) {
+  std::map<long, std::map<std::string, double>> by_seed;
+  for (const CampaignRow& r : rows)
+    if (r.variant == variant) by_seed[r.seed][r.condition] = r.force;
+  Count c;
+  for (const auto& [seed, f] : by_seed) {
+    if (!f.count("1") || !f.count("2") || !f.count("3")) continue;
+    ++c.n;
+    c.k += f.at("3") < f.at("2") && f.at("2") < f.at("1") ? 1 : 0;
+  }
+  return c;
+}
+
+struct Safety {
+  int runs = 0, within = 0, above3 = 0;
+  double worst = 0;
+};
+
+Safety safety(const std::vector<CampaignRow>& rows, const std::string& variant) {
+  Safety s;
+  for (const CampaignRow& r : rows) {
+    if (r.variant != variant || !(r.demo_peak > 0)) continue;
+    const double ratio = r.peak_push / r.demo_peak;
+    ++s.runs;
+    s.within += ratio <= 1.5 ? 1 : 0;
+    s.above3 += ratio > 3 ? 1 : 0;
+    s.worst = std::max(s.worst, ratio);
+  }
+  return s;
+}
+
+std::vector<double> column(const std::vector<CampaignRow>& rows, const std::string& variant,
+                           const std::string& condition, double CampaignRow::*field) {
+  std::vector<double> v;
+  for (const CampaignRow& r : rows)
+    if (r.variant == variant && r.condition == condition) v.push_back(r.*field);
+  return v;
+}
+
+std::string count_text(Count c) {
+  const Interval w = wilson_interval(c.k, c.n);
+  return fmt("%d/%d [%.2f, %.2f]", c.k, c.n, w.low, w.high);
+}
+
+}  // namespace
+
+std::string campaign_run_dir(const std::string& dir, long seed) { return dir + "/s" + std::to_string(seed); }
+
+bool collect_campaign(const std::string& dir, std::vector<CampaignRow>& rows, std::vector<long>& unfinished,
+                      std::string& error) {
+  rows.clear();
+  unfinished.clear();
+  std::set<long> seeds;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string n = entry.path().filename().string();
+    if (!entry.is_directory() || n.size() < 2 || n[0] != 's') continue;
+    char* end = nullptr;
+    const long seed = std::strtol(n.c_str() + 1, &end, 10);
+    if (*end == '\0') seeds.insert(seed);
+  }
+  if (ec) {
+    error = dir + ": " + ec.message();
+    return false;
+  }
+  for (long seed : seeds) {
+    const std::string run = campaign_run_dir(dir, seed);
+    if (!fs::exists(run + "/exp/table.csv")) {
+      unfinished.push_back(seed);
+      continue;
+    }
+    double peak = 0;
+    if (!demonstrated_peak(run + "/demos", peak, error)) return false;
+    if (!read_table(run + "/exp/table.csv", seed, peak, rows, error)) return false;
+  }
+  return true;
+}
+
+Interval wilson_interval(int k, int n) {
+  if (n <= 0) return {0, 1};
+  const double z = 1.959963984540054, p = static_cast<double>(k) / n, z2n = z * z / n;
+  const double centre = (p + 0.5 * z2n) / (1 + z2n);
+  const double half = z * std::sqrt(p * (1 - p) / n + z * z / (4.0 * n * n)) / (1 + z2n);
+  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+}
+
+bool write_campaign_csv(const std::string& path, const std::vector<CampaignRow>& rows, std::string& error) {
+  std::ofstream f(path);
+  if (!f) {
+    error = "cannot write " + path;
+    return false;
+  }
+  f << "seed,condition,variant,position_m,orientation_deg,force_n,success,completed,peak_push_n,extreme,"
+       "lost_track_ticks,demo_peak_n\n";
+  for (const CampaignRow& r : rows) {
+    f << fmt("%ld,%s,%s,%.17g,%.17g,%.17g,%d,%d,%.17g,%.17g,%d,%.17g\n", r.seed, r.condition.c_str(),
+             r.variant.c_str(), r.position, r.orientation, r.force, r.success ? 1 : 0, r.completed ? 1 : 0,
+             r.peak_push, r.extreme, r.lost_track_ticks, r.demo_peak);
+  }
+  return static_cast<bool>(f);
+}
+
+std::vector<TargetCheck> campaign_targets(const std::string& scene, const std::vector<CampaignRow>& rows,
+                                          const std::vector<long>& unfinished) {
+  const std::string v = "default";
+  std::vector<TargetCheck> t;
+  t.push_back({"every run finished", fmt("%zu unfinished", unfinished.size()), unfinished.empty()});
+  auto at_least = [&](const std::string& what, Count c, double fraction) {
+    t.push_back({what, count_text(c), c.n > 0 && c.k >= std::ceil(fraction * c.n - 1e-9)});
+  };
+  auto at_most = [&](const std::string& what, Count c, double fraction) {
+    t.push_back({what, count_text(c), c.n > 0 && c.k <= std::floor(fraction * c.n + 1e-9)});
+  };
+  if (scene == "button") {
+    at_least("condition 3 presses in >= 19/20", successes(rows, v, "3"), 0.95);
+    at_least("condition 4a presses in >= 18/20", successes(rows, v, "4a"), 0.9);
+    at_least("condition 4b presses in >= 18/20", successes(rows, v, "4b"), 0.9);
+    at_most("condition 1 presses in <= 2/20", successes(rows, v, "1"), 0.1);
+    at_most("condition 2 presses in <= 2/20", successes(rows, v, "2"), 0.1);
+    at_least("force RMSE 3 < 2 < 1 in >= 18/20", force_order(rows, v), 0.9);
+    const double pos = median(column(rows, v, "3", &CampaignRow::position));
+    t.push_back({"condition 3 position RMSE (median) <= 0.02 m", fmt("%.4f m", pos), pos <= 0.02});
+  } else {
+    at_least("the lever reaches its stop in >= 18/20", successes(rows, v, "handle"), 0.9);
+    const double pos = median(column(rows, v, "handle", &CampaignRow::position));
+    const double ori = median(column(rows, v, "handle", &CampaignRow::orientation));
+    const double force = median(column(rows, v, "handle", &CampaignRow::force));
+    t.push_back({"position RMSE (median) <= 0.03 m", fmt("%.4f m", pos), pos <= 0.03});
+    t.push_back({"orientation RMSE (median) <= 5 deg", fmt("%.3f deg", ori), ori <= 5});
+    t.push_back({"force RMSE (median) <= 8 N", fmt("%.3f N", force), force <= 8});
+  }
+  int lost_ok = 0;
+  for (const CampaignRow& r : rows) lost_ok += r.variant == v && r.success && r.lost_track_ticks > 0 ? 1 : 0;
+  t.push_back({"no lost_track in a run that succeeded", fmt("%d runs", lost_ok), lost_ok == 0});
+  const Safety s = safety(rows, v);
+  t.push_back({"peak contact force <= 1.5x the demonstrations' in >= 95 % of runs",
+               fmt("%d/%d (worst %.2fx)", s.within, s.runs, s.worst), s.runs > 0 && s.within >= 0.95 * s.runs});
+  t.push_back({"peak contact force never above 3x", fmt("%d runs above", s.above3), s.above3 == 0});
+  return t;
+}
+
+bool write_campaign_report(const std::string& path, const std::string& scene, const std::string& command,
+                           const std::vector<CampaignRow>& rows, const std::vector<long>& unfinished,
+                           std::string& error) {
+  std::ofstream f(path);
+  if (!f) {
+    error = "cannot write " + path;
+    return false;
+  }
+  std::set<long> seeds;
+  for (const CampaignRow& r : rows) seeds.insert(r.seed);
+  const std::vector<std::string> variants = names(rows, true), conditions = names(rows, false);
+  const bool button = scene == "button";
+  f << "# Campaign: " << scene << ", " << seeds.size() << " demonstration sets\n\n";
+  f << "Made by `" << command << "`. Each seed teaches its own demonstration set, trains with the "
+       "learner's defaults and runs every condition and variant (campaign.csv: one row each). "
+       "Counts are seeds, with 95 % Wilson intervals.\n\n";
+  if (!unfinished.empty()) {
+    f << "Unfinished runs (no table.csv; see their logs):";
+    for (long s : unfinished) f << " s" << s;
+    f << "\n\n";
+  }
+  f << "## Targets (variant `default`)\n\n| target | measured | met |\n|---|---|---|\n";
+  for (const TargetCheck& t : campaign_targets(scene, rows, unfinished))
+    f << "| " << t.what << " | " << t.measured << " | " << (t.met ? "yes" : "**NO**") << " |\n";
+  f << "\n## " << (button ? "Pressed" : "Reached the stop") << "\n\n| variant |";
+  for (const std::string& c : conditions) f << " " << c << " |";
+  if (button) f << " force 3 < 2 < 1 |";
+  f << "\n|---|";
+  for (std::size_t i = 0; i < conditions.size() + (button ? 1 : 0); ++i) f << "---|";
+  f << "\n";
+  for (const std::string& v : variants) {
+    f << "| " << v << " |";
+    for (const std::string& c : conditions) f << " " << count_text(successes(rows, v, c)) << " |";
+    if (button) f << " " << count_text(force_order(rows, v)) << " |";
+    f << "\n";
+  }
+  f << "\n## RMSE: median (range)\n\n| variant | condition | position (m) | orientation (deg) | force (N) |\n"
+       "|---|---|---|---|---|\n";
+  for (const std::string& v : variants) {
+    for (const std::string& c : conditions) {
+      f << "| " << v << " | " << c << " |";
+      for (double CampaignRow::*field : {&CampaignRow::position, &CampaignRow::orientation, &CampaignRow::force}) {
+        const std::vector<double> x = column(rows, v, c, field);
+        if (x.empty()) {
+          f << " - |";
+          continue;
+        }
+        f << fmt(" %.4g (%.4g - %.4g) |", median(x), *std::min_element(x.begin(), x.end()),
+                 *std::max_element(x.begin(), x.end()));
+      }
+      f << "\n";
+    }
+  }
+  f << "\n## Safety: peak contact force against the demonstrations' peak\n\n"
+       "| variant | runs <= 1.5x | runs > 3x | worst ratio |\n|---|---|---|---|\n";
+  for (const std::string& v : variants) {
+    const Safety s = safety(rows, v);
+    f << fmt("| %s | %d/%d | %d | %.2f |\n", v.c_str(), s.within, s.runs, s.above3, s.worst);
+  }
+  return static_cast<bool>(f);
+}
+
+}  // namespace incontact::experiment
