@@ -142,6 +142,8 @@ bool select_variants(const std::string& list, std::vector<const Variant*>& out, 
   return true;
 }
 
+constexpr double kLetBack = 2.0 * 3.14159265358979323846 / 180;  // rad: the lever is back
+
 struct Result {
   const Condition* condition;
   const Variant* variant;
@@ -379,7 +381,7 @@ int run(int argc, char** argv) {
       {"demos", true},     {"out", true},        {"model", true},      {"plots", true},
       {"no-plots", false}, {"quiet", false},     {"fri", false},       {"period-ms", true},
       {"conditioning-radius", true}, {"covariance-prior", true}, {"covariance-prior-relative", true},
-      {"variants", true},  {"sensor-seed", true}};
+      {"floors", true},    {"duration-spread", true}, {"variants", true},  {"sensor-seed", true}};
   incontact::sim_cli::add_scene_option_specs(specs);
   if (!args.parse(self(), argc, argv, specs)) return incontact::app::kExitUsage;
   if (args.help()) return 0;
@@ -406,7 +408,7 @@ int run(int argc, char** argv) {
   if (fri_period_ms < 1 || fri_period_ms > 100) return usage_error(self(), "--period-ms must be 1..100 (friOpen)");
   std::vector<std::string> train_options;
   std::string training = "Model trained with `incontact train`'s defaults.";
-  for (const char* option : {"covariance-prior", "covariance-prior-relative"}) {
+  for (const char* option : {"covariance-prior", "covariance-prior-relative", "floors", "duration-spread"}) {
     if (!args.has(option)) continue;
     if (args.has("model")) return usage_error(self(), std::string("--") + option + " is a training option: not with --model");
     train_options.push_back(std::string("--") + option);
@@ -506,6 +508,8 @@ int run(int argc, char** argv) {
         }
         if (row.status & incontact::step_status::lost_track) ++r.lost_track_ticks;
       }
+      // The handle succeeds as its demonstrations do: the stop reached and the lever let back (2 deg).
+      if (!button && !rows.empty()) r.success = r.success && rows.back().scene.lever_angle < kLetBack;
       r.trace = out + "/traces/" + cond.name + "_" + v.name + ".csv";
       if (!ex::write_trace_csv(r.trace, rows, error)) {
         std::fprintf(stderr, "incontact experiment: %s\n", error.c_str());
@@ -601,6 +605,7 @@ extern const incontact::app::Command incontact_cmd_experiment = {
     "  --conditioning-radius R  bounded variants: offsets bounded to R standard deviations (default 3)\n"
     "  --covariance-prior NU, --covariance-prior-relative R  passed to `incontact train` (the\n"
     "                  states' breadth; docs/experiments.md, \"The covariance prior\")\n"
+    "  --floors F, --duration-spread C  passed to `incontact train` (docs/training.md, \"Floors\")\n"
     "  --variants LIST comma-separated variants (default: default,paper,commanded,occupancy,joint,\n"
     "                  bounded); the ablation's: no-touch-evidence, no-tempering, no-measured-contact,\n"
     "                  no-clock, no-hold, no-mask, no-damping, measured-x, segment-end, unbounded\n"

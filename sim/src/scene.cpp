@@ -34,13 +34,15 @@ bool SceneChanges::apply(SceneConfig& scene, std::string& error) const {
     if (!(click_force > b.preload)) return error = "the click force must exceed the preload (" + std::to_string(b.preload) + " N)", false;
     b.click_travel = (click_force - b.preload) / b.stiffness;
   }
-  b.snap_end_travel = b.click_travel + 0.001;
+  if (!std::isnan(button_stiffness) || !std::isnan(click_force)) {  // the snap, stop and release follow the click
+    b.snap_end_travel = b.click_travel + 0.001;
+    b.stop_travel = b.snap_end_travel + 0.002;
+    b.release_travel = 0.25 * b.click_travel;
+  }
   if (!std::isnan(button_travel)) b.stop_travel = button_travel;
-  else b.stop_travel = b.snap_end_travel + 0.002;
   if (!(b.stop_travel >= b.snap_end_travel)) {
     return error = "the button's travel must reach past its click (" + std::to_string(b.snap_end_travel) + " m)", false;
   }
-  b.release_travel = 0.25 * b.click_travel;
   HandleParams& h = scene.handle;
   if (!std::isnan(lever_torque)) {
     if (!(lever_torque > 0)) return error = "the lever's return torque must be > 0 Nm", false;

@@ -25,3 +25,11 @@ if(TARGET incontact)
   target_compile_definitions(test_experiment_fri PRIVATE INCONTACT_CLI="$<TARGET_FILE:incontact>"
                              SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# A short campaign (incontact campaign): bitwise, its outcomes, and GNU parallel on a job file.
+if(TARGET incontact)
+  add_test(NAME experiment_campaign
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign.sh $<TARGET_FILE:incontact> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/campaign)
+  set_tests_properties(experiment_campaign PROPERTIES LABELS "experiment;golden;slow")
+endif()

@@ -1,6 +1,6 @@
 // `incontact experiment button|handle` from the fixture demonstrations regenerates the committed
 // golden files bitwise: the trained model, the traces of condition 3 (button) / the handle run
-// in the paper and commanded variants (commanded and measured), and the table of every
+// in the default, paper and commanded variants (commanded and measured), and the table of every
 // condition and variant
 // (fixtures/golden/experiments/README.md).
 #include <gtest/gtest.h>
@@ -46,7 +46,9 @@ void expect_regenerates(const std::string& scene, const std::vector<std::string>
 }
 }  // namespace
 
-TEST(ExperimentGolden, ButtonRegeneratesBitwise) { expect_regenerates("button", {"3_paper.csv", "3_commanded.csv"}); }
+TEST(ExperimentGolden, ButtonRegeneratesBitwise) {
+  expect_regenerates("button", {"3_default.csv", "3_paper.csv", "3_commanded.csv"});
+}
 TEST(ExperimentGolden, HandleRegeneratesBitwise) {
-  expect_regenerates("handle", {"handle_paper.csv", "handle_commanded.csv"});
+  expect_regenerates("handle", {"handle_default.csv", "handle_paper.csv", "handle_commanded.csv"});
 }

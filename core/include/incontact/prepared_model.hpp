@@ -65,6 +65,12 @@ struct PreparedModel {
   Mat<Scalar, F, N> touch_expectation;
   Mat<Scalar, F, N> touch_onset;
   std::array<Mat<Scalar, kPoseDim, kPoseDim>, N> touch_pose_cholesky;
+  // Whether any state pushes along force axis a (touch expectation > 1/2).
+  bool pushed_axis(int a) const {
+    for (int i = 0; i < N; ++i)
+      if (touch_expectation(a, i) > Scalar(0.5)) return true;
+    return false;
+  }
   Vec<Scalar, 6> stiffness_min;
   Vec<Scalar, 6> stiffness_max;
   Vec<Scalar, 6> damping;

@@ -56,8 +56,9 @@ struct SkillOptions {
   // A state that expects touch (its onset) waits, its duration not counting down, until touch
   // is measured.
   bool contact_clock = true;
-  // x* does not advance into a measured contact (the force channel pushes there); it may move
-  // out of it.
+  // x* does not advance into a measured contact along an axis the skill pushes along (some
+  // state's touch expectation > 1/2: the force channel pushes there); it may move out of it,
+  // and it slides freely along the others (friction is no push).
   bool hold_contact_axes = true;
   // GMR does not condition on the position along the axes a touching state pushes.
   bool mask_pushed_axes = true;
@@ -201,7 +202,7 @@ class SkillController {
     Vec<Scalar, 3> velocity = regression.velocity;
     if (options_.hold_contact_axes) {
       for (int a = 0; a < 3 && a < F; ++a) {
-        if (velocity(a) * wrench(a) > Scalar(0)) velocity(a) *= Scalar(1) - g(a);
+        if (model_.pushed_axis(a) && velocity(a) * wrench(a) > Scalar(0)) velocity(a) *= Scalar(1) - g(a);
       }
     }
     ImpedanceCommand<Scalar>& cmd = out.command;

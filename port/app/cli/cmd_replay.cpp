@@ -37,6 +37,10 @@ int replay(const Request& rq, const incontact::host::CsvTable& poses) {
   static const char* const kPoseColumns[] = {"t", "x", "y", "z", "qw", "qx", "qy", "qz"};
   int col[8];
   for (int k = 0; k < 8; ++k) col[k] = poses.column(kPoseColumns[k]);
+  // The measured force, when the input has it (a demonstration): the contact options read it.
+  const int fx = poses.column("fx"), fy = poses.column("fy"), fz = poses.column("fz");
+  const bool has_force = fx >= 0 && fy >= 0 && fz >= 0;
+  const int torque[3] = {poses.column("tx"), poses.column("ty"), poses.column("tz")};
 
   std::ofstream out(rq.out_path, std::ios::binary);
   if (!out) {
@@ -60,7 +64,12 @@ int replay(const Request& rq, const incontact::host::CsvTable& poses) {
                    rq.input_path.c_str());
       return 1;
     }
-    skill->step(p, c);
+    incontact::Vec<double, 6> wrench = incontact::Vec<double, 6>::Zero();
+    if (has_force) wrench.head<3>() << row[fx], row[fy], row[fz];
+    for (int k = 0; k < 3; ++k) {
+      if (torque[k] >= 0) wrench(3 + k) = row[torque[k]];
+    }
+    skill->step(p, wrench, c);
     if (c.status & incontact::step_status::lost_track) ++lost;
     line.clear();
     put(line, row[col[0]]);
@@ -139,7 +148,8 @@ const char kUsage[] =
     "usage: incontact replay --model M --input poses.csv --out steps.csv [options]\n"
     "  Runs the skill over recorded poses and writes one row per step.\n"
     "  --model M             model file (docs/model-format.md)\n"
-    "  --input poses.csv     columns t,x,y,z,qw,qx,qy,qz (others, e.g. forces, are ignored)\n"
+    "  --input poses.csv     columns t,x,y,z,qw,qx,qy,qz; fx,fy,fz (and tx,ty,tz), when present, are\n"
+    "                        the measured wrench the contact options read (others are ignored)\n"
     "  --out steps.csv       t,h_1..h_N,x,y,z,qw,qx,qy,qz,fx..tz,kx..krz,dx..drz,status\n"
     "  --belief ends|occupancy          eq. 8 'segment ends at t' (default) or 'state active at t'\n"
     "  --conditioning separate|joint    eq. 11 as in the paper (default) or joint on [x; q]\n"

@@ -93,6 +93,8 @@ int run(int argc, char** argv) {
                    {"fully-connected", false},
                    {"covariance-prior", true},
                    {"covariance-prior-relative", true},
+                   {"floors", true},
+                   {"duration-spread", true},
                    {"quiet", false}})) {
     return incontact::app::kExitUsage;
   }
@@ -153,6 +155,23 @@ int run(int argc, char** argv) {
   if (!(s.options.covariance_prior_weight > 0) || !(s.options.covariance_prior_relative >= 0)) {
     return usage_error(self(), "the covariance prior weight must be > 0 and its relative scale >= 0");
   }
+  if (args.has("floors")) {
+    auto& f = s.options.floor;
+    if (args.get("floors") == "none") {
+      f = incontact::learn::CovarianceFloor::none();
+    } else if (std::sscanf(args.get("floors").c_str(), "%lf,%lf,%lf,%lf,%lf,%lf", &f.position, &f.velocity,
+                           &f.orientation, &f.orientation_rate, &f.force, &f.torque) < 5 ||
+               !(f.position >= 0 && f.velocity >= 0 && f.orientation >= 0 && f.orientation_rate >= 0 &&
+                 f.force >= 0 && f.torque >= 0)) {
+      return usage_error(self(), "--floors must be none or P,V,Q,R,F[,T] (>= 0; m, m/s, 1, 1/s, N, Nm), got '" +
+                                     args.get("floors") + "'");
+    }
+  }
+  if (!args.get_double(self(), "duration-spread", s.options.duration_limits.relative_sd_max,
+                       s.options.duration_limits.relative_sd_max)) {
+    return incontact::app::kExitUsage;
+  }
+  if (!(s.options.duration_limits.relative_sd_max > 0)) return usage_error(self(), "--duration-spread must be > 0");
   s.options.left_to_right = !args.has("fully-connected");
   if (!six_values(args, "kmin", s.ranges.stiffness_min) || !six_values(args, "kmax", s.ranges.stiffness_max) ||
       !six_values(args, "damping", s.ranges.damping)) {
@@ -197,6 +216,10 @@ extern const incontact::app::Command incontact_cmd_train = {
     "  --fully-connected        start from uniform pi and A instead of left-to-right\n"
     "  --covariance-prior NU    weight of the covariance prior, in samples (default 1)\n"
     "  --covariance-prior-relative R  its scale, a fraction of each dimension's variance (default 1e-3)\n"
+    "  --floors P,V,Q,R,F[,T]   covariance floors (standard deviations): position m, velocity m/s,\n"
+    "                           quaternion, its rate 1/s, force N, torque Nm (default\n"
+    "                           0.003,0.01,0.005,0.02,0.5,0.02; none: off; docs/training.md, \"Floors\")\n"
+    "  --duration-spread C      duration standard deviation <= C x its mean (default 0.2; 1e300: off)\n"
     "  --quiet                  no per-iteration progress\n",
     run};
 

@@ -110,6 +110,10 @@ void write_members(const PreparedModel<Spec>& p, int capacity, Writer& w) {
   w.matrices("joint_gain_force", p.joint_gain_force);
   w.matrix("duration_pmf", p.duration_pmf, capacity);
   w.matrix("contact_probability", p.contact_probability);
+  w.matrix("touch_scale", p.touch_scale);
+  w.matrix("touch_expectation", p.touch_expectation);
+  w.matrix("touch_onset", p.touch_onset);
+  w.matrices("touch_pose_cholesky", p.touch_pose_cholesky);
   w.matrix("stiffness_min", p.stiffness_min);
   w.matrix("stiffness_max", p.stiffness_max);
   w.matrix("damping", p.damping);
