@@ -6,7 +6,7 @@
 #   incontact_model_export  the flash-header writer (`incontact export`)
 #   incontact_train         the train driver (`incontact train`)
 # The three generated families compile as libraries of their own, side by side.
-add_library(incontact_host STATIC src/csv.cpp src/process.cpp)
+add_library(incontact_host STATIC src/csv.cpp src/options.cpp src/process.cpp)
 target_include_directories(incontact_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(incontact_host PUBLIC incontact::core PRIVATE incontact_warnings)
 
@@ -61,7 +61,7 @@ target_precompile_headers(incontact_model_export PRIVATE src/model_export_spec.h
 set_target_properties(incontact_model_export PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 5)
 
 # The train driver and its model writer, one unit per force dimension (train_model_file.hpp).
-set(train_sources src/train.cpp)
+set(train_sources src/train.cpp src/train_options.cpp)
 foreach(f 3 6)
   set(F ${f})
   configure_file(src/train_model_file.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/train_model_file_${f}.cpp @ONLY)

@@ -2,6 +2,7 @@
 // (run_controller, incontact/app/controller.hpp; docs/fri-port.md).
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include <arpa/inet.h>
 
@@ -19,12 +20,11 @@ extern const Command& self();
 
 int run(int argc, char** argv) {
   Args args;
-  if (!args.parse(self(), argc, argv,
-                  {{"model", true}, {"port", true}, {"bind", true}, {"duration", true}, {"idle-exit", true},
-                   {"status-period", true}, {"wrench-margin", true}, {"integrate", true}, {"trace", true},
-                   {"rt-priority", true}, {"conditioning-radius", true}})) {
-    return incontact::app::kExitUsage;
-  }
+  std::vector<incontact::app::OptionSpec> specs = {{"model", true},         {"port", true},          {"bind", true},
+                                                   {"duration", true},      {"idle-exit", true},     {"status-period", true},
+                                                   {"wrench-margin", true}, {"trace", true},         {"rt-priority", true}};
+  incontact::app::add_skill_option_specs(specs);
+  if (!args.parse(self(), argc, argv, specs)) return incontact::app::kExitUsage;
   if (args.help()) return 0;
   if (!args.require(self(), "model")) return incontact::app::kExitUsage;
   incontact::app::ControllerOptions rq;
@@ -50,17 +50,8 @@ int run(int argc, char** argv) {
   if (!args.get_int(self(), "rt-priority", 0, rt_priority)) return incontact::app::kExitUsage;
   if (rt_priority < 0 || rt_priority > 99) return usage_error(self(), "--rt-priority must be 0..99");
   rq.rt_priority = static_cast<int>(rt_priority);
-  const std::string integrate = args.get("integrate", "measured");
-  if (integrate == "commanded") {
-    rq.skill.position_integration = incontact::PositionIntegration::commanded;
-  } else if (integrate != "measured") {
-    return usage_error(self(), "--integrate takes measured or commanded");
-  }
-  if (!args.get_double(self(), "conditioning-radius", 0.0, rq.skill.conditioning_radius)) {
-    return incontact::app::kExitUsage;
-  }
-  if (!(rq.skill.conditioning_radius >= 0)) return usage_error(self(), "--conditioning-radius must not be negative");
   std::string error;
+  if (!incontact::app::read_skill_options(self(), args, rq.skill)) return incontact::app::kExitUsage;
   if (!incontact::app::run_controller(rq, error)) {
     std::fprintf(stderr, "incontact controller: %s\n", error.c_str());
     return 1;
@@ -86,7 +77,8 @@ extern const Command incontact_cmd_controller = {
     "  --trace FILE       CSV, one row per commanded cycle: measured, skill and sent (limited) command\n"
     "  --rt-priority P    run under SCHED_FIFO at priority P, memory locked (default 0: normal scheduler)\n"
     "  --conditioning-radius R  bound GMR's conditioning offsets to R standard deviations (default 0:\n"
-    "                     eq. 9-11 as printed; docs/method.md)\n",
+    "                     eq. 9-11 as printed; docs/method.md)\n"
+    "  --belief, --conditioning, --initial-segment, --stiffness-law: as `incontact replay`\n",
     run};
 
 namespace {

@@ -4,7 +4,6 @@
 // (docs/porting.md). Values are hex floats of the chosen scalar, computed by the same
 // load_model + prepare a desktop run uses, so the firmware's step is bit-identical to the
 // loaded model file's on the same platform.
-#include <cctype>
 #include <cstdio>
 #include <string>
 
@@ -20,25 +19,6 @@ using incontact::host::ExportResult;
 
 extern const Command& self();
 
-bool valid_identifier(const std::string& s) {
-  if (s.empty() || std::isdigit(static_cast<unsigned char>(s[0]))) return false;
-  for (char c : s) {
-    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
-  }
-  return true;
-}
-
-std::string name_from_path(const std::string& path) {
-  const std::size_t slash = path.find_last_of('/');
-  std::string stem = path.substr(slash == std::string::npos ? 0 : slash + 1);
-  stem = stem.substr(0, stem.find('.'));
-  for (char& c : stem) {
-    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-  }
-  if (stem.empty() || std::isdigit(static_cast<unsigned char>(stem[0]))) stem = "model_" + stem;
-  return stem;
-}
-
 int run(int argc, char** argv) {
   Args args;
   if (!args.parse(self(), argc, argv,
@@ -50,8 +30,8 @@ int run(int argc, char** argv) {
   incontact::host::ExportRequest rq;
   rq.model_path = args.get("model");
   rq.out_path = args.get("out");
-  rq.name = args.get("name", name_from_path(rq.out_path));
-  if (!valid_identifier(rq.name)) return usage_error(self(), "--name '" + rq.name + "' is not a C++ identifier");
+  rq.name = args.get("name", incontact::host::export_name_from_path(rq.out_path));
+  if (!incontact::host::valid_export_name(rq.name)) return usage_error(self(), "--name '" + rq.name + "' is not a C++ identifier");
   const std::string scalar = args.get("scalar", "float");
   if (scalar != "float" && scalar != "double") return usage_error(self(), "--scalar must be float or double");
   rq.single = scalar == "float";

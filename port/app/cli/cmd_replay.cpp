@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "incontact/app/args.hpp"
 #include "incontact/host/any_skill.hpp"
@@ -89,34 +90,17 @@ int replay(const Request& rq, const incontact::host::CsvTable& poses) {
 
 int run(int argc, char** argv) {
   Args args;
-  if (!args.parse(self(), argc, argv,
-                  {{"model", true}, {"input", true}, {"out", true}, {"belief", true}, {"conditioning", true},
-                   {"initial-segment", true}, {"stiffness-law", true}})) {
-    return incontact::app::kExitUsage;
-  }
+  std::vector<incontact::app::OptionSpec> specs = {{"model", true}, {"input", true}, {"out", true}};
+  incontact::app::add_skill_option_specs(specs);
+  if (!args.parse(self(), argc, argv, specs)) return incontact::app::kExitUsage;
   if (args.help()) return 0;
   if (!args.require(self(), "model") || !args.require(self(), "input") || !args.require(self(), "out")) {
     return incontact::app::kExitUsage;
   }
   Request rq{args.get("model"), args.get("input"), args.get("out"), {}};
-  const std::string belief = args.get("belief", "ends");
-  const std::string conditioning = args.get("conditioning", "separate");
-  const std::string initial = args.get("initial-segment", "standard");
-  const std::string law = args.get("stiffness-law", "compliant");
-  if (belief != "ends" && belief != "occupancy") return incontact::app::usage_error(self(), "--belief takes ends or occupancy");
-  if (conditioning != "separate" && conditioning != "joint") {
-    return incontact::app::usage_error(self(), "--conditioning takes separate or joint");
-  }
-  if (initial != "standard" && initial != "printed") {
-    return incontact::app::usage_error(self(), "--initial-segment takes standard or printed");
-  }
-  if (law != "compliant" && law != "printed") return incontact::app::usage_error(self(), "--stiffness-law takes compliant or printed");
-  rq.options.belief = belief == "ends" ? incontact::BeliefKind::segment_end : incontact::BeliefKind::occupancy;
-  rq.options.conditioning = conditioning == "separate" ? incontact::Conditioning::separate : incontact::Conditioning::joint;
-  rq.options.initial_segment = initial == "standard" ? incontact::InitialSegment::standard : incontact::InitialSegment::printed;
-  rq.options.stiffness_law = law == "compliant" ? incontact::StiffnessLaw::compliant_in_contact : incontact::StiffnessLaw::printed;
-
+  if (!incontact::app::read_skill_options(self(), args, rq.options)) return incontact::app::kExitUsage;
   std::string error;
+
   incontact::host::CsvTable poses;
   if (!incontact::host::read_numeric_csv(rq.input_path, poses, error)) {
     std::fprintf(stderr, "incontact replay: %s\n", error.c_str());
@@ -145,6 +129,8 @@ const char kUsage[] =
     "  --conditioning separate|joint    eq. 11 as in the paper (default) or joint on [x; q]\n"
     "  --initial-segment standard|printed   the first segment (method.md; default standard)\n"
     "  --stiffness-law compliant|printed    eq. 20 (docs/method.md; default compliant in contact)\n"
+    "  --integrate measured|commanded       x* from the measured (eq. 12, default) or the commanded x\n"
+    "  --conditioning-radius R  bound GMR's conditioning offsets to R standard deviations (default 0)\n"
     "  status bits: 1 lost track, 2 belief held, 4 bad measurement, 8 not ready\n";
 
 }  // namespace

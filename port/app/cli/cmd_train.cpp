@@ -2,9 +2,7 @@
 // CSV files (docs/demo-format.md), trains the HSMM, the contact model and eta
 // (docs/training.md) and writes a model file (docs/model-format.md). The work is
 // host::train_model (incontact/host/train.hpp); this is its command line.
-#include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -17,38 +15,8 @@ using incontact::app::Args;
 using incontact::app::Command;
 using incontact::app::usage_error;
 namespace host = incontact::host;
-namespace learn = incontact::learn;
 
 extern const Command& self();
-
-constexpr int kMaxStates = host::kTrainMaxStates;
-
-// --kmin/--kmax/--damping: one value (all six axes), two (linear, angular) or six.
-bool six_values(const Args& args, const char* name, incontact::Vec<double, 6>& out) {
-  if (!args.has(name)) return true;
-  const auto v = args.values(name);
-  std::vector<double> x;
-  for (const auto& s : v) {
-    char* end = nullptr;
-    const double d = std::strtod(s.c_str(), &end);
-    if (s.empty() || *end != '\0' || !std::isfinite(d)) {
-      usage_error(self(), std::string("option '--") + name + "': '" + s + "' is not a number");
-      return false;
-    }
-    x.push_back(d);
-  }
-  if (x.size() == 1) {
-    out.setConstant(x[0]);
-  } else if (x.size() == 2) {
-    out << x[0], x[0], x[0], x[1], x[1], x[1];
-  } else if (x.size() == 6) {
-    for (int k = 0; k < 6; ++k) out(k) = x[k];
-  } else {
-    usage_error(self(), std::string("option '--") + name + "' takes 1, 2 (linear angular) or 6 values");
-    return false;
-  }
-  return true;
-}
 
 // The BIC table (--states auto), the chosen model's contact model, then the file.
 int finish(const host::TrainRequest& rq, const host::TrainResult& r, const std::string& out) {
@@ -76,26 +44,9 @@ int finish(const host::TrainRequest& rq, const host::TrainResult& r, const std::
 
 int run(int argc, char** argv) {
   Args args;
-  if (!args.parse(self(), argc, argv,
-                  {{"demos", true, true},
-                   {"states", true},
-                   {"out", true},
-                   {"durations", true},
-                   {"wrench", false},
-                   {"kmin", true, true},
-                   {"kmax", true, true},
-                   {"damping", true, true},
-                   {"states-min", true},
-                   {"states-max", true},
-                   {"max-iterations", true},
-                   {"tolerance", true},
-                   {"gamma", true},
-                   {"fully-connected", false},
-                   {"covariance-prior", true},
-                   {"covariance-prior-relative", true},
-                   {"quiet", false}})) {
-    return incontact::app::kExitUsage;
-  }
+  std::vector<incontact::app::OptionSpec> specs = {{"demos", true, true}, {"out", true}};
+  for (const host::OptionInfo& o : host::train_options()) specs.push_back({o.name, o.takes_value, o.repeatable});
+  if (!args.parse(self(), argc, argv, specs)) return incontact::app::kExitUsage;
   if (args.help()) return 0;
   if (!args.require(self(), "demos") || !args.require(self(), "states") || !args.require(self(), "out")) {
     return incontact::app::kExitUsage;
@@ -110,61 +61,14 @@ int run(int argc, char** argv) {
     return usage_error(self(), "more than " + std::to_string(host::kTrainMaxDemos) + " demonstrations");
   }
   const std::string out = args.get("out");
-  s.iterations = !args.has("quiet");
-  long v = 0;
-  const std::string states = args.get("states");
-  if (states != "auto") {
-    char* end = nullptr;
-    v = std::strtol(states.c_str(), &end, 10);
-    if (states.empty() || *end != '\0' || v < 1 || v > kMaxStates) {
-      return usage_error(self(), "--states takes 1.." + std::to_string(kMaxStates) + " or auto");
+  for (const host::OptionInfo& o : host::train_options()) {
+    if (args.has(o.name) &&
+        !host::set_train_option(s, o.name, o.takes_value ? args.values(o.name) : std::vector<std::string>{},
+                                std::string("--") + o.name, error)) {
+      return usage_error(self(), error);
     }
-    s.states = static_cast<int>(v);
   }
-  if (!args.get_int(self(), "states-min", 2, v)) return incontact::app::kExitUsage;
-  s.states_min = static_cast<int>(v);
-  if (!args.get_int(self(), "states-max", 10, v)) return incontact::app::kExitUsage;
-  s.states_max = static_cast<int>(v);
-  if (s.states_min < 1 || s.states_max > kMaxStates || s.states_min > s.states_max) {
-    return usage_error(self(), "need 1 <= --states-min <= --states-max <= " + std::to_string(kMaxStates));
-  }
-  const std::string durations = args.get("durations", "em");
-  if (durations == "em") {
-    s.options.durations = learn::DurationMode::em;
-  } else if (durations == "counted") {
-    s.options.durations = learn::DurationMode::counted;
-  } else {
-    return usage_error(self(), "--durations takes em or counted");
-  }
-  if (!args.get_int(self(), "max-iterations", s.options.max_iterations, v)) return incontact::app::kExitUsage;
-  if (v < 1) return usage_error(self(), "--max-iterations must be at least 1");
-  s.options.max_iterations = static_cast<int>(v);
-  if (!args.get_double(self(), "tolerance", s.options.tolerance, s.options.tolerance)) {
-    return incontact::app::kExitUsage;
-  }
-  if (!args.get_double(self(), "gamma", s.options.gamma, s.options.gamma)) return incontact::app::kExitUsage;
-  if (!(s.options.gamma > 0 && s.options.gamma <= 2)) return usage_error(self(), "--gamma must be in (0, 2]");
-  if (!args.get_double(self(), "covariance-prior", s.options.covariance_prior_weight,
-                       s.options.covariance_prior_weight) ||
-      !args.get_double(self(), "covariance-prior-relative", s.options.covariance_prior_relative,
-                       s.options.covariance_prior_relative)) {
-    return incontact::app::kExitUsage;
-  }
-  if (!(s.options.covariance_prior_weight > 0) || !(s.options.covariance_prior_relative >= 0)) {
-    return usage_error(self(), "the covariance prior weight must be > 0 and its relative scale >= 0");
-  }
-  s.options.left_to_right = !args.has("fully-connected");
-  if (!six_values(args, "kmin", s.ranges.stiffness_min) || !six_values(args, "kmax", s.ranges.stiffness_max) ||
-      !six_values(args, "damping", s.ranges.damping)) {
-    return incontact::app::kExitUsage;
-  }
-  for (int a = 0; a < 6; ++a) {
-    if (!(s.ranges.stiffness_min(a) >= 0 && s.ranges.stiffness_min(a) <= s.ranges.stiffness_max(a))) {
-      return usage_error(self(), "need 0 <= --kmin <= --kmax on every axis");
-    }
-    if (!(s.ranges.damping(a) >= 0)) return usage_error(self(), "--damping must be >= 0");
-  }
-  s.wrench = args.has("wrench");
+  if (!host::check_train_request(s, "--", error)) return usage_error(self(), error);
   s.log = [](const std::string& line) {
     std::printf("%s\n", line.c_str());
     std::fflush(stdout);

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "incontact/host/options.hpp"
+
 namespace incontact::app {
 
 int usage_error(const Command& cmd, const std::string& message) {
@@ -127,6 +129,21 @@ bool Args::require(const Command& cmd, const std::string& name) const {
   if (has(name)) return true;
   usage_error(cmd, "missing required option '--" + name + "'");
   return false;
+}
+
+void add_skill_option_specs(std::vector<OptionSpec>& specs) {
+  for (const host::OptionInfo& o : host::skill_options()) specs.push_back({o.name, o.takes_value, o.repeatable});
+}
+
+bool read_skill_options(const Command& cmd, const Args& args, SkillOptions& options) {
+  std::string error;
+  for (const host::OptionInfo& o : host::skill_options()) {
+    if (args.has(o.name) && !host::set_skill_option(options, o.name, args.get(o.name), std::string("--") + o.name, error)) {
+      usage_error(cmd, error);
+      return false;
+    }
+  }
+  return true;
 }
 
 }  // namespace incontact::app

@@ -42,27 +42,35 @@ TrainResult train(TrainRequest& rq) {
     if (rq.log) rq.log(line);
   };
   TrainResult result;
-  if (rq.demos.empty()) {
+  const std::size_t demos = rq.demos.size() + rq.texts.size();
+  if (demos == 0) {
     result.error = "no demonstrations";
     return result;
   }
-  if (static_cast<int>(rq.demos.size()) > kTrainMaxDemos) {
+  if (demos > static_cast<std::size_t>(kTrainMaxDemos)) {
     result.error = "more than " + std::to_string(kTrainMaxDemos) + " demonstrations";
     return result;
   }
   auto set = std::make_unique<Set>();
+  const auto add = [&set, &result](const std::string& name, const std::string& text) {
+    learn::DemoDiagnostic diag;
+    if (learn::add_demo_csv(*set, name.c_str(), text.data(), text.size(), learn::DemoReadOptions{}, diag) ==
+        learn::DemoError::none) {
+      return true;
+    }
+    result.error = diag.message;
+    return false;
+  };
   std::string text;
   for (const auto& f : rq.demos) {
     if (!read_text_file(f, text, result.error)) {
       result.error = f + ": cannot read";
       return result;
     }
-    learn::DemoDiagnostic diag;
-    if (learn::add_demo_csv(*set, f.c_str(), text.data(), text.size(), learn::DemoReadOptions{}, diag) !=
-        learn::DemoError::none) {
-      result.error = diag.message;
-      return result;
-    }
+    if (!add(f, text)) return result;
+  }
+  for (const DemoText& d : rq.texts) {
+    if (!add(d.name, d.text)) return result;
   }
   double period = 0;
   for (int d = 0; d < set->count; ++d) period += set->period[d];
@@ -123,15 +131,7 @@ TrainResult train(TrainRequest& rq) {
 
 TrainResult train_model(TrainRequest request) {
   TrainResult result;
-  if (request.states < 0 || request.states > kTrainMaxStates) {
-    result.error = "states must be 1.." + std::to_string(kTrainMaxStates) + " (or 0: by BIC)";
-    return result;
-  }
-  if (!request.states &&
-      (request.states_min < 1 || request.states_max > kTrainMaxStates || request.states_min > request.states_max)) {
-    result.error = "need 1 <= states_min <= states_max <= " + std::to_string(kTrainMaxStates);
-    return result;
-  }
+  if (!check_train_request(request, "", result.error)) return result;
   return request.wrench ? train<6>(request) : train<3>(request);
 }
 

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "incontact/skill_controller.hpp"
+
 namespace incontact::app {
 
 struct Command {
@@ -43,5 +45,10 @@ class Args {
 };
 
 int usage_error(const Command& cmd, const std::string& message);
+
+// The skill options (incontact/host/options.hpp) on a command line: their specs appended to
+// `specs`, their values read into `options` (false after a usage error on a bad value).
+void add_skill_option_specs(std::vector<OptionSpec>& specs);
+bool read_skill_options(const Command& cmd, const Args& args, SkillOptions& options);
 
 }  // namespace incontact::app

@@ -28,6 +28,22 @@ struct AnySkillStep {
   std::uint8_t status = step_status::not_ready;
 };
 
+// A loaded model's parameters with run-time sizes (N states, D = ObsDim, F force axes), for
+// tools that show them (the Python module): each matrix column-major as Eigen stores it.
+struct ModelParameters {
+  int states = 0, obs_dim = 0, force_dim = 0, t_max = 0;
+  double period = 0;
+  std::vector<double> initial;              // pi, N
+  std::vector<double> transition;           // A, N x N, A(j, i) = a_ji
+  std::vector<double> mean;                 // D x N, column i = mu_i
+  std::vector<double> covariance;           // N matrices D x D
+  std::vector<double> duration_mean;        // N, steps
+  std::vector<double> duration_variance;    // N, steps^2
+  std::vector<double> contact;              // F x 4: phi, lambda, mu_F, sigma_F (eq. 15-17)
+  std::vector<double> contact_probability;  // eta, F x N (eq. 19)
+  std::vector<double> stiffness_min, stiffness_max, damping;  // 6 each
+};
+
 class AnySkill {
  public:
   virtual ~AnySkill() = default;
@@ -41,6 +57,7 @@ class AnySkill {
   // The demonstrated wrench envelope the limits bound F_cmd to
   // (port::demonstrated_wrench_envelope).
   virtual void wrench_envelope(Eigen::Matrix<double, 6, 1>& low, Eigen::Matrix<double, 6, 1>& high) const = 0;
+  virtual void parameters(ModelParameters& out) const = 0;
 };
 
 // Loads a model file; on failure returns null and error is "PATH: line L: field ...".

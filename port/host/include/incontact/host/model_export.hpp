@@ -10,6 +10,7 @@ namespace incontact::host {
 
 struct ExportRequest {
   std::string model_path, out_path;
+  std::string model_text;  // non-empty: the model itself (model_path then only names it in messages)
   std::string name;    // namespace incontact::exported::NAME
   bool single = true;  // float, else double
   int capacity = 0;    // 0: the model's t_max
@@ -28,5 +29,10 @@ struct ExportResult {
 // load_model + prepare instantiation), loads and prepares it with the request's scalar (the
 // path a desktop run takes) and writes the header for SkillSpec<Scalar, N, capacity, 3>.
 ExportResult export_model(const ExportRequest& request);
+
+// The default namespace name of a header path: its stem, non-alphanumerics as '_'.
+std::string export_name_from_path(const std::string& path);
+// A C++ identifier: letters, digits and '_', not starting with a digit.
+bool valid_export_name(const std::string& name);
 
 }  // namespace incontact::host

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "incontact/host/options.hpp"
 #include "incontact/learn/hsmm_train.hpp"
 
 namespace incontact::host {
@@ -20,8 +21,15 @@ inline constexpr int kTrainMaxDemos = 32;
 inline constexpr int kTrainMaxSamples = 6000;
 inline constexpr int kTrainMaxDuration = 12000;  // t_max capacity: eq. 3 with gamma <= 2, 6000 samples
 
+// A demonstration already in memory: its CSV text (docs/demo-format.md) and the name its
+// messages start with.
+struct DemoText {
+  std::string name, text;
+};
+
 struct TrainRequest {
   std::vector<std::string> demos;  // CSV files (docs/demo-format.md), in training order
+  std::vector<DemoText> texts;     // in memory, trained after the files
   int states = 0;                  // 1..kTrainMaxStates; 0: the lowest BIC over states_min..states_max
   int states_min = 2;
   int states_max = 10;
@@ -58,7 +66,23 @@ struct TrainResult {
   std::string model;                       // the model file's text (docs/model-format.md)
 };
 
+// Checks the request (state counts, options' ranges, demonstration count), reads the
+// demonstrations and trains; every failure is a message in TrainResult::error.
 TrainResult train_model(TrainRequest request);
+
+// The options of `incontact train` (and the Python module's train()) other than --demos and
+// --out: states, states-min, states-max, durations, wrench, kmin, kmax, damping,
+// max-iterations, tolerance, gamma, fully-connected, covariance-prior,
+// covariance-prior-relative, quiet. A flag takes no value.
+const std::vector<OptionInfo>& train_options();
+// The ranges of the request's options (states, states-min <= states-max, iterations, gamma,
+// the covariance prior, 0 <= kmin <= kmax, damping), options named with `prefix` ("--" on the
+// command line). train_model checks them too.
+bool check_train_request(const TrainRequest& request, const std::string& prefix, std::string& error);
+// Sets one option from its text values; false with a message naming it as `shown`. Ranges
+// that involve two options (kmin <= kmax) are train_model's to check.
+bool set_train_option(TrainRequest& request, const std::string& name, const std::vector<std::string>& values,
+                      const std::string& shown, std::string& error);
 
 // Files named in `paths`, and every *.csv of a named directory, sorted by name so that the
 // training order, hence the model, does not depend on the file system. False with a message

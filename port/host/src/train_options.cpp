@@ -1,0 +1,164 @@
+// The options of `incontact train` by name (train.hpp): one parser for every front end.
+#include <string>
+#include <vector>
+
+#include "incontact/host/train.hpp"
+
+namespace incontact::host {
+
+const std::vector<OptionInfo>& train_options() {
+  static const std::vector<OptionInfo> table = {
+      {"states", true, false, "N|auto: number of HSMM states, 1..20, or the lowest BIC over states-min..states-max"},
+      {"states-min", true, false, "lowest state count tried by auto (default 2)"},
+      {"states-max", true, false, "highest state count tried by auto (default 10)"},
+      {"durations", true, false, "em|counted: explicit-duration EM (default) or HMM EM + counted durations"},
+      {"wrench", false, false, "6-axis wrench demonstrations (columns tx,ty,tz)"},
+      {"kmin", true, true, "stiffness lower bound: 1 value, 2 (N/m Nm/rad) or 6 (default 0)"},
+      {"kmax", true, true, "stiffness upper bound (default 2000 200)"},
+      {"damping", true, true, "normalised damping ratios (default 0.7)"},
+      {"max-iterations", true, false, "EM iteration cap (default 200)"},
+      {"tolerance", true, false, "stop when the relative objective change is below R (default 1e-6)"},
+      {"gamma", true, false, "t_max = G * ceil(T_max / N), eq. 3 (default 2)"},
+      {"fully-connected", false, false, "start from uniform pi and A instead of left-to-right"},
+      {"covariance-prior", true, false, "weight of the covariance prior, in samples (default 1)"},
+      {"covariance-prior-relative", true, false, "its scale, a fraction of each dimension's variance (default 1e-3)"},
+      {"quiet", false, false, "no per-iteration progress"},
+  };
+  return table;
+}
+
+namespace {
+
+// One value (all six axes), two (linear, angular) or six.
+bool six_values(const std::vector<std::string>& values, const std::string& shown, Vec<double, 6>& out,
+                std::string& error) {
+  std::vector<double> x(values.size());
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    if (!parse_number(values[k], shown, x[k], error)) return false;
+  }
+  if (x.size() == 1) {
+    out.setConstant(x[0]);
+  } else if (x.size() == 2) {
+    out << x[0], x[0], x[0], x[1], x[1], x[1];
+  } else if (x.size() == 6) {
+    for (int k = 0; k < 6; ++k) out(k) = x[k];
+  } else {
+    error = shown + " takes 1, 2 (linear angular) or 6 values";
+    return false;
+  }
+  return true;
+}
+
+bool one_int(const std::vector<std::string>& values, const std::string& shown, int& out, std::string& error) {
+  long v = 0;
+  if (values.size() != 1) {
+    error = shown + " takes one value";
+    return false;
+  }
+  if (!parse_integer(values[0], shown, v, error)) return false;
+  if (v < -1000000000 || v > 1000000000) {
+    error = shown + ": '" + values[0] + "' is out of range";
+    return false;
+  }
+  out = static_cast<int>(v);
+  return true;
+}
+
+bool one_number(const std::vector<std::string>& values, const std::string& shown, double& out, std::string& error) {
+  if (values.size() != 1) {
+    error = shown + " takes one value";
+    return false;
+  }
+  return parse_number(values[0], shown, out, error);
+}
+
+}  // namespace
+
+bool set_train_option(TrainRequest& rq, const std::string& name, const std::vector<std::string>& values,
+                      const std::string& shown, std::string& error) {
+  learn::TrainOptions& o = rq.options;
+  const bool flag = name == "wrench" || name == "fully-connected" || name == "quiet";
+  if (flag && !values.empty()) {
+    error = shown + " takes no value";
+    return false;
+  }
+  if (name == "wrench") {
+    rq.wrench = true;
+  } else if (name == "fully-connected") {
+    o.left_to_right = false;
+  } else if (name == "quiet") {
+    rq.iterations = false;
+  } else if (name == "states") {
+    if (values.size() == 1 && values[0] == "auto") {
+      rq.states = 0;
+      return true;
+    }
+    long v = 0;
+    if (values.size() != 1 || !parse_integer(values[0], shown, v, error) || v < 1 || v > kTrainMaxStates) {
+      error = shown + " takes 1.." + std::to_string(kTrainMaxStates) + " or auto";
+      return false;
+    }
+    rq.states = static_cast<int>(v);
+  } else if (name == "states-min") {
+    return one_int(values, shown, rq.states_min, error);
+  } else if (name == "states-max") {
+    return one_int(values, shown, rq.states_max, error);
+  } else if (name == "durations") {
+    if (values.size() == 1 && values[0] == "em") {
+      o.durations = learn::DurationMode::em;
+    } else if (values.size() == 1 && values[0] == "counted") {
+      o.durations = learn::DurationMode::counted;
+    } else {
+      error = shown + " takes em or counted";
+      return false;
+    }
+  } else if (name == "max-iterations") {
+    return one_int(values, shown, o.max_iterations, error);
+  } else if (name == "tolerance") {
+    return one_number(values, shown, o.tolerance, error);
+  } else if (name == "gamma") {
+    return one_number(values, shown, o.gamma, error);
+  } else if (name == "covariance-prior") {
+    return one_number(values, shown, o.covariance_prior_weight, error);
+  } else if (name == "covariance-prior-relative") {
+    return one_number(values, shown, o.covariance_prior_relative, error);
+  } else if (name == "kmin") {
+    return six_values(values, shown, rq.ranges.stiffness_min, error);
+  } else if (name == "kmax") {
+    return six_values(values, shown, rq.ranges.stiffness_max, error);
+  } else if (name == "damping") {
+    return six_values(values, shown, rq.ranges.damping, error);
+  } else {
+    error = "unknown training option " + shown;
+    return false;
+  }
+  return true;
+}
+
+bool check_train_request(const TrainRequest& rq, const std::string& prefix, std::string& error) {
+  const learn::TrainOptions& o = rq.options;
+  const std::string max = std::to_string(kTrainMaxStates);
+  if (rq.states < 0 || rq.states > kTrainMaxStates) {
+    error = prefix + "states takes 1.." + max + " or auto";
+  } else if (!rq.states && (rq.states_min < 1 || rq.states_max > kTrainMaxStates || rq.states_min > rq.states_max)) {
+    error = "need 1 <= " + prefix + "states-min <= " + prefix + "states-max <= " + max;
+  } else if (o.max_iterations < 1) {
+    error = prefix + "max-iterations must be at least 1";
+  } else if (!(o.gamma > 0 && o.gamma <= 2)) {
+    error = prefix + "gamma must be in (0, 2]";
+  } else if (!(o.covariance_prior_weight > 0) || !(o.covariance_prior_relative >= 0)) {
+    error = "the covariance prior weight must be > 0 and its relative scale >= 0";
+  } else if (!(o.tolerance >= 0)) {
+    error = prefix + "tolerance must not be negative";
+  }
+  for (int a = 0; a < 6 && error.empty(); ++a) {
+    if (!(rq.ranges.stiffness_min(a) >= 0 && rq.ranges.stiffness_min(a) <= rq.ranges.stiffness_max(a))) {
+      error = "need 0 <= " + prefix + "kmin <= " + prefix + "kmax on every axis";
+    } else if (!(rq.ranges.damping(a) >= 0)) {
+      error = prefix + "damping must be >= 0";
+    }
+  }
+  return error.empty();
+}
+
+}  // namespace incontact::host
