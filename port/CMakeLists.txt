@@ -26,4 +26,5 @@ install(DIRECTORY include/incontact DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 if(INCONTACT_APP)
   add_subdirectory(host)
   add_subdirectory(app)
+  add_subdirectory(python)  # the Python module over port/host, when Python and pybind11 are found
 endif()

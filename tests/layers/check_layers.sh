@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # check_layers.sh ROOT: every #include of a project header respects the layers of
 # docs/architecture.md. Each folder below may include only the layers named for it:
-#   core < learn;  core < port < host < app;  core, port < sim < krc < experiment < sim/cli
+#   core < learn;  core < port < host < app, python;  core, port < sim < krc < experiment < sim/cli
 # A quoted include without the incontact/ prefix must name a file of the including file's own
 # folder (or a generated .inc), without "..". Every source under core/, port/ and sim/ must lie
 # in a listed folder, so that a new folder cannot go unchecked. Prints each violation; exit 1
@@ -17,6 +17,7 @@ rules=(
   "port/src core port"
   "port/host core learn port host"
   "port/app core learn port host app"
+  "port/python core learn port host"
   "sim/include core port sim ode"
   "sim/src core port sim ode"
   "sim/krc core port sim krc"

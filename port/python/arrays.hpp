@@ -1,0 +1,31 @@
+// numpy input for the Python module: demonstrations as the CSV text the one reader checks
+// (docs/python.md), and measured poses, with messages naming the array, the row and the field.
+#pragma once
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <string>
+#include <vector>
+
+#include "incontact/types.hpp"
+
+namespace incontact::python {
+
+namespace py = pybind11;
+
+// The demonstration `index` (an (n, 11|14) array or a dict of t, position, quaternion, force
+// [, torque]) as CSV text with 17 significant digits, which the reader parses back to the same
+// doubles. Throws ValueError/TypeError naming "demonstration INDEX" and the field.
+std::string demo_csv_text(const py::handle& demo, int index, bool& wrench);
+
+// "demonstration 2:5:17: column fx: ..." (the reader's FILE:LINE:COLUMN) as
+// "demonstration 2: row 3: column fx: ..." (rows of the array, from 0).
+std::string rows_of_message(const std::string& message);
+
+// Poses (an (n, 7) array x, y, z, qw, qx, qy, qz, or a dict with position and quaternion):
+// finite, unit quaternions within `tolerance`, at least one. Throws ValueError naming the row.
+std::vector<Pose<double>> poses_of(const py::handle& poses, double tolerance);
+Pose<double> pose_of(const py::handle& pose, double tolerance);
+
+}  // namespace incontact::python
