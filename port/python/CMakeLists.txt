@@ -42,5 +42,7 @@ add_custom_command(TARGET incontact_python POST_BUILD
 set_property(GLOBAL PROPERTY INCONTACT_PYTHON_DIR ${CMAKE_BINARY_DIR}/python)
 set_property(GLOBAL PROPERTY INCONTACT_PYTHON_EXECUTABLE ${Python3_EXECUTABLE})
 
-install(TARGETS incontact_python LIBRARY DESTINATION ${INCONTACT_PYTHON_INSTALL_DIR} COMPONENT python)
-install(FILES incontact.pyi DESTINATION ${INCONTACT_PYTHON_INSTALL_DIR} COMPONENT python)
+# A component of its own, left out of a plain `cmake --install` (whose --prefix an absolute
+# site-packages would ignore): `cmake --install build/golden --component python`.
+install(TARGETS incontact_python LIBRARY DESTINATION ${INCONTACT_PYTHON_INSTALL_DIR} COMPONENT python EXCLUDE_FROM_ALL)
+install(FILES incontact.pyi DESTINATION ${INCONTACT_PYTHON_INSTALL_DIR} COMPONENT python EXCLUDE_FROM_ALL)

@@ -16,8 +16,8 @@ py::array_t<double, py::array::c_style> real_array(const py::handle& value, cons
   }
   const py::array a = py::array::ensure(value);
   if (!a) throw py::type_error(what + ": not convertible to a numpy array");
-  const char kind = a.dtype().kind();
-  if (kind != 'f' && kind != 'i' && kind != 'u') {
+  const std::string kind = py::str(a.dtype().attr("kind"));  // not dtype::kind(): GCC 12 -O3 warns in it
+  if (kind != "f" && kind != "i" && kind != "u") {
     throw py::type_error(what + ": dtype " + std::string(py::str(a.dtype())) + " is not a real number type");
   }
   return py::array_t<double, py::array::c_style>::ensure(a);

@@ -22,3 +22,9 @@ endforeach()
 add_test(NAME python_example_inspect_skill
          COMMAND ${python} ${PROJECT_SOURCE_DIR}/docs/examples/inspect_skill.py ${CMAKE_CURRENT_BINARY_DIR}/inspect_skill.png)
 set_tests_properties(python_example_inspect_skill PROPERTIES ENVIRONMENT "${env}" LABELS python)
+# `cmake --install --component python` puts an importable module and its stubs in
+# INCONTACT_PYTHON_INSTALL_DIR (here under a DESTDIR, not into the system).
+add_test(NAME python_install
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install.sh ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install
+                 ${INCONTACT_PYTHON_INSTALL_DIR} ${python})
+set_tests_properties(python_install PROPERTIES LABELS python)

@@ -150,7 +150,7 @@ def test_bad_poses_for_replay(button_model):
     poses = np.tile([0.55, 0.0, 0.255, 1.0, 0.0, 0.0, 0.0], (20, 1))
     bad = poses.copy()
     bad[13, 5] = np.inf
-    with pytest.raises(ValueError, match="poses: row 13: column qx: NaN or infinite value"):
+    with pytest.raises(ValueError, match="poses: row 13: column qy: NaN or infinite value"):
         incontact.replay(button_model, bad)
     bad = poses.copy()
     bad[2, 3:] = [2.0, 0.0, 0.0, 0.0]
