@@ -106,7 +106,9 @@ constexpr const char* export_header = R"(export_header(model, path, name=None, s
 Writes the model as a C++ header of constexpr arrays for a firmware build, as `incontact
 export` does (docs/porting.md); name defaults to the header's file stem. Returns scalar,
 states, t_max, capacity and force_dim.)";
-constexpr const char* skill_options = "The keyword options Skill() and replay() take, comma-separated.";
-constexpr const char* train_options = "The keyword options train() takes, comma-separated.";
+constexpr const char* skill_options =
+    "The keyword options Skill() and replay() take (those of `incontact replay`), as a dict keyword -> help.";
+constexpr const char* train_options =
+    "The keyword options train() takes (those of `incontact train`), as a dict keyword -> help.";
 
 }  // namespace incontact::python::doc

@@ -93,14 +93,24 @@ std::string option_name(const std::string& keyword, const std::vector<host::Opti
   return "";
 }
 
+// The keyword of a table's option: stiffness-law -> stiffness_law.
+std::string keyword_of(const char* name) {
+  std::string k = name;
+  for (char& c : k) c = c == '-' ? '_' : c;
+  return k;
+}
+
 std::string known_options(const std::vector<host::OptionInfo>& table) {
   std::string s;
-  for (const auto& o : table) {
-    std::string n = o.name;
-    for (char& c : n) c = c == '-' ? '_' : c;
-    s += (s.empty() ? "" : ", ") + n;
-  }
+  for (const auto& o : table) s += (s.empty() ? "" : ", ") + keyword_of(o.name);
   return s;
+}
+
+// The table as Python sees it: keyword -> help text.
+py::dict options_help(const std::vector<host::OptionInfo>& table) {
+  py::dict d;
+  for (const auto& o : table) d[py::str(keyword_of(o.name))] = o.help;
+  return d;
 }
 
 SkillOptions skill_options_of(const py::kwargs& kwargs) {
@@ -395,8 +405,8 @@ PYBIND11_MODULE(incontact, m) {
   m.def("train", &train, py::arg("demos"), py::arg("states") = 10, py::arg("progress") = py::none(), doc::train);
   m.def("export_header", &export_header, py::arg("model"), py::arg("path"), py::arg("name") = py::none(),
         py::arg("scalar") = "float", py::arg("capacity") = 0, doc::export_header);
-  m.def("skill_options", [] { return known_options(host::skill_options()); }, doc::skill_options);
-  m.def("train_options", [] { return known_options(host::train_options()); }, doc::train_options);
+  m.def("skill_options", [] { return options_help(host::skill_options()); }, doc::skill_options);
+  m.def("train_options", [] { return options_help(host::train_options()); }, doc::train_options);
   m.attr("MAX_STATES") = host::kMaxStates;
   m.attr("STATUS_LOST_TRACK") = incontact::step_status::lost_track;
   m.attr("STATUS_BELIEF_HELD") = incontact::step_status::belief_held;

@@ -45,3 +45,10 @@ def test_the_skill_runs_a_press(button_model, button_demos):
     assert r["wrench"][:, 2].min() < -1.0
     assert r["stiffness"][:, 2].min() < 0.5 * r["stiffness"][0, 2]
     assert np.argmax(r["belief"][-1]) == 9
+
+
+def test_the_option_tables_are_the_command_lines():
+    assert list(incontact.skill_options()) == ["belief", "conditioning", "initial_segment", "stiffness_law",
+                                               "integrate", "conditioning_radius"]
+    train = incontact.train_options()
+    assert "covariance_prior_relative" in train and train["gamma"].endswith("eq. 3 (default 2)")
