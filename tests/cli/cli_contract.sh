@@ -16,6 +16,11 @@ model=$src/fixtures/models/synthetic_press.model
 poses=$src/fixtures/poses/synthetic_press.csv
 expect "replay missing option" 2 "missing required option '--out'" "$cli" replay --model "$model" --input "$poses"
 expect "replay bad belief" 2 "--belief takes ends or occupancy" "$cli" replay --model "$model" --input "$poses" --out "$work/o.csv" --belief maybe
+# Skill and training options come from one table (incontact/host/options.hpp, train.hpp).
+expect "replay bad integrate" 2 "--integrate takes measured or commanded" "$cli" replay --model "$model" --input "$poses" --out "$work/o.csv" --integrate sideways
+expect "controller bad law" 2 "--stiffness-law takes compliant or printed" "$cli" controller --model "$model" --stiffness-law soft
+expect "train bad gamma" 2 "--gamma must be in \\(0, 2\\]" "$cli" train --demos "$src/fixtures/demos/button" --states 2 --gamma 3 --out "$work/m.model"
+expect "train bad kmin" 2 "--kmin: 'soft' is not a number" "$cli" train --demos "$src/fixtures/demos/button" --states 2 --kmin soft --out "$work/m.model"
 expect "replay missing model" 1 "cannot open" "$cli" replay --model "$work/none.model" --input "$poses" --out "$work/o.csv"
 sed 's/^period .*/period -1/' "$model" >"$work/bad.model"
 expect "replay invalid model" 1 "bad.model: line 6: field 'period': invalid model: period is not positive" \
