@@ -145,9 +145,10 @@ Pose<double> pose_of(const py::handle& pose, double tolerance) {
   return p;
 }
 
-std::vector<Pose<double>> poses_of(const py::handle& poses, double tolerance) {
+std::vector<Pose<double>> poses_of(const py::handle& poses, double tolerance, std::vector<Vec<double, 6>>* wrenches) {
   std::vector<py::array_t<double, py::array::c_style>> parts;
   py::ssize_t rows = 0;
+  int force_columns = 0;  // after the pose's 7: 0, 3 (force) or 6 (force, torque)
   if (py::isinstance<py::dict>(poses)) {
     const py::dict d = py::reinterpret_borrow<py::dict>(poses);
     for (const char* key : {"position", "quaternion"}) {
@@ -158,14 +159,24 @@ std::vector<Pose<double>> poses_of(const py::handle& poses, double tolerance) {
     expect_shape(parts[0], "poses: field position", rows, 3);
     parts.push_back(real_array(d["quaternion"], "poses: field quaternion"));
     expect_shape(parts[1], "poses: field quaternion", rows, 4);
+    for (const char* key : {"force", "torque"}) {
+      if (!d.contains(key) || (key[0] == 't' && force_columns == 0)) continue;
+      parts.push_back(real_array(d[key], std::string("poses: field ") + key));
+      expect_shape(parts.back(), std::string("poses: field ") + key, rows, 3);
+      force_columns += 3;
+    }
   } else {
-    parts.push_back(real_array(poses, "poses (x, y, z, qw, qx, qy, qz)"));
+    const char* shape = "poses (x, y, z, qw, qx, qy, qz[, fx, fy, fz[, tx, ty, tz]])";
+    parts.push_back(real_array(poses, shape));
     rows = parts[0].ndim() == 2 ? parts[0].shape(0) : 0;
-    expect_shape(parts[0], "poses (x, y, z, qw, qx, qy, qz)", rows, 7);
+    const py::ssize_t width = parts[0].ndim() == 2 ? parts[0].shape(1) : 0;
+    expect_shape(parts[0], shape, rows, width == 10 || width == 13 ? width : 7);
+    force_columns = static_cast<int>(width) - 7;
   }
   if (rows == 0) throw py::value_error("poses: empty (no rows)");
   std::vector<Pose<double>> out(static_cast<std::size_t>(rows));
-  double v[7];
+  if (wrenches != nullptr) wrenches->assign(static_cast<std::size_t>(rows), Vec<double, 6>::Zero());
+  double v[13];
   for (py::ssize_t r = 0; r < rows; ++r) {
     int k = 0;
     for (const auto& p : parts) {
@@ -174,8 +185,27 @@ std::vector<Pose<double>> poses_of(const py::handle& poses, double tolerance) {
     check_pose(v, tolerance, "poses: row " + std::to_string(r));
     out[static_cast<std::size_t>(r)].position << v[0], v[1], v[2];
     out[static_cast<std::size_t>(r)].orientation << v[3], v[4], v[5], v[6];
+    for (int c = 0; c < force_columns; ++c) {
+      if (!std::isfinite(v[7 + c])) {
+        throw py::value_error("poses: row " + std::to_string(r) + ": the wrench is NaN or infinite");
+      }
+      if (wrenches != nullptr) (*wrenches)[static_cast<std::size_t>(r)](c) = v[7 + c];
+    }
   }
   return out;
+}
+
+Vec<double, 6> wrench_of(const py::handle& wrench) {
+  Vec<double, 6> w = Vec<double, 6>::Zero();
+  if (wrench.is_none()) return w;
+  const auto a = real_array(wrench, "wrench (fx, fy, fz[, tx, ty, tz])");
+  const py::ssize_t n = a.ndim() == 1 ? a.shape(0) : 0;
+  expect_shape(a, "wrench (fx, fy, fz[, tx, ty, tz])", n == 6 ? 6 : 3, 0);
+  for (py::ssize_t k = 0; k < n; ++k) {
+    if (!std::isfinite(a.data()[k])) throw py::value_error("wrench: NaN or infinite");
+    w(static_cast<int>(k)) = a.data()[k];
+  }
+  return w;
 }
 
 }  // namespace incontact::python

@@ -25,7 +25,12 @@ std::string rows_of_message(const std::string& message);
 
 // Poses (an (n, 7) array x, y, z, qw, qx, qy, qz, or a dict with position and quaternion):
 // finite, unit quaternions within `tolerance`, at least one. Throws ValueError naming the row.
-std::vector<Pose<double>> poses_of(const py::handle& poses, double tolerance);
+// With a force (fx, fy, fz: a dict's force and torque fields, or 10 / 13 columns) the measured
+// wrench of each row goes to `wrenches` (zeros where absent): the contact options read it.
+std::vector<Pose<double>> poses_of(const py::handle& poses, double tolerance,
+                                   std::vector<Vec<double, 6>>* wrenches = nullptr);
 Pose<double> pose_of(const py::handle& pose, double tolerance);
+// A measured wrench (3 or 6 finite values), or zeros for None.
+Vec<double, 6> wrench_of(const py::handle& wrench);
 
 }  // namespace incontact::python

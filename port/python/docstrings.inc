@@ -78,8 +78,10 @@ constexpr const char* Skill_reset =
     "reset(pose): starts the belief at the first measured pose (Racca et al., IROS 2016, eq. 6). "
     "ValueError for a wrong shape, a non-finite value or a non-unit quaternion.";
 constexpr const char* Skill_step =
-    "step(pose) -> Step: one control period: belief (eq. 6-8), regression (eq. 9-11), commanded pose "
-    "(eq. 12-13), wrench and stiffness (eq. 14, 20) (Racca et al., IROS 2016). ValueError for bad input.";
+    "step(pose, wrench=None) -> Step: one control period: belief (eq. 6-8), regression (eq. 9-11), "
+    "commanded pose (eq. 12-13), wrench and stiffness (eq. 14, 20) (Racca et al., IROS 2016). wrench: the "
+    "measured (fx, fy, fz[, tx, ty, tz]) the contact options read (docs/method.md, 'Measured contact'); "
+    "None: no contact measured. ValueError for bad input.";
 constexpr const char* Skill_model = "The model the skill runs.";
 
 constexpr const char* load_model =
@@ -88,7 +90,9 @@ constexpr const char* replay = R"(replay(model, poses, **options) -> dict of arr
 
 Runs a new Skill(model, **options) over the poses, one step each, with the GIL released:
 what `incontact replay` computes, bit for bit. poses: an (T, 7) array x, y, z, qw, qx, qy, qz
-or a dict with 'position' (T, 3) and 'quaternion' (T, 4) (a demonstration dict will do).
+(10 or 13 columns: with the measured force fx, fy, fz and torque) or a dict with 'position'
+(T, 3), 'quaternion' (T, 4) and optionally 'force', 'torque' (T, 3) (a demonstration dict will
+do): the measured wrench the contact options read, as replay reads a file's fx, fy, fz.
 Returns belief (T, N), position (T, 3), orientation (T, 4), wrench (T, 6), stiffness (T, 6),
 damping (T, 6) and status (T,) uint8 (Racca et al., IROS 2016, eq. 8-14, 20).)";
 constexpr const char* train = R"(train(demos, states=10, progress=None, **options) -> Model.

@@ -164,7 +164,8 @@ py::array_t<double> copy_of(const Vec<double, Rows>& v) {
 // replay(): every pose through one skill, the outputs as arrays (T rows), the GIL released.
 py::dict replay(const std::shared_ptr<PyModel>& model, const py::object& poses_in, const py::kwargs& kwargs) {
   PySkill s = make_skill(model, kwargs);
-  const std::vector<Pose<double>> poses = poses_of(poses_in, s.options.quaternion_norm_tolerance);
+  std::vector<Vec<double, 6>> wrenches;
+  const std::vector<Pose<double>> poses = poses_of(poses_in, s.options.quaternion_norm_tolerance, &wrenches);
   const auto rows = static_cast<py::ssize_t>(poses.size());
   const py::ssize_t n = s.skill->states();
   py::array_t<double> belief({rows, n}), position({rows, py::ssize_t{3}}), orientation({rows, py::ssize_t{4}}),
@@ -178,7 +179,7 @@ py::dict replay(const std::shared_ptr<PyModel>& model, const py::object& poses_i
     host::AnySkillStep step;
     s.skill->reset(poses[0]);  // poses_of checked it: reset succeeds
     for (py::ssize_t r = 0; r < rows; ++r) {
-      s.skill->step(poses[static_cast<std::size_t>(r)], step);
+      s.skill->step(poses[static_cast<std::size_t>(r)], wrenches[static_cast<std::size_t>(r)], step);
       const auto& c = step.command;
       std::copy(step.belief.begin(), step.belief.end(), out[0] + r * n);
       std::copy(c.pose.position.data(), c.pose.position.data() + 3, out[1] + r * 3);
@@ -383,14 +384,15 @@ PYBIND11_MODULE(incontact, m) {
            },
            py::arg("pose"), doc::Skill_reset)
       .def("step",
-           [](PySkill& s, const py::object& pose) {
+           [](PySkill& s, const py::object& pose, const py::object& wrench) {
              const incontact::Pose<double> p = pose_of(pose, s.options.quaternion_norm_tolerance);
+             const Vec<double, 6> w = wrench_of(wrench);
              if (!s.reset_done) throw py::value_error("step() before reset(): call reset(pose) with the first pose");
              host::AnySkillStep out;
-             s.skill->step(p, out);
+             s.skill->step(p, w, out);
              return out;
            },
-           py::arg("pose"), doc::Skill_step)
+           py::arg("pose"), py::arg("wrench") = py::none(), doc::Skill_step)
       .def_property_readonly("model", [](const PySkill& s) { return s.model; }, doc::Skill_model)
       .def_property_readonly("states", [](const PySkill& s) { return s.skill->states(); }, doc::Model_states);
 

@@ -70,8 +70,9 @@ def test_replay_equals_the_cli_bit_for_bit(cli, button_files, button_demos, butt
         skill = incontact.Skill(button_model, **options)
         poses = np.column_stack([button_demos[1]["position"], button_demos[1]["quaternion"]])
         skill.reset(poses[0])
+        force = button_demos[1]["force"]
         for k in (0, 1, 2):
-            s = skill.step(poses[k])
+            s = skill.step(poses[k], force[k])
             assert np.array_equal(s.belief, r["belief"][k]) and np.array_equal(s.stiffness, r["stiffness"][k])
             assert np.array_equal(s.position, r["position"][k]) and s.status == r["status"][k]
 
