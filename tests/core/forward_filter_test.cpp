@@ -3,6 +3,12 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <vector>
+
 #include "incontact/pose_likelihood.hpp"
 #include "literal_eq8.hpp"
 #include "random_model.hpp"
@@ -97,6 +103,102 @@ TEST(ForwardFilter, MatchesLiteralEq8InFloat) {
     EXPECT_LE(worst_relative_error(c, ref, BeliefKind::segment_end, InitialSegment::standard, 1e-30), 1e-4);
     EXPECT_LE(worst_relative_error(c, ref, BeliefKind::occupancy, InitialSegment::standard, 1e-30), 1e-4);
   }
+}
+
+// The inputs the literal eq. 8 is fed, checked on their own against the formulas, from the
+// raw model (not the prepared one) in long double with Eigen's LU:
+// eq. 7: log Q_i = log N([x; q]; [mu_x; mu_q], S_pose) with S_pose the position and
+// orientation rows and columns of Sigma_i, = -(7 log 2 pi + log det S_pose + d^T S_pose^-1 d) / 2.
+template <class Spec>
+void pose_marginal_matches_the_gaussian_density(std::uint64_t seed, double tolerance) {
+  using L = typename Spec::Layout;
+  using Ld = long double;
+  Random rng(seed);
+  const Model<Spec> m = test::random_model<Spec>(rng, 20);
+  PreparedModel<Spec> p;
+  ASSERT_TRUE(prepare(m, p).ok());
+  const int rows[kPoseDim] = {L::position, L::position + 1, L::position + 2, L::orientation, L::orientation + 1,
+                              L::orientation + 2, L::orientation + 3};
+  int checked = 0;
+  double worst = 0;
+  for (const auto& pose : test::random_poses<Spec>(rng, m, 40)) {
+    const auto lik = pose_likelihood(p, pose);
+    Ld min_m2 = std::numeric_limits<Ld>::infinity();
+    for (int i = 0; i < Spec::N; ++i) {
+      Eigen::Matrix<Ld, kPoseDim, kPoseDim> s;
+      Eigen::Matrix<Ld, kPoseDim, 1> d;
+      for (int r = 0; r < kPoseDim; ++r) {
+        d(r) = Ld(pose(r)) - Ld(m.mean(rows[r], i));
+        for (int c = 0; c < kPoseDim; ++c) s(r, c) = Ld(m.covariance[static_cast<std::size_t>(i)](rows[r], rows[c]));
+      }
+      const Eigen::FullPivLU<Eigen::Matrix<Ld, kPoseDim, kPoseDim>> lu(s);
+      const Ld m2 = d.dot(lu.solve(d));
+      const Ld log_q = -(Ld(kPoseDim) * std::log(2 * Ld(M_PI)) + std::log(lu.determinant()) + m2) / 2;
+      EXPECT_NEAR(double(lik.mahalanobis_squared(i)), double(m2), tolerance * std::max(1.0, double(m2)))
+          << "state " << i;
+      EXPECT_NEAR(double(lik.log_q(i)), double(log_q), tolerance * std::max(1.0, std::fabs(double(log_q))))
+          << "state " << i;
+      min_m2 = std::min(min_m2, m2);
+      worst = std::max(worst, std::fabs(double(lik.log_q(i)) - double(log_q)) / std::max(1.0, std::fabs(double(log_q))));
+      ++checked;
+    }
+    EXPECT_NEAR(double(lik.min_mahalanobis_squared), double(min_m2), tolerance * std::max(1.0, double(min_m2)));
+  }
+  EXPECT_EQ(checked, 40 * Spec::N);
+  std::printf("eq. 7 (%s, seed %llu): worst relative error of log Q %.3g\n", sizeof(typename Spec::Scalar) == 4 ? "float" : "double",
+              static_cast<unsigned long long>(seed), worst);
+}
+
+TEST(PoseMarginal, MatchesTheGaussianDensityOfEq7InDouble) {
+  for (std::uint64_t seed = 31; seed <= 34; ++seed) pose_marginal_matches_the_gaussian_density<D5>(seed, 1e-12);
+  pose_marginal_matches_the_gaussian_density<D3>(35, 1e-12);
+}
+
+TEST(PoseMarginal, MatchesTheGaussianDensityOfEq7InFloat) {
+  pose_marginal_matches_the_gaussian_density<F5>(36, 2e-5);
+}
+
+// eq. 2 discretised (method.md): pD_i(d) = N(d; muD_i, sigmaD_i) over d = 1..t_max, sigmaD a
+// variance, normalised to sum to 1 over that support, zero beyond; straight from the formula.
+// Entries below `floor` are compared absolutely (float underflows far above double's range).
+template <class Spec>
+void duration_table_matches_the_normalised_gaussian(const Model<Spec>& m, double tolerance, double floor) {
+  PreparedModel<Spec> p;
+  ASSERT_TRUE(prepare(m, p).ok());
+  for (int i = 0; i < Spec::N; ++i) {
+    const long double mu = m.duration_mean(i), var = m.duration_variance(i);
+    std::vector<long double> density(static_cast<std::size_t>(m.t_max));
+    long double total = 0;
+    for (int d = 1; d <= m.t_max; ++d) {
+      density[static_cast<std::size_t>(d - 1)] =
+          std::exp(-(d - mu) * (d - mu) / (2 * var)) / std::sqrt(2 * static_cast<long double>(M_PI) * var);
+      total += density[static_cast<std::size_t>(d - 1)];
+    }
+    double sum = 0;
+    for (int d = 1; d <= Spec::TMax; ++d) {
+      const double got = double(p.duration_pmf(d - 1, i));
+      sum += got;
+      if (d > m.t_max) {
+        EXPECT_EQ(got, 0.0) << "state " << i << " d " << d;
+        continue;
+      }
+      const double want = double(density[static_cast<std::size_t>(d - 1)] / total);
+      EXPECT_NEAR(got, want, tolerance * std::max(want, floor)) << "state " << i << " d " << d;
+    }
+    EXPECT_NEAR(sum, 1.0, 10 * tolerance);
+  }
+}
+
+TEST(DurationTable, IsTheNormalisedGaussianOfEq2) {
+  Random rng(41);
+  Model<D5> m = test::random_model<D5>(rng, 25);
+  duration_table_matches_the_normalised_gaussian(m, 1e-12, 1e-300);
+  // Sharp and wide durations, a mean beyond t_max, and one whose mass far exceeds the table's.
+  m.duration_mean << 1, 3.5, 24.0, 40.0, 12.0;
+  m.duration_variance << 0.25, 1.0, 4.0, 9.0, 1e4;
+  duration_table_matches_the_normalised_gaussian(m, 1e-12, 1e-300);
+  Random rng_f(42);
+  duration_table_matches_the_normalised_gaussian(test::random_model<F5>(rng_f, 25), 1e-5, 1e-30);
 }
 
 TEST(ForwardFilter, ComparisonDetectsTheWrongInitialSegment) {
