@@ -3,7 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
 #include <algorithm>
+#include <cstdio>
+#include <limits>
 
 #include "random_model.hpp"
 
@@ -43,9 +46,7 @@ void tracks_then_loses_track() {
     EXPECT_NEAR(double(cmd.belief.sum()), 1.0, 1e-5);
     EXPECT_NEAR(double(cmd.command.pose.orientation.norm()), 1.0, 1e-5);
   }
-  // eq. 12: the commanded position is one period of the regressed velocity from the measured one.
   const Pose<Scalar> last = pose_of<Spec>(poses.back());
-  EXPECT_LT((cmd.command.pose.position - last.position).norm(), Scalar(0.01));
 
   // A pose 1 m from every state: lost track, everything finite, held still, no wrench.
   Pose<Scalar> far = last;
@@ -62,6 +63,75 @@ void tracks_then_loses_track() {
   // Back near the states it tracks again.
   const SkillStep<Spec> again = c.step(last);
   EXPECT_EQ(again.status & step_status::lost_track, 0);
+}
+
+// eq. 9 from the raw model, independently of prepare() and regress(): xdot* = sum_i h_i
+// (mu_xdot,i + S_xdot,x S_xx^-1 (x - mu_x,i)), in long double with Eigen's LU.
+template <class Spec>
+Vec<long double, 3> regressed_velocity(const Model<Spec>& m, const Vec<typename Spec::Scalar, Spec::N>& h,
+                                       const Vec<typename Spec::Scalar, 3>& x) {
+  using L = typename Spec::Layout;
+  Vec<long double, 3> v = Vec<long double, 3>::Zero();
+  for (int i = 0; i < Spec::N; ++i) {
+    const Mat<long double, Spec::ObsDim, Spec::ObsDim> s = m.covariance[static_cast<std::size_t>(i)].template cast<long double>();
+    const Vec<long double, Spec::ObsDim> mu = m.mean.col(i).template cast<long double>();
+    const Mat<long double, 3, 3> s_vx = s.template block<3, 3>(L::velocity, L::position);
+    const Mat<long double, 3, 3> s_xx = s.template block<3, 3>(L::position, L::position);
+    const Vec<long double, 3> dx = x.template cast<long double>() - mu.template segment<3>(L::position);
+    v += static_cast<long double>(h(i)) * (mu.template segment<3>(L::velocity) + s_vx * s_xx.fullPivLu().solve(dx));
+  }
+  return v;
+}
+
+// eq. 12: x*_{t+1} = x_t + tau xdot*_t from the measured pose (the default), or x*_t + tau
+// xdot*_t from the last commanded position (PositionIntegration::commanded), to the scalar's
+// precision: `ulps` units in the last place of the position's magnitude, plus the float gains'
+// relative error `gain_error` on the velocity step tau xdot*.
+template <class Spec>
+void commanded_position_is_eq12(PositionIntegration integration, double ulps, double gain_error) {
+  using Scalar = typename Spec::Scalar;
+  Random rng(21);
+  const Model<Spec> m = test::random_model<Spec>(rng, 30);
+  SkillOptions options;
+  options.position_integration = integration;
+  SkillController<Spec> c;
+  ASSERT_TRUE(c.load(m, options).ok());
+  const auto poses = test::random_poses<Spec>(rng, m, 60);
+  ASSERT_TRUE(c.reset(pose_of<Spec>(poses[0])));
+  Vec<long double, 3> previous = pose_of<Spec>(poses[0]).position.template cast<long double>();  // x* after reset
+  const long double tau = static_cast<long double>(m.period);
+  long double worst = 0, largest_step = 0;
+  for (const auto& z : poses) {
+    const Pose<Scalar> pose = pose_of<Spec>(z);
+    const Command<Spec> cmd = c.step(pose);
+    ASSERT_EQ(cmd.status & (step_status::lost_track | step_status::bad_measurement | step_status::not_ready), 0);
+    const Vec<long double, 3> step = tau * regressed_velocity(m, cmd.belief, pose.position);
+    const Vec<long double, 3> origin =
+        integration == PositionIntegration::measured ? pose.position.template cast<long double>() : previous;
+    const long double error = (cmd.command.pose.position.template cast<long double>() - (origin + step)).cwiseAbs().maxCoeff();
+    const long double allowed = static_cast<long double>(ulps) * std::numeric_limits<Scalar>::epsilon() *
+                                    origin.cwiseAbs().maxCoeff() +
+                                static_cast<long double>(gain_error) * step.cwiseAbs().maxCoeff();
+    EXPECT_LE(error, allowed) << "error " << double(error) << " m, allowed " << double(allowed);
+    worst = std::max(worst, error);
+    largest_step = std::max(largest_step, step.cwiseAbs().maxCoeff());
+    previous = cmd.command.pose.position.template cast<long double>();
+  }
+  std::printf("eq. 12 (%s, %s): worst |x* - expected| %.3g m, largest tau xdot* %.3g m\n",
+              integration == PositionIntegration::measured ? "measured" : "commanded",
+              sizeof(Scalar) == 4 ? "float" : "double", double(worst), double(largest_step));
+  // The velocity term is what is checked: it is far larger than the error allowed.
+  EXPECT_GT(largest_step, 1e3L * worst + 1e-6L);
+}
+
+TEST(SkillController, CommandedPositionIsEq12FromTheMeasuredPose) {
+  commanded_position_is_eq12<D4>(PositionIntegration::measured, 4, 1e-12);
+  commanded_position_is_eq12<F4>(PositionIntegration::measured, 4, 1e-4);
+}
+
+TEST(SkillController, CommandedPositionIsEq12FromTheLastCommand) {
+  commanded_position_is_eq12<D4>(PositionIntegration::commanded, 4, 1e-12);
+  commanded_position_is_eq12<F4>(PositionIntegration::commanded, 4, 1e-4);
 }
 
 TEST(SkillController, TracksThenLosesTrackWithFiniteOutputsDouble) { tracks_then_loses_track<D4>(); }
