@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
 
 #include "incontact/learn/hsmm_train.hpp"
@@ -233,11 +234,13 @@ TEST(HsmmTrain, CountedModeRecoversDurationsAndTransitions) {
     EXPECT_EQ(h.transition(i, i), 0.0);
   }
   EXPECT_EQ(h.initial(0), 1.0);
-  // On well separated data both modes find the same segmentation: same likelihood to 1e-3.
+  // On well separated data both modes find the same segmentation: same log likelihood to 1e-3,
+  // either way (they agree to 15 digits here).
   auto skill_em = std::make_unique<Skill>();
   const TrainSummary e = trainer->train(data->list, options_for(4, DurationMode::em, nullptr), *skill_em);
   ASSERT_TRUE(e.ok());
-  EXPECT_GE(e.log_likelihood, s.log_likelihood - 1e-6 * std::fabs(s.log_likelihood));
+  std::printf("log likelihood: counted %.15g, em %.15g\n", s.log_likelihood, e.log_likelihood);
+  EXPECT_NEAR(e.log_likelihood, s.log_likelihood, 1e-3);
 }
 
 TEST(HsmmTrain, BicPicksTheGeneratingNumberOfStates) {

@@ -4,7 +4,9 @@
 // feed-forward + low z stiffness in contact does. Same for the handle's stop.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "incontact/sim/demonstrator.hpp"
 #include "incontact/sim/playback.hpp"
@@ -63,14 +65,24 @@ TEST(SimReproduction, ButtonNeedsFeedForwardForceNotJustPose) {
   }
 }
 
-TEST(SimReproduction, HandleReachesItsStopWithFeedForwardForce) {
+double max_angle(const std::vector<RecordRow>& rows) {
+  double a = 0;
+  for (const RecordRow& r : rows) a = std::max(a, r.scene.lever_angle);
+  return a;
+}
+
+TEST(SimReproduction, HandleNeedsFeedForwardForceNotJustPose) {
   SimulationConfig cfg;
   cfg.scene = SceneConfig::handle_scene();
   const Demonstration demo = demonstrate(cfg.scene, 1, 0);
   ASSERT_TRUE(demo.success) << demo.summary;
-  std::vector<RecordRow> with_force;
+  std::vector<RecordRow> pose_only, with_force;
   std::string error;
+  ASSERT_TRUE(play_commands(cfg, commands_from(demo, Mode::pose_only), pose_only, error)) << error;
   ASSERT_TRUE(play_commands(cfg, commands_from(demo, Mode::pose_force_low_stiffness), with_force, error)) << error;
+  std::printf("handle: pose only turns the lever to %.3f rad, with the force to %.3f rad (stop at %.3f)\n",
+              max_angle(pose_only), max_angle(with_force), cfg.scene.handle.stop_angle);
+  EXPECT_FALSE(reached_stop(pose_only)) << "pose only turned the lever to " << max_angle(pose_only) << " rad";
   EXPECT_TRUE(reached_stop(with_force));
 }
 
