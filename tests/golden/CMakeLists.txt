@@ -1,5 +1,5 @@
 # Golden files: outputs regenerated in the golden preset and compared bitwise with the
-# committed ones (fixtures/golden/). Regenerate with: toolchain/golden.sh (prints each command).
+# committed ones (fixtures/). Regenerate with: toolchain/golden.sh (prints each command).
 if(TARGET incontact)
   add_test(NAME golden_replay_synthetic_press
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compare.sh ${CMAKE_SOURCE_DIR}/fixtures/golden/replay_synthetic_press.csv
