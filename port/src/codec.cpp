@@ -46,6 +46,8 @@ template <>
 struct Wire<MsrDatagram> {
   static constexpr std::size_t size = kMsrSize;
   static constexpr std::uint16_t id = kMsrId;
+  // Non-finite floats are counted, not refused: the session judges the fields it reads.
+  static constexpr bool refuse_non_finite = false;
   template <class M, class V>
   static constexpr void body_fields(M& m, V& v) {
     krl_fields(m.krl, v);
@@ -85,6 +87,7 @@ template <>
 struct Wire<CmdDatagram> {
   static constexpr std::size_t size = kCmdSize;
   static constexpr std::uint16_t id = kCmdId;
+  static constexpr bool refuse_non_finite = true;  // the KRC may apply any of them
   template <class C, class V>
   static constexpr void body_fields(C& c, V& v) {
     krl_fields(c.krl, v);
@@ -232,7 +235,7 @@ DecodeResult decode_datagram(const std::uint8_t* in, std::size_t size, Datagram&
   } else if (d.head.datagram_id != Wire<Datagram>::id) {
     result.status = DecodeStatus::wrong_id;
   } else if (r.non_finite() > 0) {
-    result.status = DecodeStatus::non_finite;
+    if (Wire<Datagram>::refuse_non_finite) result.status = DecodeStatus::non_finite;
     result.non_finite_count = r.non_finite();
     result.first_non_finite_at = r.first_non_finite();
   }

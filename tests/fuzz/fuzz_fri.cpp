@@ -3,14 +3,17 @@
 // with timeouts to the session, driving a skill whose commands are fuzzed too (NaN, huge).
 // Invariants (abort on violation): a decoded datagram re-encodes to the same bytes; every
 // reply decodes, is finite, has cmdFlags 0x3500 (so they never change in CMD) and reflects
-// the counter of a measurement that was accepted.
+// the counter of a measurement that was accepted; the skill is only asked in CMD with every
+// drive powered.
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
 #include "incontact/port/codec.hpp"
 #include "incontact/port/session.hpp"
+#include "incontact/port/wire_map.hpp"
 
 namespace {
 
@@ -48,13 +51,23 @@ void require(bool ok) {
   if (!ok) std::abort();
 }
 
+// Datagrams handed to the session over the whole run (libFuzzer counts inputs, each a
+// sequence of up to 256 datagrams), printed when the fuzzer exits (toolchain/test.d/30-fuzz.sh).
+struct DatagramCount {
+  unsigned long long n = 0;
+  ~DatagramCount() { std::fprintf(stderr, "fuzz_fri: datagrams through the session: %llu\n", n); }
+};
+DatagramCount g_datagrams;
+
 // A skill whose output comes from the fuzz input: sane around the seed, or arbitrary floats.
 struct FuzzSkill {
   using Scalar = float;
   Input* input = nullptr;
   Pose<float> seeded{};
+  std::uint32_t asked = 0;
   void seed(const Pose<float>& p) { seeded = p; }
   ImpedanceCommand<float> command(const Measurement<float>&) {
+    ++asked;
     ImpedanceCommand<float> c;
     c.pose = seeded;
     c.stiffness << 500, 500, 500, 50, 50, 50;
@@ -125,25 +138,39 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         require(session.step(nullptr, 0, now, tx, sizeof tx) == 0);
         continue;
       }
-      default: {  // a plausible measurement with fuzzed counter, state, quality, period, pose
+      default: {  // a plausible measurement with fuzzed counter, state, quality, period,
+                  // poses, FRI offset, drive power and fields the session does not read
         fri::MsrDatagram m;
         m.head.send_seq = in.u16();
         m.intf.state = static_cast<fri::State>(in.byte() % 4);
         m.intf.quality = static_cast<fri::Quality>(in.byte() % 4);
         m.intf.desired_msr_sample_time = (in.byte() & 1) ? in.f32() : 0.01f;
+        m.robot.power = fri::kAllDrivesPowered;
         m.data.msr_cart_pos = {1, 0, 0, 0.5f, 0, 1, 0, 0, 0, 0, 1, 0.4f};
         m.data.cmd_cart_pos = m.data.msr_cart_pos;
+        m.data.cmd_cart_pos_fri_offset = kIdentityFrame;
         const std::uint8_t poke = in.byte();
         if (poke & 1) m.data.msr_cart_pos[poke % 12] = in.f32();
         if (poke & 2) m.data.cmd_cart_pos[poke % 12] = in.f32();
         if (poke & 4) m.data.est_ext_tcp_ft[poke % 6] = in.f32();
+        if (poke & 8) m.data.cmd_cart_pos_fri_offset[poke % 12] = in.f32();
+        if (poke & 16) m.data.jacobian[poke % 42] = in.f32();
+        if (poke & 32) m.data.cmd_jnt_pos[poke % 7] = in.f32();
+        if (poke & 64) m.intf.stat.latency = in.f32();
+        if (poke & 128) m.robot.power = in.u16();
         rx_size = fri::encode(m, rx, sizeof rx);
         break;
       }
     }
     const std::uint32_t accepted_before = session.counters().accepted;
     const std::uint32_t duplicates_before = session.counters().duplicates;
+    const std::uint32_t asked_before = skill.asked;
     const std::size_t n = session.step(rx, rx_size, now, tx, sizeof tx);
+    ++g_datagrams.n;
+    if (skill.asked != asked_before) {
+      const fri::MsrDatagram& m = session.last_measurement();
+      require(m.intf.state == fri::State::cmd && m.robot.power == fri::kAllDrivesPowered);
+    }
     const bool answered_new = session.counters().accepted != accepted_before;
     const bool answered_duplicate = session.counters().duplicates != duplicates_before;
     require((n > 0) == (answered_new || answered_duplicate));

@@ -7,6 +7,7 @@
 
 #include "incontact/port/codec.hpp"
 #include "incontact/port/fri_types.hpp"
+#include "incontact/port/wire_map.hpp"
 
 namespace incontact::port::test {
 
@@ -41,7 +42,8 @@ inline fri::FrameArray frame_at(float x, float y, float z) {
   return {1, 0, 0, x, 0, 1, 0, y, 0, 0, 1, z};
 }
 
-// A plausible KRC measurement: given state, quality and counter, both frames at (x, y, z).
+// A plausible KRC measurement: given state, quality and counter, both frames at (x, y, z), no
+// FRI offset, every drive powered.
 inline fri::MsrDatagram measurement(fri::State state, std::uint16_t seq, float x = 0.5f, float y = 0.0f,
                                     float z = 0.4f, fri::Quality quality = fri::Quality::perfect,
                                     float period = 0.01f) {
@@ -55,6 +57,7 @@ inline fri::MsrDatagram measurement(fri::State state, std::uint16_t seq, float x
   m.robot.control = fri::Control::cart_impedance;
   m.data.msr_cart_pos = frame_at(x, y, z);
   m.data.cmd_cart_pos = frame_at(x, y, z);
+  m.data.cmd_cart_pos_fri_offset = kIdentityFrame;  // nothing added by FRI yet
   return m;
 }
 

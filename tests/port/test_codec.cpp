@@ -283,14 +283,34 @@ TEST_F(Rejection, CommandDecoderRefusesAMeasurement) {
   EXPECT_EQ(c.cmd.cmd_flags, 77u);
 }
 
-TEST_F(Rejection, NonFiniteFloatsAreReportedWithTheirCountAndFirstOffset) {
+// A measurement's non-finite floats are counted, not refused: the session judges the fields
+// it reads (session.hpp). The values come through as they are.
+TEST_F(Rejection, NonFiniteFloatsOfAMeasurementAreCountedWithTheirFirstOffset) {
   poke_f32(bytes.data(), 216 + 28 + 4 * 3, std::numeric_limits<float>::quiet_NaN());  // msrCartPos[3]
   poke_f32(bytes.data(), 216 + 672, std::numeric_limits<float>::infinity());        // gravity[0]
   const DecodeResult r = decode(bytes.data(), bytes.size(), out);
-  EXPECT_EQ(r.status, DecodeStatus::non_finite);
+  EXPECT_EQ(r.status, DecodeStatus::ok);
   EXPECT_EQ(r.non_finite_count, 2);
   EXPECT_EQ(r.first_non_finite_at, 216 + 28 + 12);
-  expect_unchanged();
+  EXPECT_TRUE(std::isnan(out.data.msr_cart_pos[3]));
+  EXPECT_TRUE(std::isinf(out.data.gravity[0]));
+  EXPECT_EQ(decode(test::bytes_of(good).data(), kMsrSize, out).non_finite_count, 0);
+}
+
+// A command's are refused: the KRC may apply any of its values.
+TEST(FriCodec, NonFiniteFloatsOfACommandAreRefused) {
+  CmdDatagram c;
+  c.cmd.cmd_flags = 0x3500;
+  std::array<std::uint8_t, kCmdSize> b{};
+  ASSERT_EQ(encode(c, b.data(), b.size()), kCmdSize);
+  poke_f32(b.data(), 140 + 212 + 4, std::numeric_limits<float>::quiet_NaN());  // cartDamping[1]
+  CmdDatagram out;
+  out.cmd.cmd_flags = 9;
+  const DecodeResult r = decode(b.data(), b.size(), out);
+  EXPECT_EQ(r.status, DecodeStatus::non_finite);
+  EXPECT_EQ(r.non_finite_count, 1);
+  EXPECT_EQ(r.first_non_finite_at, 140 + 212 + 4);
+  EXPECT_EQ(out.cmd.cmd_flags, 9u);  // untouched
 }
 
 TEST(FriCodec, EncoderRefusesASmallBufferAndStampsSizeAndId) {

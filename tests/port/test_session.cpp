@@ -2,7 +2,11 @@
 // watchdog, counters and their wrap, and what bad or odd datagrams do.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <functional>
 #include <limits>
+
+#include <Eigen/Geometry>
 
 #include "fake_skill.hpp"
 #include "fri_test_util.hpp"
@@ -42,7 +46,7 @@ TEST_F(SessionTest, MonitorModeMirrorsTheCommandedPoseWithTheFullFlagSet) {
   m.data.msr_cart_pos[3] = 0.401f;  // measured a little off the setpoint
   ASSERT_TRUE(feed(m, 0.0));
   EXPECT_EQ(reply.cmd.cmd_flags, 0x3500u);
-  EXPECT_EQ(reply.cmd.cart_pos, m.data.cmd_cart_pos);  // bit-exact mirror of cmdCartPos
+  EXPECT_EQ(reply.cmd.cart_pos, m.data.cmd_cart_pos);  // cmdCartPos itself: FRI added nothing yet
   EXPECT_EQ(reply.cmd.add_tcp_ft, (fri::CartArray{0, 0, 0, 0, 0, 0}));
   // Safe stiffness 1000 N/m, 100 Nm/rad: the same in any tool orientation.
   EXPECT_EQ(reply.cmd.cart_stiffness, (fri::CartArray{1000, 1000, 1000, 100, 100, 100}));
@@ -288,6 +292,169 @@ TEST_F(SessionTest, AReplyDecodesBackToTheCommandTheSkillGave) {
   EXPECT_TRUE(back.wrench.isApprox(given.wrench, 1e-6)) << back.wrench.transpose();
   EXPECT_TRUE(back.stiffness.isApprox(given.stiffness, 1e-6)) << back.stiffness.transpose();
   EXPECT_TRUE(back.damping.isApprox(given.damping, 1e-6)) << back.damping.transpose();
+}
+
+// The FRI offset (docs/fri-port.md): a real KRC reports the KRL setpoint in cmdCartPos and what
+// FRI added in cmdCartPosFriOffset; it applies their composition cmdCartPos * offset. The
+// expected frames here are built with Eigen's Isometry3d, not with wire_map.hpp.
+Eigen::Isometry3d isometry(const fri::FrameArray& f) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) t.linear()(i, j) = f[static_cast<std::size_t>(4 * i + j)];
+    t.translation()(i) = f[static_cast<std::size_t>(4 * i + 3)];
+  }
+  return t;
+}
+
+fri::FrameArray krl_setpoint_turned() {  // 90 deg about z, at (0.4, 0.1, 0.55)
+  return {0, -1, 0, 0.4f, 1, 0, 0, 0.1f, 0, 0, 1, 0.55f};
+}
+
+fri::FrameArray fri_offset() {  // 30 mm along the setpoint's x, -20 mm along its z, 0.1 rad about its y
+  const float c = std::cos(0.1f), s = std::sin(0.1f);
+  return {c, 0, s, 0.03f, 0, 1, 0, 0, -s, 0, c, -0.02f};
+}
+
+fri::MsrDatagram with_offset(State state, std::uint16_t seq) {
+  fri::MsrDatagram m = measurement(state, seq);
+  m.data.cmd_cart_pos = krl_setpoint_turned();
+  m.data.cmd_cart_pos_fri_offset = fri_offset();
+  const Eigen::Isometry3d applied = isometry(krl_setpoint_turned()) * isometry(fri_offset());
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) m.data.msr_cart_pos[static_cast<std::size_t>(4 * i + j)] = static_cast<float>(applied.linear()(i, j));
+    m.data.msr_cart_pos[static_cast<std::size_t>(4 * i + 3)] = static_cast<float>(applied.translation()(i));
+  }
+  return m;
+}
+
+TEST_F(SessionTest, MonitorModeMirrorsTheKrlSetpointComposedWithTheFriOffset) {
+  ASSERT_TRUE(feed(with_offset(State::mon, 1), 0.0));
+  const Eigen::Isometry3d want = isometry(krl_setpoint_turned()) * isometry(fri_offset());
+  const Eigen::Isometry3d got = isometry(reply.cmd.cart_pos);
+  EXPECT_LT((got.translation() - want.translation()).norm(), 1e-7);
+  EXPECT_LT((got.linear() - want.linear()).cwiseAbs().maxCoeff(), 1e-7);
+  // The offset's 30 mm along the turned setpoint's x is +30 mm along base y.
+  EXPECT_NEAR(reply.cmd.cart_pos[7], 0.1f + 0.03f, 1e-6);
+  EXPECT_NEAR(reply.cmd.cart_pos[11], 0.55f - 0.02f, 1e-6);
+  EXPECT_EQ(session.state(), LinkState::monitoring);
+}
+
+// Re-entry into CMD with an offset still active: seeded from the applied setpoint, and the
+// first command moves at most the limits' step from it (not by the whole offset).
+TEST_F(SessionTest, EntryIntoCommandModeSeedsFromTheAppliedSetpointWithItsOffset) {
+  ImpedanceCommand<double> far;  // a skill that wants to be far away at once
+  far.pose.position << 0.9, 0.3, 0.1;
+  far.stiffness << 1000, 1000, 1000, 100, 100, 100;
+  skill.next = far;
+  feed(with_offset(State::mon, 1), 0.0);
+  ASSERT_TRUE(feed(with_offset(State::cmd, 2), 0.01));
+  const Eigen::Isometry3d applied = isometry(krl_setpoint_turned()) * isometry(fri_offset());
+  EXPECT_LT((skill.seeded.position - applied.translation()).norm(), 1e-7);
+  const Eigen::Quaterniond q(applied.linear());
+  EXPECT_NEAR(std::abs(skill.seeded.orientation.dot(Eigen::Vector4d(q.w(), q.x(), q.y(), q.z()))), 1.0, 1e-7);
+  const Eigen::Vector3d sent(reply.cmd.cart_pos[3], reply.cmd.cart_pos[7], reply.cmd.cart_pos[11]);
+  EXPECT_NEAR((sent - applied.translation()).norm(), 0.25 * 0.01, 1e-6);  // one step, no jump
+}
+
+TEST_F(SessionTest, AnOffsetThatIsNotARigidFrameIsRejected) {
+  fri::MsrDatagram m = with_offset(State::mon, 1);
+  m.data.cmd_cart_pos_fri_offset = {};  // all zero: not a rotation
+  EXPECT_FALSE(feed(m, 0.0));
+  EXPECT_EQ(session.counters().rejected_frame, 1u);
+}
+
+// Drive power (KUKA's remote mirrors unless in CMD with power on): the skill commands only in
+// CMD with all 7 drives powered (robot.power 0x7F); with any drive off it mirrors, and is
+// re-seeded when the power is back.
+TEST_F(SessionTest, CommandsOnlyInCommandModeWithEveryDrivePowered) {
+  feed(measurement(State::mon, 1), 0.00);
+  ASSERT_TRUE(feed(measurement(State::cmd, 2), 0.01));
+  EXPECT_EQ(session.state(), LinkState::commanding);
+  EXPECT_EQ(skill.commands, 1);
+  EXPECT_EQ(skill.seeds, 1);
+  std::uint16_t seq = 3;
+  for (std::uint16_t power : {std::uint16_t{0}, std::uint16_t{0x3F}, std::uint16_t{0x7E}, std::uint16_t{0xFF}}) {
+    fri::MsrDatagram off = measurement(State::cmd, seq, 0.5f, 0, 0.38f);
+    off.robot.power = power;
+    ASSERT_TRUE(feed(off, 0.01 * seq++));
+    EXPECT_EQ(session.state(), LinkState::monitoring) << power;
+    EXPECT_EQ(reply.cmd.cart_pos, off.data.cmd_cart_pos) << power;  // mirrored
+    EXPECT_EQ(reply.krl.integer[0], static_cast<std::int32_t>(RemoteStatus::ready));
+    EXPECT_EQ(skill.commands, 1) << power;
+  }
+  EXPECT_EQ(session.counters().drives_off, 4u);
+  ASSERT_TRUE(feed(measurement(State::cmd, seq, 0.5f, 0, 0.38f), 0.01 * seq));
+  EXPECT_EQ(session.state(), LinkState::commanding);
+  EXPECT_EQ(skill.seeds, 2);  // re-seeded where the braked arm's setpoint is
+  EXPECT_NEAR(skill.seeded.position(2), 0.38, 1e-7);
+  EXPECT_EQ(skill.commands, 2);
+}
+
+// What the skill reads stays strict (poses, FRI offset, wrench, clock, state, quality); NaN
+// or infinity in the other fields is counted and the measurement answered. The reply carries
+// no NaN (jntPos, not flagged, is zero when the joint setpoint is not finite).
+TEST_F(SessionTest, NonFiniteValuesTheSkillDoesNotReadAreCountedNotFatal) {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float inf = std::numeric_limits<float>::infinity();
+  feed(measurement(State::mon, 1), 0.00);
+  fri::MsrDatagram m = measurement(State::cmd, 2);
+  m.intf.stat.answer_rate = nan;
+  m.intf.stat.latency = inf;
+  m.intf.stat.jitter = nan;
+  m.intf.stat.miss_rate = -inf;
+  m.intf.safety_limits = nan;
+  m.intf.desired_cmd_sample_time = nan;
+  m.robot.temperature[3] = nan;
+  m.data.jacobian.fill(nan);
+  m.data.mass_matrix[8] = inf;
+  m.data.mass_matrix[48] = nan;
+  m.data.gravity.fill(nan);
+  m.data.msr_jnt_pos[0] = nan;
+  m.data.cmd_jnt_pos[6] = nan;
+  m.data.msr_jnt_trq[2] = inf;
+  m.data.est_ext_jnt_trq[1] = nan;
+  m.krl.real[5] = nan;
+  ASSERT_TRUE(feed(m, 0.01));  // answered and commanded
+  EXPECT_EQ(session.counters().non_finite_unread, 1u);
+  EXPECT_EQ(session.counters().rejected_non_finite, 0u);
+  EXPECT_EQ(session.state(), LinkState::commanding);
+  EXPECT_EQ(skill.commands, 1);
+  EXPECT_NEAR(reply.cmd.cart_pos[11], 0.399f, 1e-6);
+  EXPECT_EQ(reply.cmd.jnt_pos, fri::JointArray{});
+  // The sample time is read: not usable, the default period stands in.
+  fri::MsrDatagram bad_period = measurement(State::cmd, 3);
+  bad_period.intf.desired_msr_sample_time = nan;
+  ASSERT_TRUE(feed(bad_period, 0.02));
+  EXPECT_EQ(session.period(), 0.01);
+  EXPECT_EQ(session.counters().non_finite_unread, 2u);
+
+  // Each field the session reads, one NaN at a time: rejected, nothing answered or stepped.
+  const std::function<void(fri::MsrDatagram&)> poisons[] = {
+      [&](fri::MsrDatagram& d) { d.data.msr_cart_pos[3] = nan; },
+      [&](fri::MsrDatagram& d) { d.data.cmd_cart_pos[0] = inf; },
+      [&](fri::MsrDatagram& d) { d.data.cmd_cart_pos_fri_offset[7] = nan; },
+      [&](fri::MsrDatagram& d) { d.data.est_ext_tcp_ft[4] = nan; },
+      [&](fri::MsrDatagram& d) { d.intf.timestamp = inf; },
+  };
+  std::uint16_t seq = 4;
+  for (const auto& poison : poisons) {
+    fri::MsrDatagram p = measurement(State::cmd, seq++);
+    poison(p);
+    EXPECT_FALSE(feed(p, 0.01 * seq));
+  }
+  EXPECT_EQ(session.counters().rejected_non_finite, 5u);
+  EXPECT_EQ(skill.commands, 2);
+}
+
+TEST_F(SessionTest, UnknownStateOrQualityIsRejected) {
+  fri::MsrDatagram m = measurement(State::cmd, 1);
+  m.intf.state = static_cast<State>(3);
+  EXPECT_FALSE(feed(m, 0.0));
+  m.intf.state = State::cmd;
+  m.intf.quality = static_cast<fri::Quality>(4);
+  EXPECT_FALSE(feed(m, 0.0));
+  EXPECT_EQ(session.counters().rejected_state, 2u);
+  EXPECT_EQ(skill.commands, 0);
 }
 
 }  // namespace

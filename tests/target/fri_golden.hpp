@@ -44,6 +44,7 @@ fri::MsrDatagram fri_measurement(std::uint32_t k, const Pose<Scalar>& pose) {
   m.robot.control = fri::Control::cart_impedance;
   m.data.msr_cart_pos = port::frame_from_pose(pose);
   m.data.cmd_cart_pos = m.data.msr_cart_pos;
+  m.data.cmd_cart_pos_fri_offset = port::kIdentityFrame;
   return m;
 }
 

@@ -32,7 +32,7 @@ enum class DecodeStatus : std::uint8_t {
   wrong_size,         // the datagram's length is not the expected one
   wrong_packet_size,  // header.packetSize disagrees
   wrong_id,           // header.datagramId disagrees
-  non_finite,         // a float field is NaN or infinite
+  non_finite,         // a command's float field is NaN or infinite
 };
 
 const char* to_string(DecodeStatus status);
@@ -50,8 +50,11 @@ struct DecodeResult {
 std::size_t encode(const MsrDatagram& msr, std::uint8_t* out, std::size_t capacity);
 std::size_t encode(const CmdDatagram& cmd, std::uint8_t* out, std::size_t capacity);
 
-// Decoders accept only a datagram of exactly the right size, packetSize and id with every
-// float finite. On any rejection `out` is left untouched.
+// Decoders accept only a datagram of exactly the right size, packetSize and id; a command
+// also needs every float finite (the KRC may apply any of them). A measurement's NaNs and
+// infinities are counted (non_finite_count, first_non_finite_at), not refused: the remote
+// reads only some of its fields and judges those itself (session.hpp). On any rejection
+// `out` is left untouched.
 DecodeResult decode(const std::uint8_t* in, std::size_t size, MsrDatagram& out);
 DecodeResult decode(const std::uint8_t* in, std::size_t size, CmdDatagram& out);
 

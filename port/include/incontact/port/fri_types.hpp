@@ -95,8 +95,10 @@ struct InterfaceState {
   Statistics stat{};
 };
 
+inline constexpr std::uint16_t kAllDrivesPowered = 0x7F;  // robot.power: one bit per drive
+
 struct RobotState {
-  std::uint16_t power = 0;  // bit per drive, 0x7F = all 7 on
+  std::uint16_t power = 0;  // bit per drive, kAllDrivesPowered = all 7 on
   Control control = Control::other;
   std::uint16_t error = 0;
   std::uint16_t warning = 0;

@@ -8,6 +8,7 @@
 //   ImpedanceCommand<Scalar> command(const Measurement<Scalar>&); // once per new msr in CMD
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -23,7 +24,7 @@ namespace incontact::port {
 template <typename Scalar>
 struct Measurement {
   Pose<Scalar> pose{};        // msrCartPos
-  Pose<Scalar> commanded{};   // cmdCartPos: the KRC's current setpoint
+  Pose<Scalar> commanded{};   // the KRC's applied setpoint: cmdCartPos composed with cmdCartPosFriOffset
   Vec6<Scalar> wrench = Vec6<Scalar>::Zero();  // tool on environment, base frame
   double time = 0;            // the session's clock, s
   double krc_time = 0;        // intf.timestamp, s
@@ -32,8 +33,8 @@ struct Measurement {
 
 enum class LinkState : std::uint8_t {
   waiting,     // no valid measurement yet
-  monitoring,  // KRC in OFF/MON: mirroring its setpoint
-  commanding,  // KRC in CMD: the skill commands
+  monitoring,  // KRC in OFF/MON (or drives off): mirroring its setpoint
+  commanding,  // KRC in CMD with every drive powered: the skill commands
   lost,        // watchdog_periods measurements missed: re-seed before commanding again
 };
 
@@ -70,8 +71,11 @@ struct SessionCounters {
   std::uint32_t rejected_size = 0;
   std::uint32_t rejected_packet_size = 0;
   std::uint32_t rejected_id = 0;
-  std::uint32_t rejected_non_finite = 0;
-  std::uint32_t rejected_frame = 0;  // msrCartPos/cmdCartPos not a rigid transform in reach
+  std::uint32_t rejected_non_finite = 0;  // NaN/inf in a field the session reads (read_fields_finite)
+  std::uint32_t rejected_frame = 0;  // msrCartPos, cmdCartPos or its FRI offset not a rigid transform in reach
+  std::uint32_t rejected_state = 0;  // intf.state or intf.quality not one of FRI's values
+  std::uint32_t non_finite_unread = 0;  // accepted with NaN/inf only in fields nobody reads
+  std::uint32_t drives_off = 0;   // CMD measurements mirrored: not every drive powered
   std::uint32_t duplicates = 0;   // same sendSeqCount again: answered with the same command
   std::uint32_t stale = 0;        // older sendSeqCount: dropped
   std::uint32_t seeds = 0;        // skill re-seeded (entry into CMD)
@@ -104,7 +108,17 @@ class Session {
       count_rejection(decoded.status);
       return 0;  // never act on a bad datagram: the KRC holds its setpoint
     }
-    if (!plausible_frame(msr.data.msr_cart_pos) || !plausible_frame(msr.data.cmd_cart_pos)) {
+    if (!read_fields_finite(msr)) {
+      ++counters_.rejected_non_finite;
+      return 0;
+    }
+    if (!known_state(msr.intf)) {
+      ++counters_.rejected_state;
+      return 0;
+    }
+    const fri::FrameArray applied = applied_setpoint(msr.data);
+    if (!plausible_frame(msr.data.msr_cart_pos) || !plausible_frame(msr.data.cmd_cart_pos) ||
+        !plausible_frame(msr.data.cmd_cart_pos_fri_offset) || !plausible_frame(applied)) {
       ++counters_.rejected_frame;
       return 0;
     }
@@ -121,17 +135,21 @@ class Session {
       }
     }
     ++counters_.accepted;
+    if (decoded.non_finite_count > 0) ++counters_.non_finite_unread;
     period_ = usable_period(msr.intf.desired_msr_sample_time) ? static_cast<double>(msr.intf.desired_msr_sample_time)
                                                               : config_.default_period;
     last_msr_ = msr;
     have_msr_ = true;
     last_valid_time_ = now;
 
-    Measurement<Scalar> m = measurement(msr, now);
+    Measurement<Scalar> m = measurement(msr, applied, now);
     m.period = period_;
     const Mat3<Scalar> r_tcp = rotation_of<Scalar>(msr.data.msr_cart_pos);
     ImpedanceCommand<Scalar> c;
-    if (msr.intf.state == fri::State::cmd && ready_) {
+    const bool in_cmd = msr.intf.state == fri::State::cmd;
+    const bool drives_on = msr.robot.power == fri::kAllDrivesPowered;
+    if (in_cmd && !drives_on) ++counters_.drives_off;
+    if (in_cmd && drives_on && ready_) {
       if (needs_seed_) enter_command(m);
       c = skill_.command(m);
       limits_.apply(c, static_cast<Scalar>(period_), &m.pose);
@@ -140,12 +158,13 @@ class Session {
       fill_reply(c, r_tcp, RemoteStatus::commanding);
       reply_.cmd.cart_pos = frame_from_pose(c.pose);
     } else {
-      // OFF/MON (or CMD before the skill is ready): mirror the KRC's setpoint with safe values.
+      // OFF/MON, drives off, or CMD before the skill is ready: mirror the KRC's applied
+      // setpoint with safe values (KUKA's remote mirrors unless in CMD with power on).
       c = mirror(m);
       needs_seed_ = true;
       state_ = LinkState::monitoring;
       fill_reply(c, r_tcp, ready_ ? RemoteStatus::ready : RemoteStatus::not_ready);
-      reply_.cmd.cart_pos = msr.data.cmd_cart_pos;  // bit-exact mirror: the setpoint cannot jump
+      reply_.cmd.cart_pos = applied;  // the setpoint as the KRC applies it: it cannot jump
     }
     reply_.head.refl_seq = msr.head.send_seq;
     return send(tx, tx_capacity);
@@ -157,6 +176,8 @@ class Session {
   const SessionCounters& counters() const { return counters_; }
   const LimitCounters& limit_counters() const { return limits_.counters(); }
   const fri::CmdDatagram& last_reply() const { return reply_; }
+  // The last command the skill sent after the limits (base frame, before the wire's float).
+  const ImpedanceCommand<Scalar>& last_command() const { return limits_.last(); }
   const fri::MsrDatagram& last_measurement() const { return last_msr_; }
   bool needs_seed() const { return needs_seed_; }
   double period() const { return period_; }
@@ -180,6 +201,26 @@ class Session {
     return orthogonality < Scalar(1e-3) && r.determinant() > Scalar(0) && t.cwiseAbs().maxCoeff() < Scalar(10);
   }
   static bool usable_period(float t) { return t >= 0.0005f && t <= 0.2f; }
+
+  template <std::size_t K>
+  static bool finite(const std::array<float, K>& values) {
+    for (float v : values)
+      if (!std::isfinite(v)) return false;
+    return true;
+  }
+  // What the skill and the session read must be finite: the poses (measured, KRL setpoint,
+  // FRI offset), the wrench and the KRC's clock. NaN or infinity elsewhere (statistics,
+  // Jacobian, mass matrix, gravity, temperatures, joint values, KRL data) is only counted;
+  // the sample time, when not usable, falls back to the default period.
+  static bool read_fields_finite(const fri::MsrDatagram& msr) {
+    const fri::RobotData& d = msr.data;
+    return finite(d.msr_cart_pos) && finite(d.cmd_cart_pos) && finite(d.cmd_cart_pos_fri_offset) &&
+           finite(d.est_ext_tcp_ft) && std::isfinite(msr.intf.timestamp);
+  }
+  static bool known_state(const fri::InterfaceState& intf) {
+    return static_cast<std::uint16_t>(intf.state) <= static_cast<std::uint16_t>(fri::State::cmd) &&
+           static_cast<std::uint16_t>(intf.quality) <= static_cast<std::uint16_t>(fri::Quality::perfect);
+  }
   bool link_timed_out(double now) const { return missed_periods(now) >= config_.watchdog_periods; }
 
   void run_watchdog(double now) {
@@ -194,7 +235,7 @@ class Session {
   }
 
   void enter_command(const Measurement<Scalar>& m) {
-    skill_.seed(m.commanded);  // from the mirrored setpoint, never stale targets
+    skill_.seed(m.commanded);  // from the applied (mirrored) setpoint, never stale targets
     limits_.reset(mirror(m));
     needs_seed_ = false;
     ++counters_.seeds;
@@ -209,10 +250,10 @@ class Session {
     return c;
   }
 
-  static Measurement<Scalar> measurement(const fri::MsrDatagram& msr, double now) {
+  static Measurement<Scalar> measurement(const fri::MsrDatagram& msr, const fri::FrameArray& applied, double now) {
     Measurement<Scalar> m;
     m.pose = pose_from_frame<Scalar>(msr.data.msr_cart_pos);
-    m.commanded = pose_from_frame<Scalar>(msr.data.cmd_cart_pos);
+    m.commanded = pose_from_frame<Scalar>(applied);
     m.wrench = wrench_from_est_ext_tcp_ft<Scalar>(msr.data.est_ext_tcp_ft, rotation_of<Scalar>(msr.data.msr_cart_pos));
     m.time = now;
     m.krc_time = static_cast<double>(msr.intf.timestamp);
@@ -226,7 +267,12 @@ class Session {
     reply.cmd.add_tcp_ft = add_tcp_ft_from_wrench<Scalar>(c.wrench, r_tcp);
     reply.cmd.cart_stiffness = tcp_gains_from_base<Scalar>(c.stiffness, r_tcp);
     reply.cmd.cart_damping = tcp_gains_from_base<Scalar>(c.damping, r_tcp);
-    reply.cmd.jnt_pos = last_msr_.data.cmd_jnt_pos;  // not flagged; kept meaningful
+    // Not flagged; kept meaningful (the joint setpoint as applied, like KUKA's mirror) when
+    // finite, else zero: a reply never carries a NaN.
+    const fri::RobotData& d = last_msr_.data;
+    fri::JointArray joints{};
+    for (std::size_t j = 0; j < joints.size(); ++j) joints[j] = d.cmd_jnt_pos[j] + d.cmd_jnt_pos_fri_offset[j];
+    if (finite(joints)) reply.cmd.jnt_pos = joints;
     reply.krl.integer[0] = static_cast<std::int32_t>(status);
     reply_ = reply;
   }

@@ -64,15 +64,42 @@ Mat3<Scalar> rotation_of(const Pose<Scalar>& pose) {
 }
 
 template <typename Scalar>
-fri::FrameArray frame_from_pose(const Pose<Scalar>& pose) {
-  const Mat3<Scalar> r = rotation_of(pose);
+fri::FrameArray frame_of(const Mat3<Scalar>& r, const Vec3<Scalar>& t) {
   fri::FrameArray frame{};
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) frame[static_cast<std::size_t>(4 * i + j)] = static_cast<float>(r(i, j));
-    frame[static_cast<std::size_t>(4 * i + 3)] = static_cast<float>(pose.position(i));
+    frame[static_cast<std::size_t>(4 * i + 3)] = static_cast<float>(t(i));
   }
   return frame;
 }
+
+template <typename Scalar>
+fri::FrameArray frame_from_pose(const Pose<Scalar>& pose) {
+  return frame_of<Scalar>(rotation_of(pose), pose.position);
+}
+
+// Frames as rigid transforms, in double and rounded to float once. compose_frames(a, b) = a b:
+// b expressed in a's frame (KRL's geometric operator a:b). It is a itself when b is the
+// identity frame.
+inline fri::FrameArray compose_frames(const fri::FrameArray& a, const fri::FrameArray& b) {
+  const Mat3<double> ra = rotation_of<double>(a);
+  return frame_of<double>(ra * rotation_of<double>(b), ra * translation_of<double>(b) + translation_of<double>(a));
+}
+
+// a^-1 b: b seen from a, so that compose_frames(a, relative_frame(a, b)) is b.
+inline fri::FrameArray relative_frame(const fri::FrameArray& a, const fri::FrameArray& b) {
+  const Mat3<double> ra_t = rotation_of<double>(a).transpose();
+  return frame_of<double>(ra_t * rotation_of<double>(b),
+                          ra_t * (translation_of<double>(b) - translation_of<double>(a)));
+}
+
+// The KRC's setpoint as it applies it: the KRL setpoint cmdCartPos ("before FRI") composed
+// with what FRI added, cmdCartPosFriOffset (docs/fri-port.md, "The FRI offset").
+inline fri::FrameArray applied_setpoint(const fri::RobotData& d) {
+  return compose_frames(d.cmd_cart_pos, d.cmd_cart_pos_fri_offset);
+}
+
+inline constexpr fri::FrameArray kIdentityFrame = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0};
 
 // [a b c | rx ry rz] (project order) <-> wire order [a b c | rz ry rx]: the only reorder.
 template <typename Scalar>

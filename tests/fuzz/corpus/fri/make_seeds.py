@@ -12,6 +12,7 @@ def msr(seq, state, quality=3, period=0.01):
     struct.pack_into('<HH', b, 180, 0x7F, 2)
     struct.pack_into('<12f', b, 216 + 28, *frame(0.5, 0.0, 0.4))
     struct.pack_into('<12f', b, 216 + 132, *frame(0.5, 0.0, 0.4))
+    struct.pack_into('<12f', b, 216 + 180, *frame(0.0, 0.0, 0.0))  # no FRI offset: identity
     return bytes(b)
 
 def cmd():
