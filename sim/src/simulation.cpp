@@ -96,7 +96,7 @@ Vec7 start_posture(const SceneConfig& scene) {
   Vec7 seed;
   seed << 0.0, -0.56, 0.0, 1.54, 0.0, -1.05, 0.0;  // elbow up, arm in the x-z plane
   Vec7 q;
-  model.inverse_kinematics(scene.start_tcp(), Eigen::Quaterniond::Identity(), seed, q);
+  model.inverse_kinematics(scene.start_tcp(), scene.start_orientation(), seed, q);
   return q;
 }
 

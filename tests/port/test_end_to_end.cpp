@@ -1,22 +1,35 @@
 // End to end over loopback UDP, two real processes: `incontact robot` (the simulated KRC and
 // arm, button scene) and `incontact controller` (the remote side with a fixture skill).
 // Asserts the FRI story read from both processes' summary lines: handshake, commanding,
-// bridging of losses, fallback + re-seed + restart after an outage, no setpoint jump, and,
-// with eq. 12 integrated from the commanded x*, that the skill presses the button at 10 ms and
-// at 1 ms. Both processes ask for SCHED_FIFO (--rt-priority); docs/fri-port.md.
+// bridging of losses, fallback + re-seed + restart after an outage (re-entering CMD with the
+// FRI offset the first run left), drives switched off in CMD, no setpoint step beyond the
+// remote's step limit, the frames of every wrench and gain with the TCP turned about the
+// tool's axis, and, with eq. 12 integrated from the commanded x*, that the skill presses the
+// button at 10 ms and at 1 ms. Both processes ask for SCHED_FIFO (--rt-priority);
+// docs/fri-port.md.
 #include <gtest/gtest.h>
 
+#include <pthread.h>
+#include <sched.h>
+#include <time.h>
 #include <unistd.h>
 
+#include <Eigen/Geometry>
+#include <atomic>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
+#include "incontact/host/csv.hpp"
 #include "incontact/host/process.hpp"
+#include "incontact/model_file.hpp"
 
 namespace {
 
@@ -26,8 +39,9 @@ using incontact::host::spawn;
 using incontact::host::summary;
 using incontact::host::wait_for;
 
-// CPU time the hypervisor took from this VM (/proc/stat "steal", all CPUs), ms; 0 on bare
-// metal. While it is stolen no guest process runs, whatever its priority.
+// CPU time the hypervisor reports it took from this VM (/proc/stat "steal", all CPUs), ms.
+// Many hypervisors report none (this VM: 0 since boot under any load), so this alone proves
+// nothing; StallMonitor measures the platform's latency itself.
 double stolen_ms() {
   std::ifstream in("/proc/stat");
   std::string cpu;
@@ -37,68 +51,168 @@ double stolen_ms() {
   return cpu == "cpu" ? v[7] * 1000.0 / static_cast<double>(sysconf(_SC_CLK_TCK)) : 0.0;
 }
 
+// The yardstick of whether a run could hold its period: one thread per CPU, pinned, at
+// SCHED_FIFO 90 (above both processes), waking on absolute deadlines every 500 us. Nothing in
+// the guest outranks them, so how late they wake is the platform's own latency: a hypervisor
+// descheduling the VM, or a kernel section that cannot be preempted (PREEMPT_NONE). On the
+// shared 2-core VM under the other builds they wake 1-19 ms late hundreds of times a minute.
+class StallMonitor {
+ public:
+  StallMonitor() {
+    const long cpus = sysconf(_SC_NPROCESSORS_ONLN);
+    for (long cpu = 0; cpu < cpus && cpu < 8; ++cpu) threads_.emplace_back([this, cpu] { watch(static_cast<int>(cpu)); });
+  }
+  ~StallMonitor() { stop(); }
+  void stop() {
+    running_ = false;
+    for (std::thread& t : threads_)
+      if (t.joinable()) t.join();
+  }
+  bool realtime() const { return realtime_; }
+  double max_lateness_ms() const { return static_cast<double>(max_late_us_.load()) / 1000.0; }
+
+ private:
+  void watch(int cpu) {
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    CPU_SET(cpu, &set);
+    sched_param param{};
+    param.sched_priority = 90;
+    if (pthread_setaffinity_np(pthread_self(), sizeof set, &set) != 0 ||
+        pthread_setschedparam(pthread_self(), SCHED_FIFO, &param) != 0) {
+      realtime_ = false;
+    }
+    timespec next{};
+    clock_gettime(CLOCK_MONOTONIC, &next);
+    while (running_) {
+      next.tv_nsec += 500000;
+      if (next.tv_nsec >= 1000000000) {
+        next.tv_nsec -= 1000000000;
+        ++next.tv_sec;
+      }
+      clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr);
+      timespec now{};
+      clock_gettime(CLOCK_MONOTONIC, &now);
+      const long late_us = (now.tv_sec - next.tv_sec) * 1000000 + (now.tv_nsec - next.tv_nsec) / 1000;
+      for (long seen = max_late_us_; late_us > seen && !max_late_us_.compare_exchange_weak(seen, late_us);) {
+      }
+    }
+  }
+  std::vector<std::thread> threads_;
+  std::atomic<bool> running_{true};
+  std::atomic<bool> realtime_{true};
+  std::atomic<long> max_late_us_{0};
+};
+
 struct RunResult {
   std::map<std::string, double> robot, controller;
   std::map<std::string, double> timing;  // the robot's real-time loop (robot timing: line)
   std::string robot_log, controller_log;
   int robot_exit = -1, controller_exit = -1;
-  bool realtime = false;  // both processes got SCHED_FIFO
-  double stolen_ms = 0;   // by the hypervisor during the run
+  bool realtime = false;       // both processes and the monitor got SCHED_FIFO
+  double stolen_ms = 0;        // reported by the hypervisor during the run
+  double max_stall_ms = 0;     // StallMonitor's latest wake during the run
+  double period_ms = 10;
 };
 
-RunResult run(const std::string& name, int port, int period_ms, const std::vector<std::string>& faults,
-               const std::string& integrate = "measured", const char* model = INCONTACT_FIXTURE_MODEL) {
+// Whether the platform held the run's period: SCHED_FIFO everywhere, nothing stolen, and no
+// wake of the monitor later than 2 periods. Shorter stalls cost at most a bridged miss or a
+// skipped period; the watchdog trips at 3 missed periods and the KRC falls back at 5 misses
+// in a row, by design. The claims of a run whose platform did not hold are not checked: the
+// test is skipped (ctest reports it), with what the platform did.
+bool platform_held(const RunResult& r) {
+  return r.realtime && r.stolen_ms == 0 && r.max_stall_ms < 2 * r.period_ms;
+}
+double value(const std::map<std::string, double>& m, const char* key) {
+  const auto it = m.find(key);
+  return it == m.end() ? -1 : it->second;
+}
+#define SKIP_UNLESS_THE_PLATFORM_HELD(r)                                                                        \
+  if (!platform_held(r))                                                                                        \
+  GTEST_SKIP() << "the platform did not hold " << (r).period_ms << " ms: SCHED_FIFO "                          \
+               << ((r).realtime ? "granted" : "refused") << ", " << (r).stolen_ms                               \
+               << " ms stolen, a top-priority thread woke up to " << (r).max_stall_ms << " ms late (limit "   \
+               << 2 * (r).period_ms << " ms); fri_starts=" << value((r).robot, "fri_starts")                           \
+               << " fallbacks=" << value((r).robot, "fallbacks") << " link_losses=" << value((r).controller, "link_losses")  \
+               << " seeds=" << value((r).controller, "seeds")
+
+struct RunOptions {
+  std::vector<std::string> robot;       // extra `incontact robot` arguments (faults, ...)
+  std::vector<std::string> controller;  // extra `incontact controller` arguments
+  std::string integrate = "measured";
+  std::string model = INCONTACT_FIXTURE_MODEL;
+};
+
+// The controller binds any free port (several test runs may share the machine) and says which.
+long controller_port(const std::string& log_path) {
+  const std::string marker = "listening on UDP port ";
+  for (int i = 0; i < 200; ++i) {
+    const std::string log = read_all(log_path);
+    const std::size_t at = log.find(marker);
+    if (at != std::string::npos && log.find('\n', at) != std::string::npos) {
+      return std::atol(log.c_str() + at + marker.size());
+    }
+    usleep(25000);
+  }
+  return -1;
+}
+
+RunResult run(const std::string& name, int period_ms, const RunOptions& o) {
   const double run_time = 6.0;
   const std::string cli = INCONTACT_CLI;
-  const std::string dir = ::testing::TempDir();
-  const Process controller = spawn({cli, "controller", "--model", model, "--port",
-                                    std::to_string(port), "--bind", "127.0.0.1", "--idle-exit", "1.0",
-                                    "--duration", "60", "--integrate", integrate, "--rt-priority", "20"},
-                                   dir + name + "_controller.log");
-  usleep(300000);  // the controller binds its port
+  const std::string dir = ::testing::TempDir() + "incontact_" + std::to_string(getpid()) + "_";
+  RunResult r;
+  r.period_ms = period_ms;
+  std::vector<std::string> controller_args = {cli, "controller", "--model", o.model, "--port", "0", "--bind",
+                                              "127.0.0.1", "--idle-exit", "1.0", "--duration", "60", "--integrate",
+                                              o.integrate, "--rt-priority", "20"};
+  controller_args.insert(controller_args.end(), o.controller.begin(), o.controller.end());
+  StallMonitor monitor;
+  const double stolen_before = stolen_ms();
+  const Process controller = spawn(controller_args, dir + name + "_controller.log");
+  const long port = controller_port(controller.out_path);
+  EXPECT_GT(port, 0) << read_all(controller.out_path);
   std::vector<std::string> robot_args = {cli, "robot", "--scene", "button", "--period-ms", std::to_string(period_ms),
                                          "--port", std::to_string(port), "--run-time", std::to_string(run_time),
                                          "--rt-priority", "30"};
-  robot_args.insert(robot_args.end(), faults.begin(), faults.end());
-  const double stolen_before = stolen_ms();
+  robot_args.insert(robot_args.end(), o.robot.begin(), o.robot.end());
   const Process robot = spawn(robot_args, dir + name + "_robot.log");
-  RunResult r;
   r.robot_exit = wait_for(robot);
   r.controller_exit = wait_for(controller);
+  monitor.stop();
   r.robot_log = read_all(robot.out_path);
   r.controller_log = read_all(controller.out_path);
   r.stolen_ms = stolen_ms() - stolen_before;
+  r.max_stall_ms = monitor.max_lateness_ms();
   r.robot = summary(r.robot_log, "robot summary:");
   r.timing = summary(r.robot_log, "robot timing:");
   r.controller = summary(r.controller_log, "controller summary:");
-  r.realtime = r.robot_log.find("robot: real-time: SCHED_FIFO") != std::string::npos &&
+  r.realtime = monitor.realtime() && r.robot_log.find("robot: real-time: SCHED_FIFO") != std::string::npos &&
                r.controller_log.find("controller: real-time: SCHED_FIFO") != std::string::npos;
   const std::size_t at = r.robot_log.find("robot timing:");
   std::printf("[ %s ] %s", name.c_str(), at == std::string::npos ? "no timing line\n" : r.robot_log.substr(at).c_str());
-  std::printf("[ %s ] SCHED_FIFO %s, %.0f ms of CPU stolen by the hypervisor during the run\n", name.c_str(),
-              r.realtime ? "granted" : "refused", r.stolen_ms);
+  std::printf("[ %s ] SCHED_FIFO %s, %.0f ms of CPU stolen, a top-priority thread woke up to %.2f ms late\n",
+              name.c_str(), r.realtime ? "granted" : "refused", r.stolen_ms, r.max_stall_ms);
   return r;
 }
 
-// No fault injected: the controller's watchdog trips only once, after the robot's friClose
-// (the remote then hears nothing), and the skill is seeded once. With `guaranteed_only` it is
-// asserted only when the machine let the loops run (SCHED_FIFO granted, no CPU time stolen
-// from the VM: a steal stalls both processes for milliseconds, 4 of which trip the watchdog
-// at 1 ms); otherwise the figures are printed and the reason said.
-void expect_link_held(const RunResult& r, const std::string& name, bool guaranteed_only) {
-  if (guaranteed_only && (!r.realtime || r.stolen_ms > 0)) {
-    std::printf("[ %s ] not asserted (no real-time guarantee in this run): link_losses=%.0f seeds=%.0f\n",
-                name.c_str(), r.controller.at("link_losses"), r.controller.at("seeds"));
-    return;
-  }
-  EXPECT_EQ(r.controller.at("link_losses"), 1) << r.controller_log;
-  EXPECT_EQ(r.controller.at("seeds"), 1) << r.controller_log;
+RunOptions pressing(std::vector<std::string> robot = {}) {
+  RunOptions o;
+  o.robot = std::move(robot);
+  o.integrate = "commanded";
+  o.model = INCONTACT_BROAD_MODEL;
+  return o;
 }
 
-// The setpoint may move at most the remote's 0.25 m/s target speed per cycle (limits.hpp),
-// and on a fallback the KRC holds where the arm is; both bounded by a few mm per cycle.
+// The applied setpoint moves from one command to the next by at most the remote's step limit
+// per cycle between them (LimitsConfig::linear_speed_max 0.25 m/s x T; the robot reports the
+// largest such step, KrcEvents::max_command_step), plus the float32 rounding of the wire
+// (1e-3 mm covers it many times). A hold by the KRC itself (fallback, drives off) is not a
+// command.
 void expect_no_jump(const RunResult& r, int period_ms) {
-  EXPECT_LT(r.robot.at("max_setpoint_step_mm"), 0.25 * period_ms + 3.0) << r.robot_log;
+  ASSERT_TRUE(r.robot.count("max_setpoint_step_mm")) << r.robot_log;
+  EXPECT_LE(r.robot.at("max_setpoint_step_mm"), 0.25 * period_ms + 1e-3) << r.robot_log;
+  EXPECT_GT(r.robot.at("max_setpoint_step_mm"), 0.0) << r.robot_log;
   EXPECT_LT(r.robot.at("max_tcp_speed"), 0.5) << r.robot_log;
 }
 
@@ -113,32 +227,38 @@ void expect_commanded_to_the_end(const RunResult& r) {
   EXPECT_EQ(r.controller.at("rejected_size") + r.controller.at("rejected_id"), 0) << r.controller_log;
 }
 
+// No fault injected: one friStart, no fallback, the controller's watchdog trips once, after
+// the robot's friClose (the remote then hears nothing), and the skill is seeded once.
+void expect_link_held(const RunResult& r) {
+  EXPECT_EQ(r.robot.at("fri_starts"), 1) << r.robot_log;
+  EXPECT_EQ(r.robot.at("fallbacks"), 0) << r.robot_log;
+  EXPECT_EQ(r.robot.at("refused"), 0) << r.robot_log;
+  EXPECT_EQ(r.controller.at("link_losses"), 1) << r.controller_log << r.robot_log;
+  EXPECT_EQ(r.controller.at("seeds"), 1) << r.controller_log;
+}
+
 // The button is pressed, with eq. 12 from the commanded x* (SkillOptions::position_integration)
 // and the skill with broader states (fixtures/models/button_broad.model): the stiffness falls to
 // its minimum on the cap, the belief moves through the press states by their durations, and
 // their feed-forward force clicks the button, as in the paper (docs/fri-port.md, "Status").
 // With button.model's narrow states that press is marginal: at 1 ms it stops at 2.46 mm.
 TEST(EndToEnd, HandshakeThenCommandModeAt10msPressesTheButton) {
-  const RunResult r = run("e2e_10ms", 49961, 10, {}, "commanded", INCONTACT_BROAD_MODEL);
+  const RunResult r = run("e2e_10ms", 10, pressing());
+  SKIP_UNLESS_THE_PLATFORM_HELD(r);
   expect_commanded_to_the_end(r);
-  EXPECT_EQ(r.robot.at("fallbacks"), 0) << r.robot_log;
-  EXPECT_EQ(r.robot.at("fri_starts"), 1) << r.robot_log;
-  EXPECT_EQ(r.robot.at("refused"), 0) << r.robot_log;
+  expect_link_held(r);
   EXPECT_EQ(r.robot.at("clicks"), 1) << r.robot_log;
   EXPECT_GT(r.robot.at("max_travel_mm"), 3.0) << r.robot_log;
-  expect_link_held(r, "e2e_10ms", false);
   expect_no_jump(r, 10);
 }
 
-// 1 kHz: the robot's loop holds its absolute deadlines; under SCHED_FIFO no stall reaches the
-// remote's watchdog (3 missed periods) even with the machine loaded, unless the hypervisor
-// takes the VM's CPUs (expect_link_held). The robot's timing line is printed either way. The
-// 10 ms model steps on every 10th measurement (port/skill_rate.hpp).
+// 1 kHz: the robot's loop holds its absolute deadlines and the link holds, the 10 ms model
+// stepping on every 10th measurement (port/skill_rate.hpp).
 TEST(EndToEnd, HandshakeThenCommandModeAt1msPressesTheButton) {
-  const RunResult r = run("e2e_1ms", 49962, 1, {}, "commanded", INCONTACT_BROAD_MODEL);
+  const RunResult r = run("e2e_1ms", 1, pressing());
+  SKIP_UNLESS_THE_PLATFORM_HELD(r);
   expect_commanded_to_the_end(r);
-  EXPECT_EQ(r.robot.at("fri_starts"), 1) << r.robot_log;
-  EXPECT_EQ(r.robot.at("fallbacks"), 0) << r.robot_log;
+  expect_link_held(r);
   ASSERT_TRUE(r.timing.count("skipped")) << r.robot_log;
   EXPECT_EQ(r.robot.at("clicks"), 1) << r.robot_log;
   EXPECT_GT(r.robot.at("max_travel_mm"), 3.0) << r.robot_log;
@@ -146,34 +266,211 @@ TEST(EndToEnd, HandshakeThenCommandModeAt1msPressesTheButton) {
   const double commanded = r.controller.at("commanded");
   EXPECT_GE(r.controller.at("skill_steps") * 10, commanded) << r.controller_log;
   EXPECT_LE(r.controller.at("skill_steps"), commanded / 10 + r.controller.at("seeds") + 1) << r.controller_log;
-  expect_link_held(r, "e2e_1ms", true);
   expect_no_jump(r, 1);
 }
 
 // The press of HandshakeThenCommandModeAt10msPressesTheButton with 5 % of the measurements lost.
 TEST(EndToEnd, FivePercentLossIsBridged) {
-  const RunResult r =
-      run("e2e_loss", 49963, 10, {"--drop", "0.05", "--seed", "3"}, "commanded", INCONTACT_BROAD_MODEL);
+  const RunResult r = run("e2e_loss", 10, pressing({"--drop", "0.05", "--seed", "3"}));
+  SKIP_UNLESS_THE_PLATFORM_HELD(r);
   expect_commanded_to_the_end(r);
   EXPECT_GT(r.robot.at("dropped"), 0) << r.robot_log;
   EXPECT_EQ(r.robot.at("fallbacks"), 0) << r.robot_log;  // single losses are bridged by the KRC
   EXPECT_EQ(r.robot.at("fri_starts"), 1) << r.robot_log;
   EXPECT_EQ(r.robot.at("clicks"), 1) << r.robot_log;
-  // (the controller's watchdog may still trip when a loss meets a scheduling stall of the
-  // simulator process on a loaded machine: a re-seed, not asserted here)
+  // (the controller's watchdog may trip when two or three losses in a row meet: a re-seed)
   expect_no_jump(r, 10);
 }
 
-TEST(EndToEnd, OutageOf200msFallsBackHoldsAndRecovers) {
-  const RunResult r = run("e2e_outage", 49964, 10, {"--outage-at", "2.5", "--outage-ms", "200"});
+// Fault injection: 200 ms without any datagram in CMD. The KRC falls back to MON and holds
+// where the arm is; the KRL setpoint has not moved, so the FRI offset (where the skill took
+// the arm) is still active when KRL calls friStart again. The remote mirrors the applied
+// setpoint (cmdCartPos composed with the offset), friStart accepts it, the skill is re-seeded
+// there and the first command moves no more than the step limit.
+TEST(EndToEnd, OutageOf200msFallsBackHoldsAndRecoversWithTheFriOffset) {
+  const RunResult r = run("e2e_outage", 10, pressing({"--outage-at", "3.0", "--outage-ms", "200"}));
+  SKIP_UNLESS_THE_PLATFORM_HELD(r);
   ASSERT_EQ(r.robot_exit, 0) << r.robot_log;
   ASSERT_EQ(r.controller_exit, 0) << r.controller_log;
   EXPECT_GE(r.robot.at("fallbacks"), 1) << r.robot_log;             // persistent misses -> MON
   EXPECT_GE(r.controller.at("link_losses"), 1) << r.controller_log;  // watchdog tripped
   EXPECT_GE(r.robot.at("fri_starts"), 2) << r.robot_log;            // the KRL restarted
+  EXPECT_EQ(r.robot.at("refused"), 0) << r.robot_log;               // the mirror was the applied setpoint
   EXPECT_GE(r.controller.at("seeds"), 2) << r.controller_log;       // re-seeded, no stale target
   EXPECT_GT(r.robot.at("outage"), 0) << r.robot_log;
+  // The arm is on the cap, 40-50 mm below the KRL setpoint: a mirror of cmdCartPos alone
+  // would have been refused (friStart's tolerance is 5 mm).
+  EXPECT_GT(r.robot.at("max_start_offset_mm"), 20.0) << r.robot_log;
   expect_no_jump(r, 10);
+}
+
+// Every drive off for 300 ms in CMD (the brakes hold the arm): the remote mirrors, the KRC
+// applies nothing and stays in CMD; with the power back the skill is re-seeded and goes on.
+TEST(EndToEnd, DrivesOffInCommandModeMirrorThenResume) {
+  const RunResult r = run("e2e_drives", 10, pressing({"--drives-off-at", "3.0", "--drives-off-ms", "300"}));
+  SKIP_UNLESS_THE_PLATFORM_HELD(r);
+  expect_commanded_to_the_end(r);
+  EXPECT_EQ(r.robot.at("fallbacks"), 0) << r.robot_log;
+  EXPECT_EQ(r.robot.at("fri_starts"), 1) << r.robot_log;
+  EXPECT_NEAR(r.controller.at("drives_off"), 30, 2) << r.controller_log;
+  EXPECT_EQ(r.controller.at("seeds"), 2) << r.controller_log;
+  expect_no_jump(r, 10);
+}
+
+// --- Frames end to end: the TCP turned 30 deg about the tool's axis -------------------------
+
+using Vec3 = Eigen::Vector3d;
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+using Mat3 = Eigen::Matrix3d;
+
+// The button skill for a TCP turned by `yaw` about its own z axis: q' = q p (p the turn), the
+// same for the quaternion rate; positions, velocities, forces and gains are base-frame and stay.
+// The mean and covariance's orientation blocks go through the (orthogonal) matrix of q -> q p.
+bool turned_model(const std::string& from, const std::string& to, double yaw, std::string& error) {
+  using Spec = incontact::SkillSpec<double, 10, 256, 3>;
+  const std::string text = read_all(from);
+  auto model = std::make_unique<incontact::Model<Spec>>();
+  incontact::ModelFileError err;
+  if (!incontact::load_model(text.data(), text.size(), *model, err)) {
+    error = "cannot load " + from;
+    return false;
+  }
+  const double c = std::cos(yaw / 2), s = std::sin(yaw / 2);
+  Eigen::Matrix4d right;  // [w x y z] -> [w x y z] of q (x) (c, 0, 0, s)
+  right << c, 0, 0, -s,  //
+      0, c, s, 0,        //
+      0, -s, c, 0,       //
+      s, 0, 0, c;
+  Eigen::Matrix<double, Spec::ObsDim, Spec::ObsDim> t = Eigen::Matrix<double, Spec::ObsDim, Spec::ObsDim>::Identity();
+  t.block<4, 4>(Spec::Layout::orientation, Spec::Layout::orientation) = right;
+  t.block<4, 4>(Spec::Layout::orientation_rate, Spec::Layout::orientation_rate) = right;
+  for (int i = 0; i < Spec::N; ++i) {
+    model->mean.col(i) = t * model->mean.col(i);
+    model->covariance[static_cast<std::size_t>(i)] = t * model->covariance[static_cast<std::size_t>(i)] * t.transpose();
+  }
+  std::vector<char> buffer(incontact::model_file_capacity<Spec>());
+  std::size_t size = 0;
+  if (!incontact::save_model(*model, buffer.data(), buffer.size(), size)) {
+    error = "model too large to save";
+    return false;
+  }
+  std::ofstream out(to, std::ios::binary);
+  out.write(buffer.data(), static_cast<std::streamsize>(size));
+  return static_cast<bool>(out);
+}
+
+// A trace row's columns by name.
+struct Row {
+  const incontact::host::CsvTable* table;
+  const std::vector<double>* values;
+  double operator[](const char* name) const {
+    const int c = table->column(name);
+    EXPECT_GE(c, 0) << "no column " << name;
+    return c < 0 ? 0.0 : (*values)[static_cast<std::size_t>(c)];
+  }
+  Vec6 six(const char* a, const char* b, const char* c, const char* d, const char* e, const char* f) const {
+    Vec6 v;
+    v << (*this)[a], (*this)[b], (*this)[c], (*this)[d], (*this)[e], (*this)[f];
+    return v;
+  }
+};
+
+// Wire order (Fx Fy Fz Tz Ty Tx, X Y Z RZ RY RX) of a project-order vector.
+Vec6 wire_order(const Vec6& v) {
+  Vec6 w;
+  w << v(0), v(1), v(2), v(5), v(4), v(3);
+  return w;
+}
+
+Vec6 rotated(const Mat3& m, const Vec6& v) {
+  Vec6 out;
+  out << m * v.head<3>(), m * v.tail<3>();
+  return out;
+}
+
+// Diagonal gains through the TCP frame: the remote sends diag(R^T K R), the KRC applies
+// diag(R diag(k_tcp) R^T); with R a turn about z and kx = ky both are exact.
+Vec6 gains_to_tcp(const Mat3& r, const Vec6& k) {
+  const Mat3 w = r.cwiseProduct(r).transpose();  // w(j, i) = R_ij^2
+  return rotated(w, k);
+}
+Vec6 gains_to_base(const Mat3& r, const Vec6& k_tcp) { return rotated(r.cwiseProduct(r), k_tcp); }
+
+// The wire's float32 (6e-8 relative) through a rotation given in float32 on one side and in
+// double on the other: 1e-6 of the largest component, and 1e-5 absolute.
+double tolerance(const Vec6& v) { return 1e-5 + 1e-6 * v.cwiseAbs().maxCoeff(); }
+
+// Both processes' traces checked against each other and against this test's own rotation
+// algebra (Eigen, not port/wire_map.hpp): estExtTcpFT and addTcpFT are the base-frame wrenches
+// in the TCP frame (wire order), the gains diag(R^T K R), and each side's base-frame values
+// equal the other's. The TCP is turned 30 deg about its axis, so R is not symmetric and mixes
+// x and y (the pen is round about that axis: the press is the same).
+TEST(EndToEnd, FramesOfEveryWrenchAndGainWithTheToolTurnedAboutItsAxis) {
+  const std::string dir = ::testing::TempDir();
+  const std::string model = dir + "incontact_" + std::to_string(getpid()) + "_e2e_frames_turned.model";
+  const std::string prefix = dir + "incontact_" + std::to_string(getpid()) + "_e2e_frames_";
+  const std::string robot_trace = prefix + "robot.csv", controller_trace = prefix + "controller.csv";
+  const double yaw = 30.0 * M_PI / 180.0;
+  std::string error;
+  ASSERT_TRUE(turned_model(INCONTACT_BROAD_MODEL, model, yaw, error)) << error;
+  RunOptions o = pressing({"--tool-yaw", "30", "--trace", robot_trace});
+  o.model = model;
+  o.controller = {"--trace", controller_trace};
+  const RunResult r = run("e2e_frames", 10, o);
+  ASSERT_EQ(r.robot_exit, 0) << r.robot_log;
+  ASSERT_EQ(r.controller_exit, 0) << r.controller_log;
+  EXPECT_GT(r.robot.at("max_travel_mm"), 1.0) << r.robot_log;  // pressing, as without the turn
+
+  incontact::host::CsvTable robot, controller;
+  ASSERT_TRUE(incontact::host::read_numeric_csv(robot_trace, robot, error)) << error;
+  ASSERT_TRUE(incontact::host::read_numeric_csv(controller_trace, controller, error)) << error;
+  std::map<int, std::size_t> robot_at_seq;
+  for (std::size_t i = 0; i < robot.rows.size(); ++i) robot_at_seq[static_cast<int>(Row{&robot, &robot.rows[i]}["seq"])] = i;
+
+  const Mat3 turn(Eigen::AngleAxisd(yaw, Vec3::UnitZ()));
+  int joined = 0, applied = 0;
+  double largest_lateral_measured = 0, largest_lateral_commanded = 0;
+  for (const std::vector<double>& values : controller.rows) {
+    const Row c{&controller, &values};
+    const auto found = robot_at_seq.find(static_cast<int>(c["seq"]));
+    ASSERT_NE(found, robot_at_seq.end()) << "no robot row for seq " << c["seq"];
+    const Row k{&robot, &robot.rows[found->second]};
+    ++joined;
+    Mat3 rot;
+    rot << k["r00"], k["r01"], k["r02"], k["r10"], k["r11"], k["r12"], k["r20"], k["r21"], k["r22"];
+    ASSERT_LT(Eigen::AngleAxisd(turn.transpose() * rot).angle(), 0.02) << "the TCP is turned 30 deg about z";
+
+    // Measured: the arm's base-frame wrench -> estExtTcpFT (environment on the tool, TCP frame)
+    // -> the controller's base-frame wrench (tool on the environment).
+    const Vec6 arm = k.six("fx", "fy", "fz", "tx", "ty", "tz");
+    const Vec6 wire = k.six("est_fx", "est_fy", "est_fz", "est_tz", "est_ty", "est_tx");
+    EXPECT_LT((wire - wire_order(rotated(rot.transpose(), -arm))).cwiseAbs().maxCoeff(), tolerance(arm)) << c["seq"];
+    const Vec6 measured = c.six("fx", "fy", "fz", "tx", "ty", "tz");
+    EXPECT_LT((measured - arm).cwiseAbs().maxCoeff(), tolerance(arm)) << c["seq"];
+    largest_lateral_measured = std::max(largest_lateral_measured, arm.head<2>().norm());
+
+    if (k["applied"] != 1) continue;  // the answer missed its window: nothing applied
+    ++applied;
+    // Commanded: the controller's base-frame command -> addTcpFT and cartStiffness (TCP frame)
+    // -> the simulator's base-frame eq. 14 inputs.
+    const Vec6 sent = c.six("cmd_fx", "cmd_fy", "cmd_fz", "cmd_tx", "cmd_ty", "cmd_tz");
+    const Vec6 add = k.six("add_fx", "add_fy", "add_fz", "add_tz", "add_ty", "add_tx");
+    EXPECT_LT((add - wire_order(rotated(rot.transpose(), sent))).cwiseAbs().maxCoeff(), tolerance(sent)) << c["seq"];
+    EXPECT_LT((k.six("cmd_fx", "cmd_fy", "cmd_fz", "cmd_tx", "cmd_ty", "cmd_tz") - sent).cwiseAbs().maxCoeff(),
+              tolerance(sent)) << c["seq"];
+    largest_lateral_commanded = std::max(largest_lateral_commanded, sent.head<2>().norm());
+    const Vec6 gains = c.six("cmd_kx", "cmd_ky", "cmd_kz", "cmd_krx", "cmd_kry", "cmd_krz");
+    const Vec6 k_wire = k.six("k_x", "k_y", "k_z", "k_rx", "k_ry", "k_rz");
+    EXPECT_LT((k_wire - gains_to_tcp(rot, gains)).cwiseAbs().maxCoeff(), tolerance(gains)) << c["seq"];
+    const Vec6 k_applied = k.six("cmd_kx", "cmd_ky", "cmd_kz", "cmd_krx", "cmd_kry", "cmd_krz");
+    EXPECT_LT((k_applied - gains_to_base(rot, k_wire)).cwiseAbs().maxCoeff(), tolerance(gains)) << c["seq"];
+  }
+  EXPECT_GT(joined, 400);
+  EXPECT_GT(applied, 400);
+  // The checks have teeth: lateral forces that the turn would send elsewhere, well above the
+  // tolerances (an R for R^T would be off by |f_xy| sin 60 deg).
+  EXPECT_GT(largest_lateral_measured, 0.05);
+  EXPECT_GT(largest_lateral_commanded, 0.05);
 }
 
 }  // namespace

@@ -49,13 +49,16 @@ TEST(LinkStatistics, StatisticsOverTheLastHundredPackets) {
   EXPECT_EQ(s.quality(), Quality::perfect);
 }
 
-// A KRC and the real remote session, cycle by cycle without sockets.
+// A KRC and the real remote session, cycle by cycle without sockets. The arm follows the
+// applied setpoint exactly (msrCartPos = it); the KRC reports cmdCartPos = the KRL setpoint
+// and the FRI offset, as a real one does.
 class KrcLoop : public ::testing::Test {
  protected:
   void cycle(bool deliver = true) {
-    fri::MsrDatagram msr = port::test::measurement(State::mon, 0, 0.5f, 0, 0.4f);
-    msr.data.cmd_cart_pos = setpoint;
+    fri::MsrDatagram msr = port::test::measurement(State::mon, 0);
+    msr.data.msr_cart_pos = krc.applied_setpoint();
     krc.stamp(msr, now);
+    last_msr = msr;
     const auto bytes = port::test::bytes_of(msr);
     std::array<std::uint8_t, fri::kCmdSize> tx{};
     const std::size_t n = session.step(bytes.data(), bytes.size(), now, tx.data(), tx.size());
@@ -64,56 +67,65 @@ class KrcLoop : public ::testing::Test {
       krc.receive(tx.data(), n, now + 1e-4);
     }
     applied = krc.end_cycle();
-    if (applied) setpoint = krc.last_answer().cmd.cart_pos;
+    if (krc.take_fallback()) krc.hold_at(krc.applied_setpoint());  // the robot stops where it is
     now += 0.01;
   }
+  double z() const { return port::translation_of<double>(krc.applied_setpoint())(2); }
   port::test::FakeSkill skill;
   port::Session<port::test::FakeSkill> session{skill};
   KrcInterface krc;
-  fri::FrameArray setpoint = port::test::frame_at(0.5f, 0, 0.4f);
+  const fri::FrameArray start = port::test::frame_at(0.5f, 0, 0.4f);
+  fri::MsrDatagram last_msr{};
   double now = 0;
   bool applied = false;
   bool corrupt_flags = false;
 };
 
 TEST_F(KrcLoop, FriStartNeedsQualityThenCommandsAndFollowsTheSkill) {
-  krc.fri_open(0.01);
+  krc.fri_open(0.01, start);
   cycle();
-  EXPECT_FALSE(krc.fri_start(setpoint));
+  EXPECT_FALSE(krc.fri_start());
   EXPECT_NE(krc.message().find("quality"), std::string::npos) << krc.message();
   for (int i = 0; i < 12; ++i) cycle();
   EXPECT_EQ(krc.quality(), Quality::perfect);
   EXPECT_EQ(krc.remote_status(), 1);
-  ASSERT_TRUE(krc.fri_start(setpoint)) << krc.message();
+  ASSERT_TRUE(krc.fri_start()) << krc.message();
   EXPECT_EQ(krc.state(), State::cmd);
   for (int i = 0; i < 10; ++i) {
     cycle();
     EXPECT_TRUE(applied);
   }
-  EXPECT_NEAR(setpoint[11], 0.39f, 1e-5);  // the fake skill descends 1 mm per cycle
+  EXPECT_NEAR(z(), 0.39, 1e-5);  // the fake skill descends 1 mm per cycle
   EXPECT_EQ(skill.seeds, 1);
+  // cmdCartPos stays the KRL setpoint; the offset is what FRI added.
+  cycle();
+  EXPECT_EQ(last_msr.data.cmd_cart_pos, start);
+  EXPECT_NEAR(last_msr.data.cmd_cart_pos_fri_offset[11], -0.010f, 1e-6);
+  EXPECT_NEAR(krc.events().max_command_step, 0.001, 1e-6);
 }
 
+// The remote's mirror is stale (the setpoint moved after its last answer): friStart refuses.
 TEST_F(KrcLoop, FriStartRefusesAPoseThatWouldJump) {
-  krc.fri_open(0.01);
+  krc.fri_open(0.01, start);
   for (int i = 0; i < 12; ++i) cycle();
-  EXPECT_FALSE(krc.fri_start(port::test::frame_at(0.5f, 0, 0.45f)));
+  krc.hold_at(port::test::frame_at(0.5f, 0, 0.45f));
+  EXPECT_FALSE(krc.fri_start());
   EXPECT_NE(krc.message().find("deviates"), std::string::npos) << krc.message();
   EXPECT_EQ(krc.events().fri_start_refused, 1u);
 }
 
 TEST_F(KrcLoop, FriStartRefusesWhenTheLastCycleWasMissed) {
-  krc.fri_open(0.01);
+  krc.fri_open(0.01, start);
   for (int i = 0; i < 60; ++i) cycle();
   cycle(false);
-  EXPECT_FALSE(krc.fri_start(setpoint));
+  EXPECT_FALSE(krc.fri_start());
   EXPECT_NE(krc.message().find("no valid command"), std::string::npos) << krc.message();
 }
 
 TEST_F(KrcLoop, SingleMissesAreBridgedPersistentOnesFallBack) {
-  krc.fri_open(0.01);
+  krc.fri_open(0.01, start);
   for (int i = 0; i < 12; ++i) cycle();
-  ASSERT_TRUE(krc.fri_start(setpoint));
+  ASSERT_TRUE(krc.fri_start());
   cycle(false);
   EXPECT_FALSE(applied);
   EXPECT_EQ(krc.state(), State::cmd);
@@ -123,21 +135,76 @@ TEST_F(KrcLoop, SingleMissesAreBridgedPersistentOnesFallBack) {
   EXPECT_EQ(krc.state(), State::cmd);  // 4 in a row: BAD, still bridged
   cycle(false);
   EXPECT_EQ(krc.state(), State::mon);
-  EXPECT_TRUE(krc.take_fallback());
-  EXPECT_NE(krc.message().find("persistent"), std::string::npos) << krc.message();
   EXPECT_EQ(krc.events().fallbacks, 1u);
+  EXPECT_NE(krc.message().find("persistent"), std::string::npos) << krc.message();
 }
 
 TEST_F(KrcLoop, ChangedCmdFlagsInCommandModeFallBack) {
-  krc.fri_open(0.01);
+  krc.fri_open(0.01, start);
   for (int i = 0; i < 12; ++i) cycle();
-  ASSERT_TRUE(krc.fri_start(setpoint));
+  ASSERT_TRUE(krc.fri_start());
   cycle();
   corrupt_flags = true;
   cycle();
   EXPECT_FALSE(applied);
   EXPECT_EQ(krc.state(), State::mon);
   EXPECT_EQ(krc.message(), "FRI fell back to MON: cmdFlags changed during cmd mode");
+}
+
+// A fallback leaves the FRI offset in place (the KRL setpoint has not moved): the remote
+// mirrors the composition, friStart accepts it and the commands continue from there within
+// the remote's step limit (0.25 m/s x 10 ms); the fake skill's first step is 1 mm.
+TEST_F(KrcLoop, ReentryIntoCommandModeWithAnFriOffsetDoesNotJump) {
+  krc.fri_open(0.01, start);
+  for (int i = 0; i < 12; ++i) cycle();
+  ASSERT_TRUE(krc.fri_start());
+  for (int i = 0; i < 30; ++i) cycle();
+  EXPECT_NEAR(z(), 0.37, 1e-5);
+  for (int i = 0; i < 5; ++i) cycle(false);  // persistent loss: back to MON
+  ASSERT_EQ(krc.state(), State::mon);
+  for (int i = 0; i < 12; ++i) cycle();
+  // A mirror of cmdCartPos alone would be 30 mm off: friStart would refuse it (5 mm).
+  EXPECT_EQ(last_msr.data.cmd_cart_pos, start);
+  EXPECT_NEAR(last_msr.data.cmd_cart_pos_fri_offset[11], -0.030f, 1e-6);
+  ASSERT_TRUE(krc.fri_start()) << krc.message();
+  for (int i = 0; i < 10; ++i) {
+    cycle();
+    EXPECT_TRUE(applied);
+  }
+  EXPECT_EQ(skill.seeds, 2);
+  EXPECT_EQ(krc.events().fallbacks, 1u);
+  EXPECT_EQ(krc.events().fri_start_refused, 0u);
+  EXPECT_NEAR(z(), 0.36, 1e-5);
+  EXPECT_LE(krc.events().max_command_step, 0.001 + 1e-6);
+}
+
+// Drives off in CMD: the KRC applies nothing, the brakes hold the arm, the remote mirrors;
+// with the power back the skill is re-seeded there and continues without a jump.
+TEST_F(KrcLoop, DrivesOffInCommandModeMirrorThenResumeWithoutAJump) {
+  krc.fri_open(0.01, start);
+  for (int i = 0; i < 12; ++i) cycle();
+  ASSERT_TRUE(krc.fri_start());
+  for (int i = 0; i < 10; ++i) cycle();
+  const int commands = skill.commands;
+  krc.set_drives_powered(false);
+  krc.hold_at(krc.applied_setpoint());
+  for (int i = 0; i < 20; ++i) {
+    cycle();
+    EXPECT_FALSE(applied);
+    EXPECT_EQ(last_msr.robot.power, 0);
+  }
+  EXPECT_EQ(skill.commands, commands);  // mirrored, the skill not asked
+  EXPECT_EQ(session.counters().drives_off, 20u);
+  EXPECT_EQ(krc.state(), State::cmd);
+  krc.set_drives_powered(true);
+  for (int i = 0; i < 10; ++i) {
+    cycle();
+    EXPECT_TRUE(applied);
+  }
+  EXPECT_EQ(skill.seeds, 2);
+  EXPECT_EQ(krc.events().fallbacks, 0u);
+  EXPECT_NEAR(z(), 0.38, 1e-5);
+  EXPECT_LE(krc.events().max_command_step, 0.001 + 1e-6);
 }
 
 TEST(KrcValues, OutOfRangeValuesAreNamed) {
@@ -210,37 +277,57 @@ TEST(FaultInjector, ReorderDuplicateDelayAndOutage) {
   EXPECT_EQ(o.due(1.2).size(), 1u);
 }
 
-TEST(SimulatedMeasurement, FilledFromTheArmConsistently) {
+// The arm's half of a measurement, with the TCP turned 0.5 rad about its axis: the wrench and
+// the Jacobian are in the task frame (the TCP), the Jacobian's rows in wire order; the
+// setpoint half is the KRC's (KRL setpoint and FRI offset).
+TEST(SimulatedMeasurement, FilledFromTheArmInTheTaskFrame) {
   sim::SimulationConfig config;
   config.scene = sim::SceneConfig::button_scene();
+  config.scene.tool_yaw = 0.5;
   sim::Simulation s(config);
   const Pose<double> tcp = s.tcp_pose();
-  const fri::FrameArray krl = port::frame_from_pose(tcp);
-  Pose<double> moved = tcp;
-  moved.position(2) -= 0.01;
-  const fri::FrameArray setpoint = port::frame_from_pose(moved);
+  const Eigen::Matrix3d r = port::rotation_of(tcp);
+  EXPECT_LT((r - Eigen::Matrix3d(Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ()))).cwiseAbs().maxCoeff(), 1e-4);
   fri::MsrDatagram m;
-  fill_measurement(s, setpoint, krl, m);
-  EXPECT_EQ(m.data.cmd_cart_pos, setpoint);
-  EXPECT_NEAR(m.data.cmd_cart_pos_fri_offset[11], -0.01f, 1e-6);  // offset from the KRL setpoint
-  EXPECT_NEAR(m.data.cmd_cart_pos_fri_offset[0], 1.0f, 1e-6);
+  fill_measurement(s, m);
   EXPECT_NEAR(m.data.msr_cart_pos[3], tcp.position(0), 1e-6);
+  EXPECT_NEAR(m.data.msr_cart_pos[1], r(0, 1), 1e-6);
   for (int i = 0; i < 7; ++i) EXPECT_FLOAT_EQ(m.data.msr_jnt_pos[static_cast<std::size_t>(i)], static_cast<float>(s.q()(i)));
-  const sim::Mat67 j = s.jacobian();
+  const sim::Mat67 j = s.jacobian();  // base frame, rows [linear; angular]
+  const Eigen::Matrix<double, 3, 7> linear = r.transpose() * j.topRows<3>(), angular = r.transpose() * j.bottomRows<3>();
   for (int c = 0; c < 7; ++c) {
-    EXPECT_FLOAT_EQ(m.data.jacobian[static_cast<std::size_t>(c)], static_cast<float>(j(0, c)));           // X
-    EXPECT_FLOAT_EQ(m.data.jacobian[static_cast<std::size_t>(3 * 7 + c)], static_cast<float>(j(5, c)));  // RZ
-    EXPECT_FLOAT_EQ(m.data.jacobian[static_cast<std::size_t>(5 * 7 + c)], static_cast<float>(j(3, c)));  // RX
+    const auto at = [c](int row) { return static_cast<std::size_t>(7 * row + c); };
+    EXPECT_NEAR(m.data.jacobian[at(0)], linear(0, c), 1e-6);   // X
+    EXPECT_NEAR(m.data.jacobian[at(1)], linear(1, c), 1e-6);   // Y
+    EXPECT_NEAR(m.data.jacobian[at(3)], angular(2, c), 1e-6);  // RZ
+    EXPECT_NEAR(m.data.jacobian[at(5)], angular(0, c), 1e-6);  // RX
   }
+  EXPECT_GT(std::abs(linear(1, 0) - j(1, 0)), 0.01);  // the rotation matters here
   const sim::Mat7 mm = s.mass_matrix();
   EXPECT_FLOAT_EQ(m.data.mass_matrix[1], static_cast<float>(mm(0, 1)));
   EXPECT_GT(mm(0, 0), 0.0);
-  EXPECT_EQ(m.robot.power, 0x7F);
   EXPECT_EQ(m.robot.control, fri::Control::cart_impedance);
+
+  KrcInterface krc;
+  const fri::FrameArray krl = port::frame_from_pose(tcp);
+  krc.fri_open(0.01, krl);
+  Pose<double> moved = tcp;
+  moved.position(2) -= 0.01;
+  krc.hold_at(port::frame_from_pose(moved));
+  krc.stamp(m, 0.0);
+  EXPECT_EQ(m.data.cmd_cart_pos, krl);
+  EXPECT_EQ(m.robot.power, fri::kAllDrivesPowered);
+  // The offset is in the KRL setpoint's frame: -10 mm along base z is -10 mm along its z.
+  EXPECT_NEAR(m.data.cmd_cart_pos_fri_offset[11], -0.01f, 1e-6);
+  EXPECT_NEAR(m.data.cmd_cart_pos_fri_offset[0], 1.0f, 1e-6);
+  const fri::FrameArray applied = port::applied_setpoint(m.data);
+  EXPECT_NEAR(applied[11], moved.position(2), 1e-6);
   // It encodes and decodes as a valid measurement.
   const auto bytes = port::test::bytes_of(m);
   fri::MsrDatagram back;
-  EXPECT_TRUE(fri::decode(bytes.data(), bytes.size(), back).ok());
+  const fri::DecodeResult decoded = fri::decode(bytes.data(), bytes.size(), back);
+  EXPECT_TRUE(decoded.ok());
+  EXPECT_EQ(decoded.non_finite_count, 0);
 }
 
 }  // namespace

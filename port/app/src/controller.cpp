@@ -27,11 +27,12 @@ std::uint32_t poll_timeout_us(double period) { return static_cast<std::uint32_t>
 volatile std::sig_atomic_t g_stop = 0;
 void on_signal(int) { g_stop = 1; }
 
-// One trace row per commanded cycle, base frame: the measurement, the skill's own command and
-// what the session sent after the limits (port/limits.hpp).
+// One trace row per commanded cycle, base frame: the measurement (seq: its sendSeqCount), the
+// skill's own command and what the session sent after the limits (port/limits.hpp), before
+// the wire's float32 and TCP frame.
 const char* trace_header() {
-  return "t,x,y,z,fx,fy,fz,skill_x,skill_y,skill_z,skill_fz,skill_kz,cmd_x,cmd_y,cmd_z,cmd_fx,cmd_fy,cmd_fz,"
-             "cmd_kx,cmd_ky,cmd_kz,belief,status";
+  return "t,seq,x,y,z,fx,fy,fz,tx,ty,tz,skill_x,skill_y,skill_z,skill_fz,skill_kz,cmd_x,cmd_y,cmd_z,cmd_fx,cmd_fy,"
+         "cmd_fz,cmd_tx,cmd_ty,cmd_tz,cmd_kx,cmd_ky,cmd_kz,cmd_krx,cmd_kry,cmd_krz,belief,status";
 }
 
 template <class Session, class Client>
@@ -40,17 +41,20 @@ void trace_row(LineLog& trace, double t, const Session& s, const Client& client)
   const port::Mat3<double> r = port::rotation_of<double>(m.data.msr_cart_pos);
   const port::Vec3<double> x = port::translation_of<double>(m.data.msr_cart_pos);
   const port::Vec6<double> w = port::wrench_from_est_ext_tcp_ft<double>(m.data.est_ext_tcp_ft, r);
-  const ImpedanceCommand<double> sent = port::command_from_wire<double>(s.last_reply().cmd, r);
+  const ImpedanceCommand<double>& sent = s.last_command();
   const port::Vec3<double>& xc = sent.pose.position;
   const port::Vec6<double>& wc = sent.wrench;
   const port::Vec6<double>& kc = sent.stiffness;
   const host::AnySkillStep& step = client.last_step();
   const ImpedanceCommand<double>& k = step.command;
-  char row[400];
-  std::snprintf(row, sizeof row, "%.4f,%.6f,%.6f,%.6f,%.3f,%.3f,%.3f,%.6f,%.6f,%.6f,%.3f,%.1f,%.6f,%.6f,%.6f,%.3f,%.3f,%.3f,%.1f,%.1f,%.1f,%d,%u\n",
-               t, x(0), x(1), x(2), w(0), w(1), w(2), k.pose.position(0), k.pose.position(1),
-               k.pose.position(2), k.wrench(2), k.stiffness(2), xc(0), xc(1), xc(2), wc(0), wc(1), wc(2), kc(0), kc(1),
-               kc(2), client.belief_argmax(), static_cast<unsigned>(step.status));
+  char row[640];
+  std::snprintf(row, sizeof row,
+                "%.4f,%u,%.6f,%.6f,%.6f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.6f,%.6f,%.6f,%.3f,%.1f,%.6f,%.6f,%.6f,"
+                "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%d,%u",
+                t, static_cast<unsigned>(m.head.send_seq), x(0), x(1), x(2), w(0), w(1), w(2), w(3), w(4), w(5),
+                k.pose.position(0), k.pose.position(1), k.pose.position(2), k.wrench(2), k.stiffness(2), xc(0), xc(1),
+                xc(2), wc(0), wc(1), wc(2), wc(3), wc(4), wc(5), kc(0), kc(1), kc(2), kc(3), kc(4), kc(5),
+                client.belief_argmax(), static_cast<unsigned>(step.status));
   trace.write(row);
 }
 
@@ -159,9 +163,11 @@ bool run_controller(const ControllerOptions& rq, std::string& error) {
   const port::LimitCounters& l = session->limit_counters();
   std::printf("controller summary: accepted=%u replies=%u commanded=%u skill_steps=%u seeds=%u link_losses=%u duplicates=%u stale=%u "
               "rejected_size=%u rejected_packet_size=%u rejected_id=%u rejected_non_finite=%u rejected_frame=%u "
+              "rejected_state=%u non_finite_unread=%u drives_off=%u "
               "limit_non_finite=%u limit_stiffness=%u limit_damping=%u limit_rate=%u limit_wrench=%u limit_step=%u\n",
               c.accepted, c.replies, c.cycles_commanded, rate->skill_steps(), c.seeds, c.link_losses, c.duplicates, c.stale,
               c.rejected_size, c.rejected_packet_size, c.rejected_id, c.rejected_non_finite, c.rejected_frame,
+              c.rejected_state, c.non_finite_unread, c.drives_off,
               l.non_finite_held, l.stiffness_clamped, l.damping_clamped, l.stiffness_rate_limited, l.wrench_bounded,
               l.pose_step_limited);
   return true;

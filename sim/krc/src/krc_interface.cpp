@@ -29,8 +29,10 @@ std::string hex(std::uint32_t v) {
 
 }  // namespace
 
-void KrcInterface::fri_open(double period_s) {
+void KrcInterface::fri_open(double period_s, const fri::FrameArray& krl_setpoint) {
   period_ = period_s;
+  krl_setpoint_ = krl_setpoint;
+  applied_ = krl_setpoint;
   stats_.reset();
   state_ = fri::State::mon;
   outstanding_ = false;
@@ -38,7 +40,8 @@ void KrcInterface::fri_open(double period_s) {
   message_ = "friOpen: MON";
 }
 
-bool KrcInterface::fri_start(const fri::FrameArray& current_setpoint) {
+bool KrcInterface::fri_start() {
+  const fri::FrameArray& current_setpoint = applied_;
   std::string why;
   if (state_ != fri::State::mon) {
     why = "FRI not in monitor mode";
@@ -67,7 +70,7 @@ bool KrcInterface::fri_start(const fri::FrameArray& current_setpoint) {
   }
   state_ = fri::State::cmd;
   start_flags_ = answer_.cmd.cmd_flags;
-  last_applied_ = current_setpoint;
+  cycles_since_applied_ = 0;
   message_ = "friStart: CMD";
   return true;
 }
@@ -91,6 +94,9 @@ void KrcInterface::stamp(fri::MsrDatagram& msr, double now) {
   msr.intf.desired_msr_sample_time = static_cast<float>(period_);
   msr.intf.desired_cmd_sample_time = static_cast<float>(period_);
   msr.intf.stat = stats_.statistics();
+  msr.robot.power = power_;
+  msr.data.cmd_cart_pos = krl_setpoint_;
+  msr.data.cmd_cart_pos_fri_offset = port::relative_frame(krl_setpoint_, applied_);
   outstanding_ = true;
   answered_ = false;
   sent_at_ = now;
@@ -120,6 +126,7 @@ bool KrcInterface::end_cycle() {
   outstanding_ = false;
   stats_.record(answered_, latency_);
   if (state_ != fri::State::cmd) return false;
+  if (drives_powered()) ++cycles_since_applied_;  // a cycle the command could have moved in
   if (quality() == fri::Quality::unacceptable) {
     fall_back(stats_.consecutive_misses() >= kPersistentMisses ? "persistent packet loss" : "interface quality UNACCEPTABLE");
     return false;
@@ -129,18 +136,28 @@ bool KrcInterface::end_cycle() {
     fall_back("cmdFlags changed during cmd mode");
     return false;
   }
+  if (!drives_powered()) return false;  // the brakes hold the arm
   const std::string why = check_values(answer_.cmd);
   if (!why.empty()) {
     fall_back(why);
     return false;
   }
-  const double step = (port::translation_of<double>(answer_.cmd.cart_pos) - port::translation_of<double>(last_applied_)).norm();
+  const double step = (port::translation_of<double>(answer_.cmd.cart_pos) - port::translation_of<double>(applied_)).norm();
   if (step > static_cast<double>(ranges_.setpoint_speed_max) * period_ + 0.001) {
     fall_back("commanded cartPos jumps");
     return false;
   }
-  last_applied_ = answer_.cmd.cart_pos;
+  const double per_cycle = step / static_cast<double>(cycles_since_applied_);
+  if (per_cycle > events_.max_command_step) events_.max_command_step = per_cycle;
+  applied_ = answer_.cmd.cart_pos;
+  cycles_since_applied_ = 0;
+  ++events_.applied;
   return true;
+}
+
+void KrcInterface::hold_at(const fri::FrameArray& pose) {
+  applied_ = pose;
+  cycles_since_applied_ = 0;
 }
 
 std::string KrcInterface::check_values(const fri::CommandData& c) const {

@@ -15,19 +15,6 @@ using port::Mat3;
 
 fri::FrameArray frame_of(const Pose<double>& p) { return port::frame_from_pose(p); }
 
-// T_a^-1 * T_b as a 3x4 frame.
-fri::FrameArray relative(const fri::FrameArray& a, const fri::FrameArray& b) {
-  const Mat3<double> ra = port::rotation_of<double>(a), rb = port::rotation_of<double>(b);
-  const port::Vec3<double> t = ra.transpose() * (port::translation_of<double>(b) - port::translation_of<double>(a));
-  const Mat3<double> r = ra.transpose() * rb;
-  fri::FrameArray f{};
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) f[static_cast<std::size_t>(4 * i + j)] = static_cast<float>(r(i, j));
-    f[static_cast<std::size_t>(4 * i + 3)] = static_cast<float>(t(i));
-  }
-  return f;
-}
-
 template <int N>
 void put(std::array<float, N>& out, const sim::Vec7& v) {
   for (int i = 0; i < 7; ++i) out[static_cast<std::size_t>(i)] = static_cast<float>(v(i));
@@ -44,11 +31,9 @@ sim::Command to_sim_command(const ImpedanceCommand<double>& c) {
   return s;
 }
 
-void fill_measurement(const sim::Simulation& s, const fri::FrameArray& setpoint, const fri::FrameArray& krl_setpoint,
-                      fri::MsrDatagram& msr) {
+void fill_measurement(const sim::Simulation& s, fri::MsrDatagram& msr) {
   msr.krl = fri::KrlData{};
   msr.intf.timestamp = static_cast<float>(s.time());
-  msr.robot.power = 0x7F;
   msr.robot.control = fri::Control::cart_impedance;
   msr.robot.error = s.ok() ? 0 : 1;
   msr.robot.warning = 0;
@@ -60,12 +45,13 @@ void fill_measurement(const sim::Simulation& s, const fri::FrameArray& setpoint,
   d.msr_cart_pos = frame_of(tcp);
   put<7>(d.cmd_jnt_pos, s.q());  // Cartesian impedance: no joint setpoint beyond the measured posture
   d.cmd_jnt_pos_fri_offset.fill(0.0f);
-  d.cmd_cart_pos = setpoint;
-  d.cmd_cart_pos_fri_offset = relative(krl_setpoint, setpoint);
   put<7>(d.msr_jnt_trq, s.measured_torque());
   put<7>(d.est_ext_jnt_trq, s.external_torque());
   d.est_ext_tcp_ft = port::est_ext_tcp_ft_from_wrench<double>(s.tool_wrench(), r_tcp);
-  const sim::Mat67 j = s.jacobian();
+  // The geometric Jacobian in the task frame (the TCP): both halves of each column rotated by R^T.
+  sim::Mat67 j = s.jacobian();
+  j.topRows<3>() = r_tcp.transpose() * j.topRows<3>();
+  j.bottomRows<3>() = r_tcp.transpose() * j.bottomRows<3>();
   const int wire_row[6] = {0, 1, 2, 5, 4, 3};  // X Y Z RZ RY RX from [linear; angular]
   for (int r = 0; r < 6; ++r)
     for (int c = 0; c < 7; ++c) d.jacobian[static_cast<std::size_t>(7 * r + c)] = static_cast<float>(j(wire_row[r], c));
@@ -88,7 +74,8 @@ double quantile(std::vector<double>& v, double p) {
 }  // namespace
 
 RobotReport run_simulated_robot(const RobotConfig& config, port::UdpTransport& link,
-                                const std::function<void(const std::string&)>& log) {
+                                const std::function<void(const std::string&)>& log,
+                                const std::function<void(const CycleRecord&)>& trace) {
   RobotReport report;
   sim::Simulation simulation(config.sim);
   KrcInterface krc;
@@ -102,12 +89,17 @@ RobotReport run_simulated_robot(const RobotConfig& config, port::UdpTransport& l
   }
   report.timing.physics_steps = steps_per_period;
 
-  // KRL: the robot holds its start pose under KRL's own impedance, then friOpen(T).
+  // KRL: the robot holds its start pose under KRL's own impedance, then friOpen(T). The KRL
+  // setpoint stays there; FRI's commands are the offset from it (KrcInterface).
   const Pose<double> start = simulation.tcp_pose();
-  fri::FrameArray krl_setpoint = frame_of(start);
-  fri::FrameArray setpoint = krl_setpoint;
   simulation.set_command(start, sim::Vec6::Zero(), config.hold_stiffness, config.hold_damping);
-  krc.fri_open(config.period);
+  krc.fri_open(config.period, frame_of(start));
+  // The robot stops where it is: KRL's impedance at the current pose, no feed-forward.
+  const auto hold_here = [&] {
+    const Pose<double> here = simulation.tcp_pose();
+    krc.hold_at(frame_of(here));
+    simulation.set_command(here, sim::Vec6::Zero(), config.hold_stiffness, config.hold_damping);
+  };
   log("KRL: friOpen(" + std::to_string(static_cast<int>(std::lround(config.period * 1000))) + " ms): " + krc.message());
 
   enum class Krl { wait_ready, commanding, done };
@@ -118,24 +110,35 @@ RobotReport run_simulated_robot(const RobotConfig& config, port::UdpTransport& l
   const auto since_open = [t0] { return port::monotonic_seconds() - t0; };
   double next_status = config.status_period;
   std::array<std::uint8_t, 2048> rx{};
-  fri::FrameArray previous_setpoint = setpoint;
+  CycleRecord record;
   const double answer_window = config.answer_window * config.period;
-  std::vector<double> wake_late, work;
+  std::vector<double> wake_late, work, answer;
   const auto expected = static_cast<std::size_t>((config.run_time + config.ready_timeout) / config.period) + 16;
   wake_late.reserve(expected);
   work.reserve(expected);
+  answer.reserve(expected);
 
   for (long k = 0; krl != Krl::done;) {
     const double t_cycle = static_cast<double>(k) * config.period;  // this period's deadline, since friOpen
     ++report.timing.cycles;
+    // 0. Drive power: switching off engages the brakes where the arm is.
+    const bool drives_on = !(config.drives_off_at >= 0 && t_cycle >= config.drives_off_at &&
+                             t_cycle < config.drives_off_at + config.drives_off_duration);
+    if (drives_on != krc.drives_powered()) {
+      krc.set_drives_powered(drives_on);
+      log(std::string("KRC: drives ") + (drives_on ? "on" : "off (brakes hold the arm)"));
+      if (!drives_on) hold_here();
+    }
     // 1. KRL program step.
     if (krl == Krl::wait_ready) {
       const bool ready = krc.quality() == fri::Quality::perfect && krc.remote_status() >= 1;
       if (ready) {
         ++starts;
-        if (krc.fri_start(setpoint)) {
+        if (krc.fri_start()) {
           ++report.fri_starts;
-          krl_setpoint = setpoint;
+          const double offset =
+              port::translation_of<double>(port::relative_frame(krc.krl_setpoint(), krc.applied_setpoint())).norm();
+          report.max_start_offset = std::max(report.max_start_offset, offset);
           cmd_since = t_cycle;
           krl = Krl::commanding;
         }
@@ -164,7 +167,7 @@ RobotReport run_simulated_robot(const RobotConfig& config, port::UdpTransport& l
     // 2. Measurement out (through the fault injector).
     const double work_start = port::monotonic_seconds();
     fri::MsrDatagram msr;
-    fill_measurement(simulation, setpoint, krl_setpoint, msr);
+    fill_measurement(simulation, msr);
     krc.stamp(msr, since_open());
     std::array<std::uint8_t, fri::kMsrSize> bytes{};
     fri::encode(msr, bytes.data(), bytes.size());
@@ -192,23 +195,26 @@ RobotReport run_simulated_robot(const RobotConfig& config, port::UdpTransport& l
     // 4. The cycle's outcome: apply the command (eq. 14 in the simulator) or hold.
     const double outcome_start = port::monotonic_seconds();
     const bool apply = krc.end_cycle();
+    if (krc.answered()) answer.push_back(krc.latency());
     const Mat3<double> r_tcp = port::rotation_of(simulation.tcp_pose());
     if (krc.take_fallback()) {
       log("KRC: " + krc.message());
-      const Pose<double> here = simulation.tcp_pose();  // the robot stops where it is
-      setpoint = frame_of(here);
-      simulation.set_command(here, sim::Vec6::Zero(), config.hold_stiffness, config.hold_damping);
+      hold_here();
     } else if (apply) {
-      setpoint = krc.last_answer().cmd.cart_pos;
       if (!simulation.set_command(to_sim_command(port::command_from_wire<double>(krc.last_answer().cmd, r_tcp)))) {
         report.sim_error = simulation.error();
         break;
       }
     }
-    const double step =
-        (port::translation_of<double>(setpoint) - port::translation_of<double>(previous_setpoint)).norm();
-    report.max_setpoint_step = std::max(report.max_setpoint_step, step);
-    previous_setpoint = setpoint;
+    if (trace) {
+      record.t = t_cycle;
+      record.msr = msr;
+      record.applied = apply;
+      record.answer = krc.last_answer().cmd;
+      record.tool_wrench = simulation.tool_wrench();
+      record.command = simulation.command();
+      trace(record);
+    }
 
     // 5. Physics for the period.
     for (int i = 0; i < steps_per_period && simulation.step(); ++i) {
@@ -269,11 +275,17 @@ RobotReport run_simulated_robot(const RobotConfig& config, port::UdpTransport& l
   krc.fri_close();
   log("KRL: friClose(): " + krc.message());
   report.events = krc.events();
+  report.max_setpoint_step = krc.events().max_command_step;
   report.faults = faults.counters();
   report.misses = krc.statistics().total_misses();
   report.last_message = krc.message();
   report.timing.wake_max = wake_late.empty() ? 0 : *std::max_element(wake_late.begin(), wake_late.end());
   report.timing.work_max = work.empty() ? 0 : *std::max_element(work.begin(), work.end());
+  report.timing.answer_max = answer.empty() ? 0 : *std::max_element(answer.begin(), answer.end());
+  report.timing.answer_p999 = quantile(answer, 0.999);
+  report.timing.answer_p99 = quantile(answer, 0.99);
+  report.timing.answer_p50 = quantile(answer, 0.50);
+  report.timing.wake_p999 = quantile(wake_late, 0.999);
   report.timing.wake_p99 = quantile(wake_late, 0.99);
   report.timing.wake_p50 = quantile(wake_late, 0.50);
   report.timing.work_p99 = quantile(work, 0.99);

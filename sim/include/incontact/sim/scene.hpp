@@ -79,6 +79,10 @@ struct SceneConfig {
   ToolParams hand = ToolParams{0.5, 0.06, 0.14, 0.012, 0.03};  // the handle tool: a fixed-finger hand
   HookParams hook;  // the hand's hook (handle scene only)
   double start_height = 0.05;  // m, the start TCP is this far above the nominal contact point
+  // rad: the start TCP turned about its own z axis, the tool's axis (0: the TCP frame is the
+  // base frame, tool pointing down). The tools are round about that axis, so only the frame
+  // the KRC reports in turns (the FRI frame test, tests/port/test_end_to_end.cpp).
+  double tool_yaw = 0;
   // Contact for the tool tip (soft pen tip / finger pad): 2e5 N/m, 400 N s/m (docs/simulator.md).
   double contact_kp = 2e5;
   double contact_kd = 400.0;
@@ -91,6 +95,7 @@ struct SceneConfig {
   // the start TCP above it, for the nominal (not offset) scene.
   Vec3 nominal_contact_tcp() const;
   Vec3 start_tcp() const { return nominal_contact_tcp() + Vec3(0, 0, start_height); }
+  Eigen::Quaterniond start_orientation() const { return Eigen::Quaterniond(Eigen::AngleAxisd(tool_yaw, Vec3::UnitZ())); }
 };
 
 bool parse_scene_kind(const std::string& name, SceneKind& kind);

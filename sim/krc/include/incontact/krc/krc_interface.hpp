@@ -1,7 +1,10 @@
 // The KRC's side of FRI as a state machine without sockets or physics: it stamps outgoing
 // measurements, matches answers to them, keeps the statistics and quality, and implements the
 // KRL calls friOpen / friStart / friStop / friClose with refusals and fallbacks modelled on a
-// real KRC's (docs/fri-port.md). The simulated robot (simulated_robot.hpp) drives it.
+// real KRC's (docs/fri-port.md). It keeps the setpoint as a real KRC reports it: cmdCartPos is
+// the KRL setpoint ($POS_ACT_CMD, where KRL holds the robot) and cmdCartPosFriOffset what FRI
+// added, the applied setpoint their composition (port::applied_setpoint); and the drives'
+// power. The simulated robot (simulated_robot.hpp) drives it.
 #pragma once
 
 #include <cstdint>
@@ -36,6 +39,11 @@ struct KrcEvents {
   std::uint32_t rejected = 0;       // malformed datagrams
   std::uint32_t fri_start_refused = 0;
   std::uint32_t fallbacks = 0;      // CMD -> MON not asked for by KRL
+  std::uint32_t applied = 0;        // commands applied in CMD
+  // Largest move of the applied setpoint from one command to the next in CMD, per cycle
+  // between them (m): what the remote's step limit bounds. Holds by the KRC itself (a
+  // fallback, drives off) are not commands and not counted.
+  double max_command_step = 0;
 };
 
 enum class AnswerKind : std::uint8_t { on_time, late, rejected };
@@ -44,23 +52,35 @@ class KrcInterface {
  public:
   explicit KrcInterface(const CommandRanges& ranges = {}) : ranges_(ranges) {}
 
-  // KRL friOpen(T): OFF -> MON, statistics restart.
-  void fri_open(double period_s);
-  // KRL friStart(): MON -> CMD if quality, flags and values allow; else false + message().
-  bool fri_start(const fri::FrameArray& current_setpoint);
+  // KRL friOpen(T) with the robot held at `krl_setpoint`: OFF -> MON, statistics restart,
+  // no FRI offset yet.
+  void fri_open(double period_s, const fri::FrameArray& krl_setpoint);
+  // KRL friStart(): MON -> CMD if quality, flags and values allow and the remote's cartPos is
+  // the applied setpoint; else false + message().
+  bool fri_start();
   // KRL friStop(): CMD -> MON.
   void fri_stop();
   // KRL friClose(): -> OFF.
   void fri_close();
 
-  // Stamps head and intf of the next measurement (the caller fills robot state and data).
+  // Stamps head, intf, robot.power and the setpoint (cmdCartPos, cmdCartPosFriOffset) of the
+  // next measurement; the caller fills the rest from the arm.
   void stamp(fri::MsrDatagram& msr, double now);
   // A datagram from the remote: an answer to the outstanding measurement or not.
   AnswerKind receive(const std::uint8_t* data, std::size_t size, double now);
   // The cycle's deadline passed: records it as answered or missed, updates quality, and in
   // CMD checks the answer (flags, ranges, steps). Returns true when a command is to be
-  // applied this cycle (CMD and a valid answer came in time).
+  // applied this cycle (CMD, drives on and a valid answer came in time): its cartPos is then
+  // the applied setpoint.
   bool end_cycle();
+  // The robot stops where it is (a fallback, drives switched off): `pose` becomes the applied
+  // setpoint; the KRL setpoint stays, so the FRI offset is what moved the robot there.
+  void hold_at(const fri::FrameArray& pose);
+  // Drive power (robot.power): with a drive off nothing is applied, in CMD neither.
+  void set_drives_powered(bool on) { power_ = on ? fri::kAllDrivesPowered : 0; }
+  bool drives_powered() const { return power_ == fri::kAllDrivesPowered; }
+  const fri::FrameArray& krl_setpoint() const { return krl_setpoint_; }
+  const fri::FrameArray& applied_setpoint() const { return applied_; }
 
   fri::State state() const { return state_; }
   fri::Quality quality() const { return stats_.quality(); }
@@ -71,6 +91,9 @@ class KrcInterface {
   // The newest valid answer (the remote's command); answered_this_cycle() if it came in time.
   const fri::CmdDatagram& last_answer() const { return answer_; }
   bool has_answer() const { return has_answer_; }
+  // Whether the outstanding measurement was answered in time, and how long that took (s).
+  bool answered() const { return answered_; }
+  double latency() const { return latency_; }
   std::int32_t remote_status() const { return has_answer_ ? answer_.krl.integer[0] : 0; }
   // Set when CMD fell back to MON since the last call (then cleared).
   bool take_fallback();
@@ -94,7 +117,10 @@ class KrcInterface {
   fri::CmdDatagram answer_{};
   bool has_answer_ = false;
   std::uint32_t start_flags_ = 0;
-  fri::FrameArray last_applied_{};
+  fri::FrameArray krl_setpoint_{};
+  fri::FrameArray applied_{};
+  long cycles_since_applied_ = 0;  // in CMD, since the last applied command or the hold
+  std::uint16_t power_ = fri::kAllDrivesPowered;
   bool fallback_flag_ = false;
   std::string message_;
 };

@@ -33,7 +33,24 @@ struct RobotConfig {
   sim::Vec6 hold_stiffness = (sim::Vec6() << 2000, 2000, 2000, 200, 200, 200).finished();
   sim::Vec6 hold_damping = sim::Vec6::Constant(0.7);
   FaultConfig faults;
+  // From drives_off_at s after friOpen (negative: never), every drive is off for
+  // drives_off_duration s: robot.power reports it, the brakes hold the arm where it was,
+  // nothing is applied (docs/fri-port.md, "Drive power").
+  double drives_off_at = -1;
+  double drives_off_duration = 0;
   double status_period = 1.0;   // s between status lines (0: none)
+};
+
+// One cycle as the KRC saw it, for a trace (`incontact robot --trace`): the measurement sent
+// (wire values: TCP frame, wire order), the answer applied if any, and the arm's own values in
+// the base frame.
+struct CycleRecord {
+  double t = 0;                 // s since friOpen (this period's deadline)
+  fri::MsrDatagram msr{};       // as sent
+  bool applied = false;         // `answer` was applied this cycle
+  fri::CommandData answer{};    // the remote's command (valid when applied)
+  sim::Vec6 tool_wrench = sim::Vec6::Zero();  // the F/T wrench, tool on environment, base frame
+  sim::Command command{};       // the simulator's eq. 14 inputs after the cycle (base frame)
 };
 
 // How well the real-time loop held its period (absolute deadlines t0 + kT on CLOCK_MONOTONIC).
@@ -41,8 +58,10 @@ struct LoopTiming {
   std::uint32_t cycles = 0;    // periods run: a measurement sent
   std::uint32_t skipped = 0;   // periods never run: the loop woke a whole period or more late
   std::uint32_t overruns = 0;  // cycles whose work ended after the next deadline
-  double wake_p50 = 0, wake_p99 = 0, wake_max = 0;  // s, wake-up past the deadline
+  double wake_p50 = 0, wake_p99 = 0, wake_p999 = 0, wake_max = 0;  // s, wake-up past the deadline
   double work_p99 = 0, work_max = 0;                // s, fill + physics of one cycle
+  // s, a measurement sent -> its answer received, over the answers that came in time
+  double answer_p50 = 0, answer_p99 = 0, answer_p999 = 0, answer_max = 0;
   int physics_steps = 0;                            // per period (period / dt)
 };
 
@@ -54,7 +73,8 @@ struct RobotReport {
   double max_travel = 0;         // m, deepest button travel
   double max_lever_angle = 0;    // rad, the handle's largest turn
   bool reached_stop = false;     // the lever has been at its stop
-  double max_setpoint_step = 0;  // m, largest change of the applied setpoint between cycles
+  double max_setpoint_step = 0;  // m per cycle, between applied commands (KrcEvents::max_command_step)
+  double max_start_offset = 0;   // m, the largest FRI offset (its translation) at a friStart
   double max_tcp_speed = 0;      // m/s
   double cmd_time = 0;           // s spent in CMD
   KrcEvents events{};
@@ -64,14 +84,16 @@ struct RobotReport {
   std::string last_message;
 };
 
-// Runs the whole KRL program on `link` (bound by the caller). `log` gets status lines.
+// Runs the whole KRL program on `link` (bound by the caller). `log` gets status lines,
+// `trace` (when set) every cycle.
 RobotReport run_simulated_robot(const RobotConfig& config, port::UdpTransport& link,
-                                const std::function<void(const std::string&)>& log);
+                                const std::function<void(const std::string&)>& log,
+                                const std::function<void(const CycleRecord&)>& trace = nullptr);
 
-// The measurement the KRC sends, filled from the arm: joint and Cartesian positions, the
-// commanded setpoint and its offset from the KRL setpoint, torques, estimated external TCP
-// wrench, Jacobian (rows X Y Z RZ RY RX), mass matrix, gravity.
-void fill_measurement(const sim::Simulation& s, const fri::FrameArray& setpoint, const fri::FrameArray& krl_setpoint,
-                      fri::MsrDatagram& msr);
+// The measurement's arm data (the KRC stamps the rest, KrcInterface::stamp): joint and
+// Cartesian positions, torques, the estimated external TCP wrench and the Jacobian (rows X Y Z
+// RZ RY RX) in the task frame ($stiffness.taskframe = the TCP, port/krl/), mass matrix,
+// gravity, robot state.
+void fill_measurement(const sim::Simulation& s, fri::MsrDatagram& msr);
 
 }  // namespace incontact::krc
