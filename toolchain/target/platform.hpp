@@ -26,12 +26,19 @@ bool instructions_available();
 std::uint64_t instructions();
 
 // Bytes of stack ever used since reset (painted stack), 0 where not measured, and the
-// stack's size.
+// stack's size (the boards' .stack; on Linux the mapped stack firmware_main runs on).
 std::size_t stack_high_water();
 std::size_t stack_size();
 // Paints the free stack below the caller again, so that a later stack_high_water() minus
 // the returned depth (bytes in use at the call) is what the code run in between used.
 std::size_t repaint_stack();
+
+// Calls into the heap (malloc, free, operator new/delete, ...) since start, where the heap
+// exists and is counted (heap_counted(): Linux, whose static glibc brings malloc; the link
+// wraps every entry point with a counter, heap_guard_linux.cpp). On the boards the heap is
+// not linked at all (target.cmake's guard): heap_counted() is false there.
+bool heap_counted();
+std::uint64_t heap_calls();
 
 // The command line split at spaces into a static buffer: argv[0] is the program.
 // Returns argc (at most `max`).

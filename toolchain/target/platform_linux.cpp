@@ -1,6 +1,10 @@
 // aarch64 Linux under qemu-aarch64: the same interface over POSIX system calls (no stdio, so
-// no hidden buffers). Instructions and stack are not measured here (see platform.hpp).
+// no hidden buffers). firmware_main runs on a stack of its own, mapped and painted before it
+// starts, with a no-access guard page below it (like the boards' MPU guard), so the stack's
+// high-water mark is measured as on the boards. Instructions are not counted here.
 #include <fcntl.h>
+#include <sys/mman.h>
+#include <ucontext.h>
 #include <unistd.h>
 
 #include <cstdint>
@@ -11,13 +15,38 @@
 namespace {
 int g_argc = 0;
 char** g_argv = nullptr;
+
+constexpr std::size_t kStackBytes = 1024 * 1024;  // boot copies a prepared model through it
+constexpr std::size_t kGuardBytes = 64 * 1024;    // no access (any page size up to 64 KiB)
+constexpr std::uint32_t kStackPaint = 0xC0FFEE55u;
+std::uint32_t* g_stack_bottom = nullptr;  // lowest usable word, above the guard
+std::uint32_t* g_stack_top = nullptr;
+ucontext_t g_main_context, g_firmware_context;
+int g_exit_code = 0;
+
+void run_firmware() { g_exit_code = incontact::target::firmware_main(); }
 }  // namespace
 
 // command_line() re-joins argv the way semihosting hands it over.
 int main(int argc, char** argv) {
   g_argc = argc;
   g_argv = argv;
-  return incontact::target::firmware_main();
+  void* const map = ::mmap(nullptr, kGuardBytes + kStackBytes, PROT_READ | PROT_WRITE,
+                           MAP_PRIVATE | MAP_ANONYMOUS | MAP_STACK, -1, 0);
+  if (map == MAP_FAILED || ::mprotect(map, kGuardBytes, PROT_NONE) != 0) {
+    incontact::target::write("platform: cannot map the firmware stack\n");
+    return 125;
+  }
+  g_stack_bottom = reinterpret_cast<std::uint32_t*>(static_cast<unsigned char*>(map) + kGuardBytes);
+  g_stack_top = g_stack_bottom + kStackBytes / sizeof(std::uint32_t);
+  for (std::uint32_t* word = g_stack_bottom; word < g_stack_top;) *word++ = kStackPaint;
+  if (::getcontext(&g_firmware_context) != 0) return 125;
+  g_firmware_context.uc_stack.ss_sp = g_stack_bottom;
+  g_firmware_context.uc_stack.ss_size = kStackBytes;
+  g_firmware_context.uc_link = &g_main_context;
+  ::makecontext(&g_firmware_context, run_firmware, 0);
+  if (::swapcontext(&g_main_context, &g_firmware_context) != 0) return 125;
+  return g_exit_code;
 }
 
 namespace incontact::target {
@@ -68,8 +97,24 @@ void close(int handle) { ::close(handle); }
 
 bool instructions_available() { return false; }
 std::uint64_t instructions() { return 0; }
-std::size_t stack_high_water() { return 0; }
-std::size_t stack_size() { return 0; }
-std::size_t repaint_stack() { return 0; }
+
+std::size_t stack_size() { return g_stack_bottom == nullptr ? 0 : kStackBytes; }
+
+// The lowest word that lost its paint marks the deepest the stack ever went.
+std::size_t stack_high_water() {
+  if (g_stack_bottom == nullptr) return 0;
+  const std::uint32_t* word = g_stack_bottom;
+  while (word < g_stack_top && *word == kStackPaint) ++word;
+  return static_cast<std::size_t>(reinterpret_cast<std::uintptr_t>(g_stack_top) -
+                                  reinterpret_cast<std::uintptr_t>(word));
+}
+
+std::size_t repaint_stack() {
+  if (g_stack_bottom == nullptr) return 0;
+  std::uint32_t* const here = static_cast<std::uint32_t*>(__builtin_frame_address(0)) - 32;
+  for (std::uint32_t* word = g_stack_bottom; word < here;) *word++ = kStackPaint;
+  return static_cast<std::size_t>(reinterpret_cast<std::uintptr_t>(g_stack_top) -
+                                  reinterpret_cast<std::uintptr_t>(here));
+}
 
 }  // namespace incontact::target

@@ -110,6 +110,10 @@ void close(int handle) {
   semihost(kClose, block);
 }
 
+// The heap is not linked at all on the boards (target.cmake's --wrap guard): nothing to count.
+bool heap_counted() { return false; }
+std::uint64_t heap_calls() { return 0; }
+
 bool instructions_available() { return true; }
 
 std::uint64_t instructions() {

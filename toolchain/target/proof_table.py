@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """The proof table of the cross builds (issue 3): per target and configuration, size
 (text/data/bss), static RAM, worst-case stack of the control step (-fcallgraph-info=su) and
-the painted high-water mark under QEMU, guest instructions per step under -icount, and the
-golden replay's verdict. Exits 1 when a budget is exceeded or a replay fails.
+the painted high-water mark under QEMU, the heap (not linked on the boards; on Linux, calls
+counted during the steps, which must be none), guest instructions per step under -icount,
+and the golden replay's verdict. Exits 1 when a budget is exceeded or a replay fails.
 
     proof_table.py BUILD_DIR...      (cross build dirs: build/m4f build/m7 build/aarch64)
 
@@ -108,9 +109,13 @@ def main(builds):
                 failures.append("%s: static stack analysis failed" % name)
             elif worst + LIBM_MARGIN > STEP_STACK_BUDGET:
                 failures.append("%s: step stack %d + %d > %d" % (name, worst, LIBM_MARGIN, STEP_STACK_BUDGET))
-            painted = int(proof.get("step_stack_painted", "0"))
-            if painted > STEP_STACK_BUDGET:
-                failures.append("%s: painted step stack %d > %d" % (name, painted, STEP_STACK_BUDGET))
+            if "step_stack_painted" not in proof:
+                failures.append("%s: no painted step stack reported" % name)
+            elif int(proof["step_stack_painted"]) > STEP_STACK_BUDGET:
+                failures.append("%s: painted step stack %s > %d" % (name, proof["step_stack_painted"],
+                                                                  STEP_STACK_BUDGET))
+            if not baremetal and proof.get("heap_calls_in_steps") != "0":
+                failures.append("%s: heap calls during the steps: %s" % (name, proof.get("heap_calls_in_steps")))
             if machine == "mps2-an386" and cfg == "n15_float":
                 if int(proof.get("instructions_max", "0")) > INSTRUCTION_BUDGET or "instructions_max" not in proof:
                     failures.append("%s: instructions per step %s > %d" % (name, proof.get("instructions_max"),
@@ -120,15 +125,15 @@ def main(builds):
                     failures.append("%s: static RAM %d > %d" % (name, s["data"] + s["bss"], STATIC_RAM_BUDGET))
 
     header = ("target", "config", "text", "data", "bss", "static RAM", "controller", "stack (st+libm/painted)",
-              "boot stack", "instr/step mean", "max", "FRI cycle max", "replay (skill + FRI)")
+              "boot stack", "heap in steps", "instr/step mean", "max", "FRI cycle max", "replay (skill + FRI)")
     table = []
     for r in rows:
         s, p = r["size"], r["proof"]
-        st = "%s+%d / %s" % (r["static_stack"], LIBM_MARGIN, p.get("step_stack_painted", "n/a")) \
-            if r["target"] != "linux-aarch64" else "%s+%d / n/a" % (r["static_stack"], LIBM_MARGIN)
+        st = "%s+%d / %s" % (r["static_stack"], LIBM_MARGIN, p.get("step_stack_painted", "n/a"))
+        heap = "not linked" if r["target"] != "linux-aarch64" else "%s calls" % p.get("heap_calls_in_steps", "?")
         table.append((r["target"], r["config"], str(s["text"]), str(s["data"]), str(s["bss"]),
                       str(s["data"] + s["bss"]), p.get("controller_bytes", "?"), st,
-                      p.get("boot_stack_high_water", "n/a"), p.get("instructions_mean", "n/a"),
+                      p.get("boot_stack_high_water", "n/a"), heap, p.get("instructions_mean", "n/a"),
                       p.get("instructions_max", "n/a"), p.get("fri_cycle_instructions_max", "n/a"),
                       "ok (%s steps, worst rel %s)" % (p.get("steps"), p.get("worst_relative"))
                       if r["rc"] == 0 else "FAILED"))
@@ -139,7 +144,8 @@ def main(builds):
     print("budgets: instructions/step <= %d (N=15 float, M4F); static RAM <= %d B (float, M4F); "
           "step stack <= %d B" % (INSTRUCTION_BUDGET, STATIC_RAM_BUDGET, STEP_STACK_BUDGET))
     print("bytes; static RAM = .data + .bss without the stacks; text = flash (code, rodata, model); "
-          "aarch64 sizes are a static glibc program")
+          "aarch64 sizes are a static glibc program, its step stack painted on a mapped stack and its "
+          "heap calls counted (--wrap) around every step after initialisation")
     for f in failures:
         print("FAIL: " + f)
     return 1 if failures else 0

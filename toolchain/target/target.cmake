@@ -16,6 +16,14 @@ set(INCONTACT_HEAP_SYMBOLS
   _ZnwjSt11align_val_tRKSt9nothrow_t _ZnajSt11align_val_tRKSt9nothrow_t
   __cxa_allocate_exception __cxa_throw)
 list(JOIN INCONTACT_HEAP_SYMBOLS " " INCONTACT_HEAP_SYMBOLS_STRING)
+# Linux (aarch64, static glibc: the heap exists): the same entry points (size_t = unsigned
+# long) are wrapped by counters (heap_guard_linux.cpp) that a firmware reads around its steps.
+set(INCONTACT_HEAP_SYMBOLS_LINUX
+  malloc free calloc realloc aligned_alloc posix_memalign memalign valloc pvalloc
+  _Znwm _Znam _ZdlPv _ZdaPv _ZdlPvm _ZdaPvm
+  _ZnwmRKSt9nothrow_t _ZnamRKSt9nothrow_t _ZdlPvRKSt9nothrow_t _ZdaPvRKSt9nothrow_t
+  _ZnwmSt11align_val_t _ZnamSt11align_val_t _ZdlPvSt11align_val_t _ZdaPvSt11align_val_t
+  _ZdlPvmSt11align_val_t _ZdaPvmSt11align_val_t)
 
 if(INCONTACT_TARGET_KIND STREQUAL "baremetal")
   add_library(incontact_target_platform OBJECT
@@ -25,6 +33,7 @@ if(INCONTACT_TARGET_KIND STREQUAL "baremetal")
 else()
   add_library(incontact_target_platform OBJECT
     ${INCONTACT_TARGET_DIR}/platform_linux.cpp
+    ${INCONTACT_TARGET_DIR}/heap_guard_linux.cpp
     ${INCONTACT_TARGET_DIR}/arguments.cpp)
 endif()
 target_include_directories(incontact_target_platform PUBLIC ${INCONTACT_TARGET_DIR})
@@ -59,6 +68,10 @@ function(incontact_add_firmware name)
         target_link_options(${name} PRIVATE -Wl,--wrap=${sym})
       endforeach()
     endif()
+  else()
+    foreach(sym ${INCONTACT_HEAP_SYMBOLS_LINUX})
+      target_link_options(${name} PRIVATE -Wl,--wrap=${sym})
+    endforeach()
   endif()
 endfunction()
 

@@ -7,8 +7,10 @@
 // (fri_golden.hpp): the target's encoded measurements must equal the host's bytes, and the
 // decoded replies of its Session<SkillClient> must match the host's within tolerance.
 // Prints PROOF lines (toolchain/target/proof_table.py) and exits non-zero on any mismatch or
-// exceeded budget. Built once per configuration by skill.cmake with
-// INCONTACT_EXPORTED_HEADER and INCONTACT_EXPORTED_NAME.
+// exceeded budget. Where the heap exists (Linux) every call into it during a step, after
+// initialisation, fails the replay (platform.hpp, heap_calls). Built once per configuration by
+// skill.cmake with INCONTACT_EXPORTED_HEADER and INCONTACT_EXPORTED_NAME
+// (INCONTACT_ALLOCATE_IN_STEP: a step that allocates, to show that this is caught).
 #include <cstdint>
 #include <cstring>
 
@@ -39,8 +41,15 @@ incontact::port::Session<incontact::port::SkillClient<Spec>> g_session(g_client)
 // The measured unit: one control step, kept out of line so its stack is a node of its own in
 // the -fcallgraph-info graph (toolchain/target/stack_report.py, root "control_step").
 [[gnu::noinline]] incontact::SkillStep<Spec> control_step(const incontact::Pose<Scalar>& measured) {
+#ifdef INCONTACT_ALLOCATE_IN_STEP
+  int* volatile scratch = new int(1);  // volatile: the compiler may not elide new/delete
+  delete scratch;
+#endif
   return g_controller.step(measured);
 }
+
+// Heap calls made by the code run since `before` (0 where the heap is not even linked).
+std::uint64_t heap_calls_since(std::uint64_t before) { return t::heap_calls() - before; }
 
 // Boot: the flash copy of the prepared model goes through the stack once, then lives in the
 // controller only.
@@ -66,7 +75,8 @@ int fail(const char* why) {
 }
 
 // The FRI phase: returns the number of mismatching datagrams, or -1 on a file error.
-int replay_fri(const char* golden_path, const char* fri_path, std::uint64_t& instructions_max) {
+int replay_fri(const char* golden_path, const char* fri_path, std::uint64_t& instructions_max,
+               std::uint64_t& heap_calls) {
   namespace fri = incontact::port::fri;
   const int poses = t::open_read(golden_path);
   const int file = t::open_read(fri_path);
@@ -96,7 +106,9 @@ int replay_fri(const char* golden_path, const char* fri_path, std::uint64_t& ins
 
     std::memset(own_cmd, 0, sizeof own_cmd);
     const std::uint64_t start = t::instructions();
+    const std::uint64_t heap_before = t::heap_calls();
     const std::size_t size = g_session.step(host_msr, sizeof host_msr, golden::fri_time(k), own_cmd, sizeof own_cmd);
+    heap_calls += heap_calls_since(heap_before);
     const std::uint64_t spent = t::instructions() - start;
     if (spent > instructions_max) instructions_max = spent;
 
@@ -159,6 +171,7 @@ int t::firmware_main() {
   int mismatches = 0;
   double worst_relative = 0;  // max |got - expected| / max(|expected|, tiny), for the report
   std::uint64_t instructions_total = 0, instructions_max = 0;
+  std::uint64_t heap_calls = 0;  // during the steps (skill, then FRI cycles)
   for (std::uint32_t k = 0; k < h.steps; ++k) {
     Scalar in[golden::kInputValues];
     Scalar expected[kOutputs];
@@ -169,7 +182,9 @@ int t::firmware_main() {
     if (k == 0 && !g_controller.reset(pose)) return fail("reset refused the first golden pose");
 
     const std::uint64_t start = t::instructions();
+    const std::uint64_t heap_before = t::heap_calls();
     const incontact::SkillStep<Spec> out = control_step(pose);
+    heap_calls += heap_calls_since(heap_before);
     const std::uint64_t spent = t::instructions() - start;
     instructions_total += spent;
     if (spent > instructions_max) instructions_max = spent;
@@ -208,8 +223,12 @@ int t::firmware_main() {
   int fri_mismatches = 0;
   std::uint64_t fri_instructions_max = 0;
   if (fri_path != nullptr) {
-    fri_mismatches = replay_fri(argv[1], fri_path, fri_instructions_max);
+    fri_mismatches = replay_fri(argv[1], fri_path, fri_instructions_max, heap_calls);
     if (fri_mismatches < 0) return fail("cannot read the FRI golden file");
+  }
+  if (t::heap_counted() && heap_calls > 0) {
+    t::Line().str("BUDGET heap calls during the steps ").unum(heap_calls).str(" > 0").endl();
+    within_budget = false;
   }
 
   t::Line line;
@@ -224,6 +243,7 @@ int t::firmware_main() {
     line.str(" step_stack_painted=").unum(step_stack).str(" boot_stack_high_water=").unum(boot_stack)
         .str(" stack_size=").unum(t::stack_size());
   }
+  if (t::heap_counted()) line.str(" heap_calls_in_steps=").unum(heap_calls);
   if (fri_path != nullptr) {
     line.str(" fri_mismatches=").num(fri_mismatches);
     if (t::instructions_available()) line.str(" fri_cycle_instructions_max=").unum(fri_instructions_max);
