@@ -130,7 +130,8 @@ def main(builds):
     for r in rows:
         s, p = r["size"], r["proof"]
         st = "%s+%d / %s" % (r["static_stack"], LIBM_MARGIN, p.get("step_stack_painted", "n/a"))
-        heap = "not linked" if r["target"] != "linux-aarch64" else "%s calls" % p.get("heap_calls_in_steps", "?")
+        heap = "not linked" if r["target"] != "linux-aarch64" else "%s (%s at boot)" % (
+            p.get("heap_calls_in_steps", "?"), p.get("heap_calls_at_boot", "?"))
         table.append((r["target"], r["config"], str(s["text"]), str(s["data"]), str(s["bss"]),
                       str(s["data"] + s["bss"]), p.get("controller_bytes", "?"), st,
                       p.get("boot_stack_high_water", "n/a"), heap, p.get("instructions_mean", "n/a"),

@@ -166,6 +166,7 @@ int t::firmware_main() {
 
   load_from_flash();
   const std::size_t boot_stack = t::stack_high_water();  // includes the flash copy's trip
+  const std::uint64_t heap_at_boot = t::heap_calls();    // the C/C++ runtime's own, before any step
   const std::size_t depth_before_steps = t::repaint_stack();
 
   int mismatches = 0;
@@ -243,7 +244,7 @@ int t::firmware_main() {
     line.str(" step_stack_painted=").unum(step_stack).str(" boot_stack_high_water=").unum(boot_stack)
         .str(" stack_size=").unum(t::stack_size());
   }
-  if (t::heap_counted()) line.str(" heap_calls_in_steps=").unum(heap_calls);
+  if (t::heap_counted()) line.str(" heap_calls_at_boot=").unum(heap_at_boot).str(" heap_calls_in_steps=").unum(heap_calls);
   if (fri_path != nullptr) {
     line.str(" fri_mismatches=").num(fri_mismatches);
     if (t::instructions_available()) line.str(" fri_cycle_instructions_max=").unum(fri_instructions_max);
