@@ -13,7 +13,7 @@ ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$ROOT"
 duration=${1:-600}
 port=${2:-49990}
-CLI=${CLI:-build/golden/sim/cli/incontact}
+CLI=${CLI:-build/golden/bin/incontact}
 if [ -z "${SKIP_BUILD:-}" ]; then
   cmake --preset golden >/dev/null
   cmake --build --preset golden -j "${JOBS:-2}" --target incontact >/dev/null

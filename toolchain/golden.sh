@@ -10,7 +10,7 @@ set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$ROOT"
 B=build/golden
-CLI=$B/sim/cli/incontact
+CLI=$B/bin/incontact
 
 run() {
   printf '+'

@@ -103,7 +103,7 @@ void commanded_position_is_eq12(PositionIntegration integration, double ulps, do
   long double worst = 0, largest_step = 0;
   for (const auto& z : poses) {
     const Pose<Scalar> pose = pose_of<Spec>(z);
-    const Command<Spec> cmd = c.step(pose);
+    const SkillStep<Spec> cmd = c.step(pose);
     ASSERT_EQ(cmd.status & (step_status::lost_track | step_status::bad_measurement | step_status::not_ready), 0);
     const Vec<long double, 3> step = tau * regressed_velocity(m, cmd.belief, pose.position);
     const Vec<long double, 3> origin =
