@@ -19,7 +19,8 @@ if(TARGET incontact_krc)
 endif()
 if(TARGET incontact_krc AND TARGET incontact)
   # Two real processes over loopback UDP (`incontact robot` and `incontact controller`).
-  incontact_add_test(test_port_end_to_end SOURCES test_end_to_end.cpp LIBS incontact_host LABELS "port;slow")
+  incontact_add_test(test_port_end_to_end SOURCES test_end_to_end.cpp LIBS incontact_host incontact::port
+                     LABELS "port;slow")
   target_compile_definitions(test_port_end_to_end PRIVATE
     INCONTACT_CLI="$<TARGET_FILE:incontact>"
     INCONTACT_FIXTURE_MODEL="${PROJECT_SOURCE_DIR}/fixtures/models/button.model"

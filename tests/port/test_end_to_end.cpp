@@ -30,6 +30,7 @@
 #include "incontact/host/csv.hpp"
 #include "incontact/host/process.hpp"
 #include "incontact/model_file.hpp"
+#include "incontact/port/limits.hpp"
 
 namespace {
 
@@ -205,13 +206,14 @@ RunOptions pressing(std::vector<std::string> robot = {}) {
 }
 
 // The applied setpoint moves from one command to the next by at most the remote's step limit
-// per cycle between them (LimitsConfig::linear_speed_max 0.25 m/s x T; the robot reports the
-// largest such step, KrcEvents::max_command_step), plus the float32 rounding of the wire
-// (1e-3 mm covers it many times). A hold by the KRC itself (fallback, drives off) is not a
-// command.
+// per cycle between them (the controller's LimitsConfig::linear_speed_max x T, 0.25 mm at
+// 1 ms; the robot reports the largest such step, KrcEvents::max_command_step), plus the
+// float32 rounding of the wire (1e-3 mm covers it many times). A hold by the KRC itself
+// (fallback, drives off) is not a command.
 void expect_no_jump(const RunResult& r, int period_ms) {
+  const double step_limit_mm = incontact::port::LimitsConfig<double>{}.linear_speed_max * period_ms;  // m/s x ms
   ASSERT_TRUE(r.robot.count("max_setpoint_step_mm")) << r.robot_log;
-  EXPECT_LE(r.robot.at("max_setpoint_step_mm"), 0.25 * period_ms + 1e-3) << r.robot_log;
+  EXPECT_LE(r.robot.at("max_setpoint_step_mm"), step_limit_mm + 1e-3) << r.robot_log;
   EXPECT_GT(r.robot.at("max_setpoint_step_mm"), 0.0) << r.robot_log;
   EXPECT_LT(r.robot.at("max_tcp_speed"), 0.5) << r.robot_log;
 }
