@@ -48,7 +48,7 @@ experiments() {  # the paper's experiments: models, tables, traces, reports and 
   rm -rf "$out"
 }
 
-target() {  # the seeded random models the cross targets replay
+target() {  # the seeded random models the cross targets replay (and the 6-axis export test)
   run "$B/tests/target/target_golden" models fixtures/golden/target
 }
 

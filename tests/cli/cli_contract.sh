@@ -31,6 +31,8 @@ expect "export button float" 0 "exported .*button.model \\(float, 10 states" \
   "$cli" export --model "$src/fixtures/models/button.model" --out "$work/button.hpp"
 expect "export handle double" 0 "\\(double, 15 states, t_max 128" \
   "$cli" export --model "$src/fixtures/models/handle.model" --scalar double --out "$work/handle.hpp"
+expect "export 6-axis float" 0 "\\(float, 8 states, t_max 100, capacity 100, force_dim 6\\)" \
+  "$cli" export --model "$src/fixtures/golden/target/skill_n8f6.model" --out "$work/n8f6.hpp"
 expect "export bad capacity" 2 "--capacity must be 132..1638 for this model" \
   "$cli" export --model "$src/fixtures/models/button.model" --capacity 5 --out "$work/b.hpp"
 listed=$("$cli" --help | awk '/^  [a-z]/ { print $1 }' | sort | tr '\n' ' ')

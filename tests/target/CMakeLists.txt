@@ -15,10 +15,12 @@ if(TARGET incontact)
                             ${generated}/skill_n15_float.bin ${generated}/skill_n15_double.bin
                             ${generated}/skill_n10_float.fri ${generated}/skill_n15_float.fri
                             ${generated}/skill_n15_double.fri
+                            ${generated}/skill_n8f6_float.hpp ${generated}/skill_n8f6_double.hpp
     COMMAND ${PROJECT_SOURCE_DIR}/toolchain/target/make-golden.sh $<TARGET_FILE:target_golden>
             $<TARGET_FILE:incontact> ${target_models_dir} ${generated}
     DEPENDS target_golden incontact ${PROJECT_SOURCE_DIR}/toolchain/target/make-golden.sh
             ${target_models_dir}/skill_n10.model ${target_models_dir}/skill_n15.model
+            ${target_models_dir}/skill_n8f6.model
     COMMENT "incontact export + golden replays of the fixture models")
   add_custom_target(target_golden_files ALL DEPENDS ${generated}/skill_n15_float.hpp)
 

@@ -15,6 +15,8 @@
 #include "skill_n10_float.hpp"
 #include "skill_n15_double.hpp"
 #include "skill_n15_float.hpp"
+#include "skill_n8f6_double.hpp"
+#include "skill_n8f6_float.hpp"
 
 namespace {
 
@@ -62,8 +64,11 @@ std::vector<SkillOptions> every_option_combination() {
   return all;
 }
 
+// torque_steps: the steps whose feed-forward torque was not zero, so a 6-axis case shows that
+// its torque rows were compared, not only zeros.
 template <class Spec>
-void expect_bit_identical(const char* model_name, const char* bin_name, void (*fill)(incontact::PreparedModel<Spec>&)) {
+void expect_bit_identical(const char* model_name, const char* bin_name, void (*fill)(incontact::PreparedModel<Spec>&),
+                          int* torque_steps = nullptr) {
   using Scalar = typename Spec::Scalar;
   const std::string text = read_file(std::string(INCONTACT_MODELS_DIR) + "/" + model_name);
   auto model = std::make_unique<incontact::Model<Spec>>();
@@ -85,9 +90,11 @@ void expect_bit_identical(const char* model_name, const char* bin_name, void (*f
     ASSERT_TRUE(from_header->reset(poses[0]));
     for (std::size_t k = 0; k < poses.size(); ++k) {
       Scalar a[golden::output_values<Spec>()], b[golden::output_values<Spec>()];
-      golden::pack(from_file->step(poses[k]), a);
+      const incontact::SkillStep<Spec> step = from_file->step(poses[k]);
+      golden::pack(step, a);
       golden::pack(from_header->step(poses[k]), b);
       ASSERT_EQ(std::memcmp(a, b, sizeof a), 0) << model_name << " options #" << combination << " step " << k;
+      if (torque_steps != nullptr && !step.command.wrench.template tail<3>().isZero(0)) ++*torque_steps;
       ++compared_steps;
     }
     ++combination;
@@ -110,6 +117,29 @@ TEST(TargetExport, N15DoubleHeaderStepsBitIdenticalToModelFile) {
   using Spec = incontact::exported::skill_n15_double::Spec;
   static_assert(std::is_same_v<typename Spec::Scalar, double>);
   expect_bit_identical<Spec>("skill_n15.model", "skill_n15_double.bin", incontact::exported::skill_n15_double::fill);
+}
+
+// A 6-axis wrench model (force and torque, F = 6): the torque rows of every force member
+// are exported too, and the steps' feed-forward torques agree bit for bit (and are not zero
+// in most steps, so they are compared, not only zeros).
+template <class Spec>
+void expect_six_axis_bit_identical(const char* bin_name, void (*fill)(incontact::PreparedModel<Spec>&)) {
+  static_assert(Spec::N == 8 && Spec::TMax == golden::kFixtureTMax && Spec::ForceDim == 6);
+  int torque_steps = 0;
+  expect_bit_identical<Spec>("skill_n8f6.model", bin_name, fill, &torque_steps);
+  EXPECT_GT(torque_steps, 16 * 300 / 2);
+}
+
+TEST(TargetExport, N8SixAxisFloatHeaderStepsBitIdenticalToModelFile) {
+  using Spec = incontact::exported::skill_n8f6_float::Spec;
+  static_assert(std::is_same_v<typename Spec::Scalar, float>);
+  expect_six_axis_bit_identical<Spec>("skill_n8f6_float.bin", incontact::exported::skill_n8f6_float::fill);
+}
+
+TEST(TargetExport, N8SixAxisDoubleHeaderStepsBitIdenticalToModelFile) {
+  using Spec = incontact::exported::skill_n8f6_double::Spec;
+  static_assert(std::is_same_v<typename Spec::Scalar, double>);
+  expect_six_axis_bit_identical<Spec>("skill_n8f6_double.bin", incontact::exported::skill_n8f6_double::fill);
 }
 
 // The header holds the prepared values exactly: member by member equal to prepare().

@@ -1,6 +1,7 @@
 // Host generator for the on-target golden tests:
 //   target_golden models DIR           the fixture models skill_n10.model, skill_n15.model
-//                                      (committed in fixtures/golden/target/)
+//                                      and the 6-axis skill_n8f6.model (committed in
+//                                      fixtures/golden/target/)
 //   target_golden replay MODEL SCALAR OUT.bin
 //                                      the golden pose sequence and this build's Commands
 //   target_golden fri MODEL SCALAR OUT.fri
@@ -31,9 +32,9 @@ constexpr int kSteps = 300;
 constexpr std::uint64_t kModelSeed = 20261213;
 constexpr std::uint64_t kPoseSeed = 7;
 
-template <int N>
+template <int N, int F = 3>
 bool write_model(const std::string& path, std::uint64_t seed) {
-  using Spec = SkillSpec<double, N, golden::kFixtureTMax>;
+  using Spec = SkillSpec<double, N, golden::kFixtureTMax, F>;
   incontact::Random rng(seed);
   const auto model = std::make_unique<incontact::Model<Spec>>(
       incontact::test::random_model<Spec>(rng, golden::kFixtureTMax));
@@ -41,7 +42,7 @@ bool write_model(const std::string& path, std::uint64_t seed) {
   std::size_t size = 0;
   if (!incontact::save_model(*model, text.data(), text.size(), size)) return false;
   std::ofstream(path, std::ios::binary).write(text.data(), static_cast<std::streamsize>(size));
-  std::printf("wrote %s (%d states, t_max %d)\n", path.c_str(), N, golden::kFixtureTMax);
+  std::printf("wrote %s (%d states, %d force axes, t_max %d)\n", path.c_str(), N, F, golden::kFixtureTMax);
   return true;
 }
 
@@ -55,9 +56,9 @@ std::string read_file(const std::string& path) {
 // The pose sequence: the states' pose marginals visited in order (random_poses), plus one
 // non-unit quaternion and one pose a metre away, so the bad-measurement and lost-track paths
 // are replayed too.
-template <int N>
+template <int N, int F>
 std::vector<incontact::Vec<double, incontact::kPoseDim>> golden_poses(const std::string& text) {
-  using Spec = SkillSpec<double, N, golden::kFixtureTMax>;
+  using Spec = SkillSpec<double, N, golden::kFixtureTMax, F>;
   auto model = std::make_unique<incontact::Model<Spec>>();
   incontact::ModelFileError err;
   if (!incontact::load_model(text.data(), text.size(), *model, err)) return {};
@@ -69,9 +70,9 @@ std::vector<incontact::Vec<double, incontact::kPoseDim>> golden_poses(const std:
   return poses;
 }
 
-template <typename Scalar, int N>
+template <typename Scalar, int N, int F>
 int replay(const std::string& model_path, const std::string& out_path) {
-  using Spec = SkillSpec<Scalar, N, golden::kFixtureTMax>;
+  using Spec = SkillSpec<Scalar, N, golden::kFixtureTMax, F>;
   const std::string text = read_file(model_path);
   auto model = std::make_unique<incontact::Model<Spec>>();
   incontact::ModelFileError err;
@@ -81,7 +82,7 @@ int replay(const std::string& model_path, const std::string& out_path) {
   }
   auto controller = std::make_unique<incontact::SkillController<Spec>>();
   if (!controller->load(*model).ok()) return 1;
-  const auto poses = golden_poses<N>(text);
+  const auto poses = golden_poses<N, F>(text);
   if (static_cast<int>(poses.size()) != kSteps) return 1;
 
   golden::Header h{};
@@ -112,9 +113,9 @@ int replay(const std::string& model_path, const std::string& out_path) {
   return 0;
 }
 
-template <typename Scalar, int N>
+template <typename Scalar, int N, int F>
 int fri_replay(const std::string& model_path, const std::string& out_path) {
-  using Spec = SkillSpec<Scalar, N, golden::kFixtureTMax>;
+  using Spec = SkillSpec<Scalar, N, golden::kFixtureTMax, F>;
   const std::string text = read_file(model_path);
   auto model = std::make_unique<incontact::Model<Spec>>();
   incontact::ModelFileError err;
@@ -124,7 +125,7 @@ int fri_replay(const std::string& model_path, const std::string& out_path) {
   incontact::port::SkillClient<Spec> client(*controller);
   auto session = std::make_unique<incontact::port::Session<incontact::port::SkillClient<Spec>>>(client);
   session->set_ready(true);
-  const auto poses = golden_poses<N>(text);
+  const auto poses = golden_poses<N, F>(text);
 
   golden::FriHeader h{};
   std::memcpy(h.magic, golden::kFriMagic, sizeof h.magic);
@@ -154,17 +155,25 @@ int fri_replay(const std::string& model_path, const std::string& out_path) {
   return 0;
 }
 
+template <typename Scalar, int N, int F>
+int replay_shape(const std::string& model, const std::string& out, bool fri) {
+  return fri ? fri_replay<Scalar, N, F>(model, out) : replay<Scalar, N, F>(model, out);
+}
+
 template <typename Scalar>
-int replay_states(long states, const std::string& model, const std::string& out, bool fri) {
-  if (states == 10) return fri ? fri_replay<Scalar, 10>(model, out) : replay<Scalar, 10>(model, out);
-  if (states == 15) return fri ? fri_replay<Scalar, 15>(model, out) : replay<Scalar, 15>(model, out);
-  std::fprintf(stderr, "fixture models have 10 or 15 states, not %ld\n", states);
+int replay_states(long states, long force_dim, const std::string& model, const std::string& out, bool fri) {
+  if (states == 10 && force_dim == 3) return replay_shape<Scalar, 10, 3>(model, out, fri);
+  if (states == 15 && force_dim == 3) return replay_shape<Scalar, 15, 3>(model, out, fri);
+  if (states == 8 && force_dim == 6) return replay_shape<Scalar, 8, 6>(model, out, fri);
+  std::fprintf(stderr, "fixture models have 10 or 15 states (3 force axes) or 8 (6), not %ld (%ld)\n", states,
+               force_dim);
   return 1;
 }
 
-long states_of(const std::string& text) {
-  const std::size_t at = text.find("\nstates ");
-  return at == std::string::npos ? -1 : std::strtol(text.c_str() + at + 8, nullptr, 10);
+// The value of the model file's header line "KEY value" (docs/model-format.md), -1 if none.
+long header_value(const std::string& text, const std::string& key) {
+  const std::size_t at = text.find("\n" + key + " ");
+  return at == std::string::npos ? -1 : std::strtol(text.c_str() + at + key.size() + 2, nullptr, 10);
 }
 
 }  // namespace
@@ -173,15 +182,17 @@ int main(int argc, char** argv) {
   if (argc == 3 && !std::strcmp(argv[1], "models")) {
     const std::string dir = argv[2];
     return write_model<10>(dir + "/skill_n10.model", kModelSeed) &&
-                   write_model<15>(dir + "/skill_n15.model", kModelSeed + 1)
+                   write_model<15>(dir + "/skill_n15.model", kModelSeed + 1) &&
+                   write_model<8, 6>(dir + "/skill_n8f6.model", kModelSeed + 2)
                ? 0
                : 1;
   }
   if (argc == 5 && (!std::strcmp(argv[1], "replay") || !std::strcmp(argv[1], "fri"))) {
     const bool fri = !std::strcmp(argv[1], "fri");
-    const long states = states_of(read_file(argv[2]));
-    if (!std::strcmp(argv[3], "float")) return replay_states<float>(states, argv[2], argv[4], fri);
-    if (!std::strcmp(argv[3], "double")) return replay_states<double>(states, argv[2], argv[4], fri);
+    const std::string text = read_file(argv[2]);
+    const long states = header_value(text, "states"), force_dim = header_value(text, "force_dim");
+    if (!std::strcmp(argv[3], "float")) return replay_states<float>(states, force_dim, argv[2], argv[4], fri);
+    if (!std::strcmp(argv[3], "double")) return replay_states<double>(states, force_dim, argv[2], argv[4], fri);
   }
   std::fprintf(stderr, "usage: target_golden models DIR | replay|fri MODEL float|double OUT\n");
   return 2;

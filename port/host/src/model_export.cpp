@@ -14,13 +14,13 @@ ExportResult export_model(const ExportRequest& rq) {
       !read_model_shape(rq.model_path, text, shape, result.message)) {
     return result;
   }
-  if (shape.states < 1 || shape.states > kMaxStates || shape.force_dim != 3) {
+  if (shape.states < 1 || shape.states > kMaxStates || (shape.force_dim != 3 && shape.force_dim != 6)) {
     result.message = rq.model_path + ": " + std::to_string(shape.states) + " states, force dimension " +
                      std::to_string(shape.force_dim) + ": export supports 1.." + std::to_string(kMaxStates) +
-                     " states, force dimension 3";
+                     " states, force dimension 3 or 6";
     return result;
   }
-  return kExporters[shape.states - 1](rq, text);
+  return kExporters[shape.force_dim == 6 ? 1 : 0][shape.states - 1](rq, text);
 }
 
 }  // namespace incontact::host

@@ -1,6 +1,6 @@
 // `incontact export`'s writer: a loaded and prepared model as a C++ header of constexpr arrays
-// that a firmware build compiles into flash (docs/porting.md). Each (states, scalar) pair is
-// instantiated once, in generated units of their own (model_export.cpp.in), so that they
+// that a firmware build compiles into flash (docs/porting.md). Each (force axes, states, scalar)
+// is instantiated once, in generated units of their own (model_export.cpp.in), so that they
 // compile beside the rest of the build.
 #pragma once
 
@@ -24,9 +24,9 @@ struct ExportResult {
   int states = 0, t_max = 0, capacity = 0, force_dim = 0;
 };
 
-// Reads the model file (three force axes, 1..kMaxStates states: every (N, Scalar) costs a
-// load_model + prepare instantiation), loads and prepares it with the request's scalar (the
-// path a desktop run takes) and writes the header for SkillSpec<Scalar, N, capacity, 3>.
+// Reads the model file (1..kMaxStates states, three or six force axes: every (F, N, Scalar)
+// costs a load_model + prepare instantiation), loads and prepares it with the request's scalar
+// (the path a desktop run takes) and writes the header for SkillSpec<Scalar, N, capacity, F>.
 ExportResult export_model(const ExportRequest& request);
 
 }  // namespace incontact::host
