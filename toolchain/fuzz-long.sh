@@ -43,6 +43,10 @@ for name in "${targets[@]}"; do
   "$fuzzer" -merge=1 "$out/minimised" "$seeds" "$out/grown" >"$out/merge.log" 2>&1
   minimised=$(find "$out/minimised" -type f | wc -l)
   line="$name: exit $rc, ${execs:-?} executions in $seconds s${datagrams:+, $datagrams datagrams}; corpus $before -> $grown grown -> $minimised minimised ($out/minimised)"
+  # issue 16: an hour of fuzz_fri is to pass at least 10 million datagrams through the session.
+  if [ -n "$datagrams" ]; then
+    if [ "$datagrams" -ge 10000000 ]; then line+="; >= 10 million datagrams"; else line+="; FEWER than 10 million datagrams"; fi
+  fi
   echo "$line"
   summary+=("$line")
 done
