@@ -16,6 +16,7 @@ if(TARGET incontact)
                             ${generated}/skill_n10_float.fri ${generated}/skill_n15_float.fri
                             ${generated}/skill_n15_double.fri
                             ${generated}/skill_n8f6_float.hpp ${generated}/skill_n8f6_double.hpp
+                            ${generated}/skill_n8f6_float.bin ${generated}/skill_n8f6_double.bin
     COMMAND ${PROJECT_SOURCE_DIR}/toolchain/target/make-golden.sh $<TARGET_FILE:target_golden>
             $<TARGET_FILE:incontact> ${target_models_dir} ${generated}
     DEPENDS target_golden incontact ${PROJECT_SOURCE_DIR}/toolchain/target/make-golden.sh
