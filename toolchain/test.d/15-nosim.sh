@@ -14,7 +14,7 @@ no_ode_in() {  # no_ode_in BUILD_DIR: no ODE in the cache, the compile and link 
   if [ -n "$found" ]; then echo "ODE reached: $found"; return 1; fi
   echo "no trace of ODE in $dir"
 }
-if without_ode cmake --preset nosim >/dev/null && without_ode cmake --build --preset nosim -j "$JOBS"; then
+if timed_build without_ode cmake --preset nosim >/dev/null && timed_build without_ode cmake --build --preset nosim -j "$JOBS"; then
   ctest_wrapper=(without_ode)
   record_ctest build/nosim
   ctest_wrapper=()
