@@ -7,6 +7,11 @@ incontact_add_test(test_host_any_skill_no_heap SOURCES test_any_skill_no_heap.cp
   LIBS incontact_any_skill incontact::port incontact_heap_counter LABELS "host;heap")
 target_compile_definitions(test_host_any_skill_no_heap PRIVATE
   INCONTACT_FIXTURE_MODEL="${PROJECT_SOURCE_DIR}/fixtures/models/button.model")
+# One skill client and one hold rule for the firmware's SkillController and the host's AnySkill.
+incontact_add_test(test_host_skill_client SOURCES test_skill_client.cpp
+  LIBS incontact_any_skill incontact::port LABELS host)
+target_compile_definitions(test_host_skill_client PRIVATE
+  INCONTACT_FIXTURE_MODEL="${PROJECT_SOURCE_DIR}/fixtures/models/button.model")
 # host::train_model as a library call (what `incontact train` wraps).
 incontact_add_test(test_host_train SOURCES test_train.cpp LIBS incontact_train LABELS "host;golden")
 target_compile_definitions(test_host_train PRIVATE SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -121,8 +121,10 @@ int fri_replay(const std::string& model_path, const std::string& out_path) {
   if (!incontact::load_model(text.data(), text.size(), *model, err)) return 1;
   auto controller = std::make_unique<incontact::SkillController<Spec>>();
   if (!controller->load(*model).ok()) return 1;
-  incontact::port::SkillClient<Spec> client(*controller);
-  auto session = std::make_unique<incontact::port::Session<incontact::port::SkillClient<Spec>>>(client);
+  using Client = incontact::port::SkillClient<incontact::SkillController<Spec>>;
+  const incontact::port::SessionConfig<Scalar> config{};
+  Client client(*controller, config);
+  auto session = std::make_unique<incontact::port::Session<Client>>(client, config);
   session->set_ready(true);
   const auto poses = golden_poses<N>(text);
 

@@ -33,8 +33,10 @@ constexpr int kOutputs = golden::output_values<Spec>();
 constexpr const char* kConfig = INCONTACT_STRINGIFY(INCONTACT_EXPORTED_NAME);
 
 incontact::SkillController<Spec> g_controller;  // the controller's whole memory (.bss)
-incontact::port::SkillClient<Spec> g_client(g_controller);
-incontact::port::Session<incontact::port::SkillClient<Spec>> g_session(g_client);
+using Client = incontact::port::SkillClient<incontact::SkillController<Spec>>;
+const incontact::port::SessionConfig<Scalar> g_session_config{};
+Client g_client(g_controller, g_session_config);
+incontact::port::Session<Client> g_session(g_client, g_session_config);
 
 // The measured unit: one control step, kept out of line so its stack is a node of its own in
 // the -fcallgraph-info graph (toolchain/target/stack_report.py, root "control_step").

@@ -54,7 +54,8 @@ template <typename Scalar>
 struct SessionConfig {
   double default_period = 0.01;  // s, when msr.desiredMsrSampleTime is not usable
   int watchdog_periods = 3;      // this many missed measurements: link lost (missed_periods)
-  // Sent in MON (and held on entry to CMD): safe, valid values for every flagged field.
+  // Sent in MON (and by SkillClient while its skill is not ready): safe, valid values for
+  // every flagged field.
   Vec6<Scalar> safe_stiffness = (Vec6<Scalar>() << 1000, 1000, 1000, 100, 100, 100).finished();
   Vec6<Scalar> safe_damping = Vec6<Scalar>::Constant(Scalar(0.7));
   LimitsConfig<Scalar> limits{};

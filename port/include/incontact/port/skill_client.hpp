@@ -1,5 +1,9 @@
-// The "client" role: incontact::SkillController behind the Session's skill interface
-// (seed on entry into CMD, one command per new measurement). Pure, no heap.
+// The "client" role: a skill behind the Session's interface (session.hpp): seed on every entry
+// into CMD, one command per new measurement. One client for the firmware (a compile-time
+// SkillController<Spec>) and the host (host::AnySkill, any_skill_client.hpp), with one hold
+// rule: while the skill is not seeded or not ready, the client sends what the session sends
+// in MON, i.e. the mirrored setpoint with no wrench and the session's safe_stiffness and
+// safe_damping (never the zero pose, never a model's gains). Pure, no heap.
 #pragma once
 
 #include <cstdint>
@@ -10,42 +14,60 @@
 
 namespace incontact::port {
 
+// How a SkillClient steps its skill: Scalar, the Step it keeps (command, belief, status) and
+// step(skill, measured pose, step). The compile-time controller here; host::AnySkill's in
+// host/any_skill_client.hpp.
+template <class Skill>
+struct SkillStepping;
+
 template <class Spec>
+struct SkillStepping<SkillController<Spec>> {
+  using Scalar = typename Spec::Scalar;
+  using Step = SkillStep<Spec>;
+  static void step(SkillController<Spec>& skill, const Pose<Scalar>& measured, Step& out) {
+    out = skill.step(measured);
+  }
+};
+
+template <class Skill>
 class SkillClient {
  public:
-  using Scalar = typename Spec::Scalar;
+  using Stepping = SkillStepping<Skill>;
+  using Scalar = typename Stepping::Scalar;
+  using Step = typename Stepping::Step;
 
-  explicit SkillClient(SkillController<Spec>& skill) : skill_(skill) {}
+  // `session`: the configuration the Session is given (its MON values are the hold).
+  SkillClient(Skill& skill, const SessionConfig<Scalar>& session) : skill_(skill) {
+    hold_.wrench.setZero();
+    hold_.stiffness = session.safe_stiffness;
+    hold_.damping = session.safe_damping;
+  }
 
   void seed(const Pose<Scalar>& mirrored) {
     seeded_ = skill_.reset(mirrored);
     hold_.pose = mirrored;
-    hold_.wrench.setZero();
-    hold_.stiffness = skill_.model().stiffness_max;
-    hold_.damping = skill_.model().damping;
   }
 
   ImpedanceCommand<Scalar> command(const Measurement<Scalar>& m) {
-    const SkillStep<Spec> s = skill_.step(m.pose);
-    last_status_ = s.status;
-    last_belief_ = s.belief;
-    if (!seeded_ || (s.status & step_status::not_ready) != 0) return hold_;  // never the zero pose
-    return s.command;
+    Stepping::step(skill_, m.pose, step_);
+    if (!seeded_ || (step_.status & step_status::not_ready) != 0) return hold_;
+    return step_.command;
   }
 
-  std::uint8_t last_status() const { return last_status_; }
+  const Step& last_step() const { return step_; }
+  std::uint8_t last_status() const { return step_.status; }
   int belief_argmax() const {
+    const int n = static_cast<int>(step_.belief.size());
     int best = 0;
-    for (int i = 1; i < Spec::N; ++i)
-      if (last_belief_(i) > last_belief_(best)) best = i;
+    for (int i = 1; i < n; ++i)
+      if (step_.belief[i] > step_.belief[best]) best = i;
     return best;
   }
 
  private:
-  SkillController<Spec>& skill_;
+  Skill& skill_;
+  Step step_{};
   ImpedanceCommand<Scalar> hold_{};
-  Vec<Scalar, Spec::N> last_belief_ = Vec<Scalar, Spec::N>::Zero();
-  std::uint8_t last_status_ = step_status::not_ready;
   bool seeded_ = false;
 };
 
