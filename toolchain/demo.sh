@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The main job, run by `toolchain/dev demo` after the golden build (CLI and ROOT are set):
+# The main job, run by `toolchain/dev demo` after the demo preset's build (CLI and ROOT are set):
 # the paper's button experiment end to end from the committed demonstrations
 # (fixtures/demos/button): train, reproduce under conditions 1, 2, 3, 4a, 4b in the simulator
 # (closed loop, lockstep), tables, REPORT.md and plots (docs/experiments.md).

@@ -21,8 +21,14 @@ std::unique_ptr<AnySkill> load_skill_text(const std::string& name, const std::st
             std::to_string(shape.states) + " states";
     return nullptr;
   }
-  const int row = shape.force_dim == 3 ? 0 : 1;
-  return kFactories[row][shape.states - 1](name, text, options, error);
+  const SkillFactory make = kFactories[shape.force_dim == 3 ? 0 : 1][shape.states - 1];
+  if (make == nullptr) {
+    error = name + ": model has " + std::to_string(shape.states) + " states and force dimension " +
+            std::to_string(shape.force_dim) + "; this build has skills for " + kBuiltShapes +
+            " (INCONTACT_SKILL_STATES, INCONTACT_SKILL_FORCE_DIMS)";
+    return nullptr;
+  }
+  return make(name, text, options, error);
 }
 
 std::unique_ptr<AnySkill> load_skill(const std::string& path, const SkillOptions& options, std::string& error) {

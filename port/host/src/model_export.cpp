@@ -20,6 +20,11 @@ ExportResult export_model(const ExportRequest& rq) {
                      " states, force dimension 3";
     return result;
   }
+  if (kExporters[shape.states - 1] == nullptr) {
+    result.message = rq.model_path + ": " + std::to_string(shape.states) + " states: this build exports models of " +
+                     kExportStates + " states (INCONTACT_SKILL_STATES)";
+    return result;
+  }
   return kExporters[shape.states - 1](rq, text);
 }
 
