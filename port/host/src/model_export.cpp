@@ -22,7 +22,14 @@ ExportResult export_model(const ExportRequest& rq) {
                      " states, force dimension 3 or 6";
     return result;
   }
-  return kExporters[shape.force_dim == 6 ? 1 : 0][shape.states - 1](rq, text);
+  const auto exporter = kExporters[shape.force_dim == 6 ? 1 : 0][shape.states - 1];
+  if (exporter == nullptr) {
+    result.message = rq.model_path + ": " + std::to_string(shape.states) + " states, force dimension " +
+                     std::to_string(shape.force_dim) + ": this build exports " + kExportShapes +
+                     " (INCONTACT_SKILL_STATES, INCONTACT_SKILL_FORCE_DIMS)";
+    return result;
+  }
+  return exporter(rq, text);
 }
 
 bool valid_export_name(const std::string& s) {
