@@ -386,7 +386,7 @@ PYBIND11_MODULE(incontact, m) {
       .def("step",
            [](PySkill& s, const py::object& pose, const py::object& wrench) {
              const incontact::Pose<double> p = pose_of(pose, s.options.quaternion_norm_tolerance);
-             const Vec<double, 6> w = wrench_of(wrench);
+             const incontact::Vec<double, 6> w = wrench_of(wrench);
              if (!s.reset_done) throw py::value_error("step() before reset(): call reset(pose) with the first pose");
              host::AnySkillStep out;
              s.skill->step(p, w, out);

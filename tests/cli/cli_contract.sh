@@ -34,14 +34,14 @@ expect "replay occupancy" 0 "replayed 200 steps" "$cli" replay --model "$model" 
 # about 1e-61 underflow to 0 there rather than being refused.
 expect "export button float" 0 "exported .*button.model \\(float, 10 states" \
   "$cli" export --model "$src/fixtures/models/button.model" --out "$work/button.hpp"
-expect "export handle double" 0 "\\(double, 15 states, t_max 128" \
+expect "export handle double" 0 "\\(double, 15 states, t_max 126" \
   "$cli" export --model "$src/fixtures/models/handle.model" --scalar double --out "$work/handle.hpp"
 expect "export 6-axis float" 0 "\\(float, 8 states, t_max 100, capacity 100, force_dim 6\\)" \
   "$cli" export --model "$src/fixtures/golden/target/skill_n8f6.model" --out "$work/n8f6.hpp"
-expect "export bad capacity" 2 "--capacity must be 132..1638 for this model" \
+expect "export bad capacity" 2 "--capacity must be 192..1638 for this model" \
   "$cli" export --model "$src/fixtures/models/button.model" --capacity 5 --out "$work/b.hpp"
 listed=$("$cli" --help | awk '/^  [a-z]/ { print $1 }' | sort | tr '\n' ' ')
-if [ "$sim" = ON ]; then want="controller experiment export replay robot simulate teach train "
+if [ "$sim" = ON ]; then want="campaign controller experiment export replay robot simulate teach train "
 else want="controller export replay train "; fi
 if [ "$listed" = "$want" ]; then echo "ok   subcommands: $listed"
 else echo "FAIL subcommands: listed '$listed', want '$want'"; failures=$((failures + 1)); fi

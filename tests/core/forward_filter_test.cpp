@@ -268,6 +268,9 @@ TEST(ForwardFilter, TheBeliefWaitsWhileTheStateIsHeld) {
   auto c = make_case<D5>(5, 15, 20);
   c.prepared.initial.setZero();
   c.prepared.initial(0) = 1.0;
+  c.prepared.transition.setZero();  // a chain 0 -> 1 -> ... -> 4, the last final (restarts)
+  for (int i = 0; i < 4; ++i) c.prepared.transition(i, i + 1) = 1.0;
+  c.prepared.transition(4, 4) = 1.0;
   const Vec<double, 5> lq = Vec<double, 5>::Zero();
   auto occupancy_of_0_after = [&](double rate, int steps, bool pass_clock) {
     ForwardFilter<D5> f;
@@ -281,7 +284,10 @@ TEST(ForwardFilter, TheBeliefWaitsWhileTheStateIsHeld) {
   };
   const int beyond = 2 * c.prepared.t_max;
   EXPECT_LT(occupancy_of_0_after(1.0, beyond, true), 1e-12);  // every segment of 0 has ended
-  EXPECT_DOUBLE_EQ(occupancy_of_0_after(0.0, beyond, true), 1.0);  // held: it waits
+  // Held: after the first step (whose segments of length 1 end at once) nothing leaves state 0.
+  const double held = occupancy_of_0_after(0.0, 2, true);
+  EXPECT_GT(held, 0.5);
+  EXPECT_NEAR(occupancy_of_0_after(0.0, beyond, true), held, 1e-12);
   for (int t : {3, 9, 14}) EXPECT_EQ(occupancy_of_0_after(1.0, t, true), occupancy_of_0_after(1.0, t, false));
   const double half = occupancy_of_0_after(0.5, c.prepared.t_max, true);
   EXPECT_GT(half, occupancy_of_0_after(1.0, c.prepared.t_max, true));

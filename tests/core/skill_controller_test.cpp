@@ -92,7 +92,7 @@ void commanded_position_is_eq12(PositionIntegration integration, double ulps, do
   using Scalar = typename Spec::Scalar;
   Random rng(21);
   const Model<Spec> m = test::random_model<Spec>(rng, 30);
-  SkillOptions options;
+  SkillOptions options = paper_options();  // eq. 12 as printed: unbounded GMR, no contact options
   options.position_integration = integration;
   SkillController<Spec> c;
   ASSERT_TRUE(c.load(m, options).ok());
@@ -211,10 +211,10 @@ namespace {
 TEST(SkillController, IntegratesThePositionFromTheLastCommandWhenAsked) {
   Random rng(33);
   const Model<D4> m = test::random_model<D4>(rng, 30);
-  SkillOptions commanded_options;
+  SkillOptions commanded_options = paper_options();  // eq. 12's two forms, nothing else changed
   commanded_options.position_integration = PositionIntegration::commanded;
   SkillController<D4> measured, commanded;
-  ASSERT_TRUE(measured.load(m).ok());
+  ASSERT_TRUE(measured.load(m, paper_options()).ok());
   ASSERT_TRUE(commanded.load(m, commanded_options).ok());
   const auto poses = test::random_poses<D4>(rng, m, 40);
   ASSERT_TRUE(measured.reset(pose_of<D4>(poses[0])));

@@ -61,6 +61,6 @@ TEST(ExperimentMetrics, ReadsDemonstrationFiles) {
   std::string error;
   ASSERT_TRUE(ex::read_demo(std::string(SOURCE_DIR_FOR_DEMOS) + "/fixtures/demos/button/demo_01.csv", demo, error))
       << error;
-  EXPECT_EQ(demo.size(), 656u);  // 657 lines with the header
+  EXPECT_EQ(demo.size(), 960u);  // 961 lines with the header
   EXPECT_FALSE(ex::read_demo("/nonexistent.csv", demo, error));
 }

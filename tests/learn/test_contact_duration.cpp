@@ -95,6 +95,7 @@ TEST(DurationFit, ExactMStepMatchesTruncatedMoments) {
   for (int d = 0; d < t_max; ++d) w[d] = 50.0 * table[d];
   DurationLimits limits;
   limits.mean_min = -100;  // let the mean go where the data put it
+  limits.relative_sd_max = 1e300;  // the unconstrained M-step (the spread cap: CovarianceFloors.*)
   double mean = 10, var = 50;
   const double start_score = duration_score(w.data(), t_max, mean, var);
   const int steps = fit_duration(w.data(), t_max, limits, mean, var);

@@ -17,7 +17,7 @@ fi
 defined=$("$nm" -C --defined-only "$object")
 for want in 'incontact::SkillController<incontact::SkillSpec<float, 10, 100, 3> >::step(' \
             'incontact::SkillController<incontact::SkillSpec<double, 15, 200, 6> >::load(' \
-            'incontact::port::Session<incontact::port::SkillRate<incontact::port::SkillClient<incontact::SkillSpec<float, 10, 100, 3> > > >::step(' \
+            'incontact::port::Session<incontact::port::SkillRate<incontact::port::SkillClient<incontact::SkillController<incontact::SkillSpec<float, 10, 100, 3> > > > >::step(' \
             'incontact::port::Limits<float>::apply(' \
             'incontact::learn::Trainer<6, 15, 100, 400, 4>::train(' \
             'incontact::pure::training(' 'incontact::pure::model_files(' 'incontact::pure::remote_cycles('; do

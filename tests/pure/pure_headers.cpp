@@ -22,9 +22,9 @@
 namespace incontact::pure {
 using Float10 = SkillSpec<float, 10, 100, 3>;   // the paper's button, float (Cortex-M4F)
 using Double15 = SkillSpec<double, 15, 200, 6>;  // the handle with a 6-axis wrench, double
-using Client10 = port::SkillClient<Float10>;
+using Client10 = port::SkillClient<SkillController<Float10>>;
 using Rated10 = port::SkillRate<Client10>;
-using Client15 = port::SkillClient<Double15>;
+using Client15 = port::SkillClient<SkillController<Double15>>;
 using Rated15 = port::SkillRate<Client15>;
 using Trainer3 = learn::Trainer<3, 10, 100, 400, 4>;
 using Trainer6 = learn::Trainer<6, 15, 100, 400, 4>;
@@ -37,8 +37,8 @@ template class incontact::ForwardFilter<incontact::pure::Float10>;
 template class incontact::ForwardFilter<incontact::pure::Double15>;
 template class incontact::port::Limits<float>;
 template class incontact::port::Limits<double>;
-template class incontact::port::SkillClient<incontact::pure::Float10>;
-template class incontact::port::SkillClient<incontact::pure::Double15>;
+template class incontact::port::SkillClient<incontact::SkillController<incontact::pure::Float10>>;
+template class incontact::port::SkillClient<incontact::SkillController<incontact::pure::Double15>>;
 template class incontact::port::SkillRate<incontact::pure::Client10>;
 template class incontact::port::SkillRate<incontact::pure::Client15>;
 template class incontact::port::Session<incontact::pure::Rated10>;

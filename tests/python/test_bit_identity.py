@@ -83,4 +83,4 @@ def test_export_header_equals_the_clis(cli, button_model, tmp_path):
                    check=True, capture_output=True)
     info = incontact.export_header(button_model, str(ours), name="button")
     assert ours.read_bytes() == theirs.read_bytes()
-    assert info == {"scalar": "float", "states": 10, "t_max": 132, "capacity": 132, "force_dim": 3}
+    assert info == {"scalar": "float", "states": 10, "t_max": 192, "capacity": 192, "force_dim": 3}

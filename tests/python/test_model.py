@@ -12,7 +12,7 @@ def numbers(text, key):
 
 def test_fields_are_the_files_numbers(button_model):
     m, text = button_model, button_model.text
-    assert (m.states, m.force_dim, m.obs_dim, m.t_max, m.period) == (10, 3, 17, 132, 0.01)
+    assert (m.states, m.force_dim, m.obs_dim, m.t_max, m.period) == (10, 3, 17, 192, 0.01)
     assert np.array_equal(m.initial, numbers(text, "initial")[0])
     assert np.array_equal(m.transition, numbers(text, "transition"))  # row j: a_j.
     assert np.array_equal(m.duration_mean, numbers(text, "duration_mean")[0])
@@ -48,7 +48,9 @@ def test_the_skill_runs_a_press(button_model, button_demos):
 
 
 def test_the_option_tables_are_the_command_lines():
-    assert list(incontact.skill_options()) == ["belief", "conditioning", "initial_segment", "stiffness_law",
-                                               "integrate", "conditioning_radius"]
+    assert list(incontact.skill_options()) == ["paper", "belief", "conditioning", "initial_segment", "stiffness_law",
+                                               "integrate", "conditioning_radius", "touch_evidence",
+                                               "evidence_weight", "measured_contact", "contact_clock",
+                                               "hold_contact_axes", "mask_pushed_axes", "contact_damping_mass"]
     train = incontact.train_options()
     assert "covariance_prior_relative" in train and train["gamma"].endswith("eq. 3 (default 2)")

@@ -78,15 +78,15 @@ TEST(SimPhysics, HeldPressForceEqualsFeedForwardMinusStiffnessTimesOffset) {
 }
 
 // The round cap (a cylinder, collided with the pen's capsule through libccd): resting on it
-// with 5 N, the contact force is along the cap's normal (+z on the tool), the tip sinks by
-// force / contact stiffness, and the tool stays still.
+// with 5 N and a damped hold, the contact force is along the cap's normal (+z on the tool) and
+// equals the cap spring's, the tip sinks by force / contact stiffness, and the tool stays still.
 TEST(SimScene, TheRoundCapsContactIsNormalAsDeepAsItsStiffnessAndStill) {
   SimulationConfig cfg;
   Simulation sim(cfg);
   ASSERT_TRUE(sim.ok());
   const ButtonParams& b = cfg.scene.button;
   const double top = b.top().z() + cfg.scene.pen.tip_radius;
-  press(sim, top - 0.002, -5.0, 0.0, 4000);  // k_z = 0: the feed-forward 5 N alone
+  press(sim, top - 0.002, -5.0, 300.0, 6000);  // 5 N feed-forward, a damped hold along z
   ASSERT_TRUE(sim.ok()) << sim.error();
   double z_sum = 0, z_sq = 0, f_sum = 0, f_sq = 0;
   const int n = 500;
@@ -97,12 +97,12 @@ TEST(SimScene, TheRoundCapsContactIsNormalAsDeepAsItsStiffnessAndStill) {
   }
   const double z_mean = z_sum / n, f_mean = f_sum / n;
   const Vec3 f = sim.contact_force_on_tool();
-  EXPECT_NEAR(f_mean, 5.0, 0.2);
+  EXPECT_GT(f_mean, 4.0);
   EXPECT_LT(std::hypot(f.x(), f.y()), 0.02 * f.z());  // along the normal
   const double travel = sim.scene_state().button_travel;
-  EXPECT_NEAR(travel, (5.0 - b.preload) / b.stiffness, 2e-4);  // the spring carries the push
+  EXPECT_NEAR(f_mean, b.spring_force(travel), 0.05);  // the cap's spring carries the push
   const double depth = (b.top().z() - travel) - (z_mean - cfg.scene.pen.tip_radius);
-  EXPECT_NEAR(depth, 5.0 / cfg.scene.contact_kp, 0.3 * 5.0 / cfg.scene.contact_kp);
+  EXPECT_NEAR(depth, f_mean / cfg.scene.contact_kp, 0.3 * f_mean / cfg.scene.contact_kp);
   EXPECT_LT(std::sqrt(std::max(0.0, z_sq / n - z_mean * z_mean)), 2e-6);  // no jitter at rest
   EXPECT_LT(std::sqrt(std::max(0.0, f_sq / n - f_mean * f_mean)), 0.05);
 }

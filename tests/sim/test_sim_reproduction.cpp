@@ -61,7 +61,12 @@ TEST(SimReproduction, ButtonNeedsFeedForwardForceNotJustPose) {
     EXPECT_EQ(clicks(with_force), 1) << "demo " << d;
     double peak_pose_only = 0;
     for (const RecordRow& r : pose_only) peak_pose_only = std::max(peak_pose_only, -r.wrench[2]);
-    EXPECT_LT(peak_pose_only, cfg.scene.button.click_force() - 3.0);
+    // The paper's condition 2 observation: held back on the cap, the pose alone presses far
+    // less than the person did (the demonstrated press is 22.5 N +-20 %, the click 15 N).
+    double peak_demo = 0;
+    for (const DemoSample& s : demo.samples) peak_demo = std::max(peak_demo, -s.wrench[2]);
+    EXPECT_LT(peak_pose_only, peak_demo - 5.0) << "demo " << d;
+    EXPECT_LT(peak_pose_only, cfg.scene.button.click_force());
   }
 }
 

@@ -90,7 +90,7 @@ TEST(SimSafety, ABlowUpIsReportedNotAborted) {
 
 TEST(SimSafety, InitialInterpenetrationIsReported) {
   SimulationConfig cfg;
-  cfg.scene = SceneConfig::button_scene(0.05);  // the cap moved up into the start tip
+  cfg.scene = SceneConfig::button_scene(0.06);  // the cap moved up 1 cm into the start tip
   Simulation sim(cfg);
   EXPECT_FALSE(sim.ok());
   EXPECT_NE(sim.error().find("initial interpenetration"), std::string::npos) << sim.error();

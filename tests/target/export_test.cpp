@@ -54,7 +54,8 @@ std::vector<SkillOptions> every_option_combination() {
     for (auto cond : {incontact::Conditioning::separate, incontact::Conditioning::joint})
       for (auto init : {incontact::InitialSegment::standard, incontact::InitialSegment::printed})
         for (auto law : {incontact::StiffnessLaw::compliant_in_contact, incontact::StiffnessLaw::printed}) {
-          SkillOptions o;
+          // Half in the paper's form, half from the defaults (contact evidence, bounded GMR, ...).
+          SkillOptions o = init == incontact::InitialSegment::printed ? incontact::paper_options() : SkillOptions{};
           o.belief = belief;
           o.conditioning = cond;
           o.initial_segment = init;
@@ -127,7 +128,9 @@ void expect_six_axis_bit_identical(const char* bin_name, void (*fill)(incontact:
   static_assert(Spec::N == 8 && Spec::TMax == golden::kFixtureTMax && Spec::ForceDim == 6);
   int torque_steps = 0;
   expect_bit_identical<Spec>("skill_n8f6.model", bin_name, fill, &torque_steps);
-  EXPECT_GT(torque_steps, 16 * 300 / 2);
+  // The paper-form half sends its feed-forward torque in most steps; the defaults gate it by
+  // measured contact, and these inputs carry no wrench.
+  EXPECT_GT(torque_steps, 8 * 300 / 2);
 }
 
 TEST(TargetExport, N8SixAxisFloatHeaderStepsBitIdenticalToModelFile) {

@@ -182,6 +182,8 @@ void hsmm_mstep(W& w, const TrainOptions& o, typename W::Params& p, int demos) {
   for (int j = 0; j < n; ++j) {
     double mean = p.duration_mean(j), var = p.duration_variance(j);
     fit_duration(&w.duration_weight[j * MaxDuration], p.t_max, limits, mean, var);
+    const double cap = limits.relative_sd_max * mean;  // the spread cap, also where the fit kept its start
+    if (var > cap * cap) var = cap * cap > limits.variance_min ? cap * cap : limits.variance_min;
     p.duration_mean(j) = mean;
     p.duration_variance(j) = var;
   }

@@ -4,7 +4,6 @@
 // hsmm_em.hpp, counted_durations.hpp; hsmm_train.hpp runs them.
 #pragma once
 
-#include <Eigen/Eigenvalues>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -64,19 +63,60 @@ struct TrainWorkspace {
   // Sigma := the maximiser of the Gaussian likelihood subject to Sigma >= diag(floor^2): in the
   // space whitened by the floor, eigenvalues below 1 are raised to 1 (an exact constrained M-step).
   void apply_floor(Mat<double, ObsDim, ObsDim>& s) const {
-    Mat<double, ObsDim, ObsDim> w;
+    Mat<double, ObsDim, ObsDim> w, v;
     for (int c = 0; c < ObsDim; ++c)
       for (int r = 0; r < ObsDim; ++r) w(r, c) = s(r, c) / (floor_sd(r) * floor_sd(c));
-    const Eigen::SelfAdjointEigenSolver<Mat<double, ObsDim, ObsDim>> eig(w);
-    Obs lambda = eig.eigenvalues();
+    symmetric_eigen(w, v);  // w: the eigenvalues on its diagonal, v: the eigenvectors
     bool raised = false;
     for (int k = 0; k < ObsDim; ++k) {
-      if (lambda(k) < 1) lambda(k) = 1, raised = true;
+      if (w(k, k) < 1) w(k, k) = 1, raised = true;
     }
     if (!raised) return;
-    w = eig.eigenvectors() * lambda.asDiagonal() * eig.eigenvectors().transpose();
-    for (int c = 0; c < ObsDim; ++c)
-      for (int r = 0; r < ObsDim; ++r) s(r, c) = 0.5 * (w(r, c) + w(c, r)) * floor_sd(r) * floor_sd(c);
+    // s = D v diag(lambda) v^T D, in plain loops (Eigen's product of this size takes a
+    // blocked path with a heap workspace).
+    for (int c = 0; c < ObsDim; ++c) {
+      for (int r = c; r < ObsDim; ++r) {
+        double sum = 0;
+        for (int k = 0; k < ObsDim; ++k) sum += v(r, k) * w(k, k) * v(c, k);
+        s(r, c) = sum * floor_sd(r) * floor_sd(c);
+        s(c, r) = s(r, c);
+      }
+    }
+  }
+
+  // Cyclic Jacobi rotations (no heap, bounded sweeps): a symmetric `a` becomes diagonal (its
+  // eigenvalues), v collects the rotations (a's eigenvectors as columns).
+  static void symmetric_eigen(Mat<double, ObsDim, ObsDim>& a, Mat<double, ObsDim, ObsDim>& v) {
+    v.setIdentity();
+    for (int sweep = 0; sweep < 60; ++sweep) {
+      double off = 0, total = 0;
+      for (int c = 0; c < ObsDim; ++c)
+        for (int r = 0; r < ObsDim; ++r) (r == c ? total : off) += a(r, c) * a(r, c);
+      if (!(off > 1e-30 * (total + off))) return;
+      for (int p = 0; p < ObsDim - 1; ++p) {
+        for (int q = p + 1; q < ObsDim; ++q) {
+          if (a(p, q) == 0) continue;
+          const double theta = (a(q, q) - a(p, p)) / (2 * a(p, q));
+          const double t = (theta >= 0 ? 1.0 : -1.0) / (std::fabs(theta) + std::sqrt(theta * theta + 1));
+          const double c = 1 / std::sqrt(t * t + 1), sn = t * c;
+          for (int k = 0; k < ObsDim; ++k) {  // a := J^T a J, columns then rows
+            const double akp = a(k, p), akq = a(k, q);
+            a(k, p) = c * akp - sn * akq;
+            a(k, q) = sn * akp + c * akq;
+          }
+          for (int k = 0; k < ObsDim; ++k) {
+            const double apk = a(p, k), aqk = a(q, k);
+            a(p, k) = c * apk - sn * aqk;
+            a(q, k) = sn * apk + c * aqk;
+          }
+          for (int k = 0; k < ObsDim; ++k) {
+            const double vkp = v(k, p), vkq = v(k, q);
+            v(k, p) = c * vkp - sn * vkq;
+            v(k, q) = sn * vkp + c * vkq;
+          }
+        }
+      }
+    }
   }
 
   // ---- Accumulators of the M-step ----
