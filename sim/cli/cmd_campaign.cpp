@@ -32,12 +32,6 @@ std::string quoted(const std::string& s) {
   return q + "'";
 }
 
-std::string self_executable() {
-  std::error_code ec;
-  const fs::path p = fs::read_symlink("/proc/self/exe", ec);
-  return ec ? std::string() : p.string();
-}
-
 std::string joined(const std::vector<std::string>& words) {
   std::string s;
   for (const std::string& w : words) s += " " + quoted(w);
@@ -151,7 +145,7 @@ int run(int argc, char** argv) {
   if (!args.get_int(self(), "jobs", 2, jobs)) return incontact::app::kExitUsage;
   if (jobs < 1 || jobs > 256) return usage_error(self(), "--jobs must be 1..256");
   const std::string out = args.get("out", "out/campaign-" + scene);
-  const std::string exe = self_executable();
+  const std::string exe = incontact::host::self_executable();
   if (exe.empty()) {
     std::fprintf(stderr, "incontact campaign: cannot find this executable (/proc/self/exe)\n");
     return 1;

@@ -12,12 +12,13 @@
 #include <vector>
 
 #include "incontact/app/args.hpp"
-#include "incontact/sim/demonstrator.hpp"
-#include "scene_options.hpp"
-#include "incontact/host/any_skill.hpp"
 #include "incontact/experiment/closed_loop.hpp"
 #include "incontact/experiment/fri_loop.hpp"
 #include "incontact/experiment/metrics.hpp"
+#include "incontact/host/any_skill.hpp"
+#include "incontact/host/process.hpp"
+#include "incontact/sim/demonstrator.hpp"
+#include "scene_options.hpp"
 
 extern const incontact::app::Command incontact_cmd_train;
 
@@ -166,12 +167,6 @@ struct Result {
   ex::FriOutcome fri;
   std::string fri_error;
 };
-
-std::string self_executable() {
-  std::error_code ec;
-  const fs::path p = fs::read_symlink("/proc/self/exe", ec);
-  return ec ? std::string() : p.string();
-}
 
 std::vector<std::string> demo_files(const std::string& dir) {
   std::vector<std::string> files;
@@ -414,7 +409,7 @@ int run(int argc, char** argv) {
     train_options.push_back(std::string("--") + option);
     train_options.push_back(args.get(option));
   }
-  const std::string cli = fri ? self_executable() : std::string();
+  const std::string cli = fri ? incontact::host::self_executable() : std::string();
   if (fri && cli.empty()) {
     std::fprintf(stderr, "incontact experiment: --fri: cannot find this executable (/proc/self/exe)\n");
     return 1;

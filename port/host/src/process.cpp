@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -47,6 +48,12 @@ bool try_wait(const Process& p, int& exit_code) {
   if (r == 0) return false;
   exit_code = r == p.pid ? exit_code_of(status) : -1;
   return true;
+}
+
+std::string self_executable() {
+  std::error_code ec;
+  const std::filesystem::path p = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string() : p.string();
 }
 
 std::string read_all(const std::string& path) {

@@ -22,6 +22,8 @@ int wait_for(const Process& p);
 // As wait_for if the child has ended; false while it runs.
 bool try_wait(const Process& p, int& exit_code);
 std::string read_all(const std::string& path);
+// This program's own executable (/proc/self/exe), "" if it cannot be read: to start itself again.
+std::string self_executable();
 // The key=value pairs of the lines starting with `prefix` (numbers; the last line wins).
 std::map<std::string, double> summary(const std::string& text, const std::string& prefix);
 
