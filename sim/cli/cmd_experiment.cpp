@@ -301,13 +301,12 @@ void write_report(const std::string& path, bool button, int states, int demos, i
       f << "- " << r.condition->name << " / " << r.variant->name << ": " << (r.success ? "pressed" : "not pressed")
         << ", " << press_cause(r) << "\n";
     }
-    f << "\nWhen the states are narrow, as with the learner's default covariance prior, the pose-only "
-         "belief (eq. 7) cannot stay in the press states while the arm rests on the cap: they lie "
-         "millimetres deeper, tens of standard deviations away, so the belief skips them or passes through "
-         "them in a few periods. The feed-forward stays below the click force, and a press, when there is "
-         "one, comes from the stiffness. With broader states the paper's mechanism appears, but the outcomes "
-         "depend on the prior's strength: docs/experiments.md, \"The covariance prior\" "
-         "(toolchain/report/prior-sweep.sh).\n\n";
+    f << "\nThe variant default is the library's: its belief sees measured touch and waits for it, and its "
+         "stiffness and feed-forward wait for measured contact (docs/method.md, \"Measured contact\"). The "
+         "paper-form variants (paper, commanded, occupancy, joint, bounded) see the pose only: the belief "
+         "enters or skips the press states on time, not on touch, so their presses, when there are any, come "
+         "from the setpoint or the stiffness, not from the press states' feed-forward (docs/experiments.md, "
+         "\"Ablation\"). One demonstration set is one sample: `incontact campaign` counts over many.\n\n";
   } else {
     f << "## The paper's expectation\n\n";
     for (const Result& r : results) {
