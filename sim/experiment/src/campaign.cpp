@@ -74,10 +74,18 @@ bool read_table(const std::string& path, long seed, double demo_peak, std::vecto
     r.seed = seed;
     r.condition = c[0];
     r.variant = c[1];
-    char* end = nullptr;
-    const double v[] = {std::strtod(c[2].c_str(), &end), std::strtod(c[3].c_str(), &end),
-                        std::strtod(c[4].c_str(), &end), std::strtod(c[7].c_str(), &end),
-                        std::strtod(c[8].c_str(), &end)};
+    double v[5];
+    const int fields[5] = {2, 3, 4, 7, 8};
+    for (int k = 0; k < 5; ++k) {
+      const std::string& cell = c[static_cast<std::size_t>(fields[k])];
+      char* end = nullptr;
+      v[k] = std::strtod(cell.c_str(), &end);
+      if (cell.empty() || *end != '\0') {
+        error = path + ":" + std::to_string(number) + ": field " + std::to_string(fields[k] + 1) + ": '" + cell +
+                "' is not a number";
+        return false;
+      }
+    }
     r.position = v[0], r.orientation = v[1], r.force = v[2], r.peak_push = v[3], r.extreme = v[4];
     r.success = c[5] == "1";
     r.completed = c[6] == "1";
