@@ -123,6 +123,71 @@ TEST(Gmr, BoundedOffsetsChangeNothingInsideAndStopGrowingOutside) {
   EXPECT_NEAR((far_free.force - p.force_mean.col(2)).norm(), term_at_radius * 50.0 / 3.0, 1e-6 * term_at_radius * 17);
 }
 
+// Touch evidence (docs/method.md, "Measured contact"): the push masks follow tau > 1/2; with
+// no measured touch the pose term is the full Mahalanobis distance (eq. 7), and with full touch
+// a state that surely pushes along an axis no longer sees the position along it.
+TEST(TouchEvidence, PushMasksFollowTheTouchExpectation) {
+  Random rng(9);
+  const Model<W3> m = test::random_model<W3>(rng, 30);
+  PreparedModel<W3> p;
+  ASSERT_TRUE(prepare(m, p).ok());
+  std::uint8_t any = 0;
+  for (int i = 0; i < W3::N; ++i) {
+    for (int k = 0; k < kPoseDim; ++k) {
+      const bool pushes = k < 3 && p.touch_expectation(k, i) > 0.5;
+      EXPECT_EQ(((p.touch_push_mask[i] >> k) & 1u) != 0, pushes) << i << " " << k;
+    }
+    any |= p.touch_push_mask[i];
+  }
+  EXPECT_EQ(p.pushed_axes, any);
+  EXPECT_NE(any, 0);  // the test needs a pushing state
+}
+
+TEST(TouchEvidence, WithoutTouchThePoseTermIsTheFullMahalanobisDistance) {
+  Random rng(9);
+  const Model<W3> m = test::random_model<W3>(rng, 30);
+  PreparedModel<W3> p;
+  ASSERT_TRUE(prepare(m, p).ok());
+  const double eps = 0.02;
+  for (int trial = 0; trial < 20; ++trial) {
+    const int s = trial % W3::N;
+    Vec<double, kPoseDim> pose = p.pose_mean.col(s);
+    for (int k = 0; k < 3; ++k) pose(k) += rng.normal() * 0.02;
+    const Vec<double, W3::N> touch = touch_log_likelihood(p, pose, Vec<double, 6>::Zero(), eps);
+    const PoseLikelihood<W3> plain = pose_likelihood(p, pose);
+    for (int i = 0; i < W3::N; ++i) {
+      double expected = plain.log_q(i);
+      for (int a = 0; a < 6; ++a) expected += std::log(eps + (1 - 2 * eps) * (1 - p.touch_expectation(a, i)));
+      EXPECT_NEAR(touch(i), expected, 1e-9 * (1 + std::fabs(expected))) << trial << " " << i;
+    }
+  }
+}
+
+TEST(TouchEvidence, FullTouchHidesThePositionAlongASurePush) {
+  using Lw = W3::Layout;
+  Random rng(9);
+  Model<W3> m = test::random_model<W3>(rng, 30);
+  const int i = 1;  // pushes down hard (tau_z = 1), no force along x and y
+  m.mean(Lw::force + 0, i) = 0;
+  m.mean(Lw::force + 1, i) = 0;
+  m.mean(Lw::force + 2, i) = -100;
+  PreparedModel<W3> p;
+  ASSERT_TRUE(prepare(m, p).ok());
+  ASSERT_EQ(p.touch_push_mask[i], 4u);
+  ASSERT_EQ(p.touch_expectation(2, i), 1.0);
+  const Vec<double, kPoseDim> at = p.pose_mean.col(i);
+  Vec<double, kPoseDim> along = at, across = at;
+  along(2) += 0.05;
+  across(0) += 0.05;
+  const Vec<double, 6> g = Vec<double, 6>::Ones();
+  const double base = touch_log_likelihood(p, at, g, 0.02)(i);
+  EXPECT_NEAR(touch_log_likelihood(p, along, g, 0.02)(i), base, 1e-9 * (1 + std::fabs(base)));
+  EXPECT_LT(touch_log_likelihood(p, across, g, 0.02)(i), base - 1.0);
+  // without measured touch the position along the push counts again
+  const Vec<double, 6> none = Vec<double, 6>::Zero();
+  EXPECT_LT(touch_log_likelihood(p, along, none, 0.02)(i), touch_log_likelihood(p, at, none, 0.02)(i) - 1.0);
+}
+
 TEST(PoseIntegration, ConstantRotationMatchesTheClosedForm) {
   // qdot = 1/2 omega (x) q for a constant omega: after n steps q = exp(n tau omega / 2) (x) q0.
   const Vec<double, 3> omega(0.3, -0.2, 0.5);

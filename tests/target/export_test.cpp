@@ -163,7 +163,11 @@ TEST(TargetExport, FilledPreparedModelEqualsPrepareOfTheFile) {
   for (int i = 0; i < Spec::N; ++i) {
     EXPECT_TRUE((flash->pose_cholesky[i].array() == prepared->pose_cholesky[i].array()).all()) << i;
     EXPECT_TRUE((flash->joint_gain_force[i].array() == prepared->joint_gain_force[i].array()).all()) << i;
+    EXPECT_TRUE((flash->touch_pose_cholesky[i].array() == prepared->touch_pose_cholesky[i].array()).all()) << i;
+    EXPECT_EQ(flash->touch_push_mask[i], prepared->touch_push_mask[i]) << i;
   }
+  EXPECT_EQ(flash->pushed_axes, prepared->pushed_axes);
+  EXPECT_TRUE((flash->touch_expectation.array() == prepared->touch_expectation.array()).all());
   EXPECT_TRUE((flash->hemisphere.array() == prepared->hemisphere.array()).all());
 }
 

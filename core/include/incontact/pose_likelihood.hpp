@@ -42,17 +42,18 @@ Vec<typename Spec::Scalar, Spec::N> touch_log_likelihood(const PreparedModel<Spe
   using Scalar = typename Spec::Scalar;
   Vec<Scalar, Spec::N> log_q;
   for (int i = 0; i < Spec::N; ++i) {
+    const std::uint8_t mask = p.touch_push_mask[i];
     int order[kPoseDim];
-    touch_pose_order(p, i, order);
-    const auto& l = p.touch_pose_cholesky[i];  // inverse diagonal
+    touch_pose_order(mask, order);
+    const auto& l = p.touch_pose_cholesky[i];  // packed, inverse diagonal
     Scalar y[kPoseDim];
     Scalar m2 = Scalar(0);
     for (int r = 0; r < kPoseDim; ++r) {
       const int k = order[r];
       Scalar v = pose(k) - p.pose_mean(k, i);
-      for (int c = 0; c < r; ++c) v -= l(r, c) * y[c];
-      y[r] = v * l(r, r);
-      const Scalar w = pushes_along(p, k, i) ? Scalar(1) - p.touch_expectation(k, i) * g(k) : Scalar(1);
+      for (int c = 0; c < r; ++c) v -= l(packed_index(r, c)) * y[c];
+      y[r] = v * l(packed_index(r, r));
+      const Scalar w = ((mask >> k) & 1u) ? Scalar(1) - p.touch_expectation(k, i) * g(k) : Scalar(1);
       m2 += w * y[r] * y[r];
     }
     Scalar touch = Scalar(0);

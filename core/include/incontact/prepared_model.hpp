@@ -59,18 +59,17 @@ struct PreparedModel {
   // Contact evidence (docs/method.md, "Measured contact"). touch_scale: per force axis the
   // force spread of the quietest state (free space: sensor noise and drift). tau (touch
   // expectation): each state's mean force through touch_function. Onset: tau of the state times
-  // 1 - tau of the state it is mostly entered from. touch_pose_cholesky: the pose marginal with
-  // the axes the state pushes along (pushes_along) ordered last (touch_pose_order).
+  // 1 - tau of the state it is mostly entered from. touch_push_mask: bit k set where state i
+  // pushes along pose axis k (pushes_along); pushed_axes: their union over the states.
+  // touch_pose_cholesky: the pose marginal's factor with the pushed axes ordered last
+  // (touch_pose_order), packed lower triangle (packed_index), its diagonal inverted.
   Vec<Scalar, F> touch_scale;
   Mat<Scalar, F, N> touch_expectation;
   Mat<Scalar, F, N> touch_onset;
-  std::array<Mat<Scalar, kPoseDim, kPoseDim>, N> touch_pose_cholesky;
-  // Whether any state pushes along force axis a (touch expectation > 1/2).
-  bool pushed_axis(int a) const {
-    for (int i = 0; i < N; ++i)
-      if (touch_expectation(a, i) > Scalar(0.5)) return true;
-    return false;
-  }
+  std::array<Vec<Scalar, kPackedPoseDim>, N> touch_pose_cholesky;
+  std::array<std::uint8_t, N> touch_push_mask;
+  std::uint8_t pushed_axes = 0;
+  bool pushed_axis(int a) const { return (pushed_axes >> a) & 1u; }
   Vec<Scalar, 6> stiffness_min;
   Vec<Scalar, 6> stiffness_max;
   Vec<Scalar, 6> damping;
@@ -85,21 +84,21 @@ Scalar touch_function(Scalar scale, Scalar abs_force) {
   return u * u * (Scalar(3) - Scalar(2) * u);
 }
 
-// Whether state i pushes along pose axis k (a position axis with a touch expectation > 1/2).
-template <class Spec>
-bool pushes_along(const PreparedModel<Spec>& p, int k, int i) {
-  return k < 3 && k < Spec::ForceDim && p.touch_expectation(k, i) > typename Spec::Scalar(0.5);
+// Whether a state with touch expectations tau pushes along pose axis k (a position axis with a
+// touch expectation > 1/2).
+template <typename Scalar, int F>
+bool pushes_along(const Vec<Scalar, F>& tau, int k) {
+  return k < 3 && k < F && tau(k) > Scalar(0.5);
 }
 
-// The pose axes of state i with those it pushes along last.
-template <class Spec>
-void touch_pose_order(const PreparedModel<Spec>& p, int i, int (&order)[kPoseDim]) {
+// The pose axes with those in push_mask (bit k: axis k) last.
+inline void touch_pose_order(std::uint8_t push_mask, int (&order)[kPoseDim]) {
   int n = 0;
   for (int k = 0; k < kPoseDim; ++k) {
-    if (!pushes_along(p, k, i)) order[n++] = k;
+    if (!((push_mask >> k) & 1u)) order[n++] = k;
   }
   for (int k = 0; k < kPoseDim; ++k) {
-    if (pushes_along(p, k, i)) order[n++] = k;
+    if ((push_mask >> k) & 1u) order[n++] = k;
   }
 }
 
@@ -201,15 +200,24 @@ void prepare_touch(const Model<Spec>& m, PreparedModel<Spec>& p) {
       const Scalar before = from >= 0 ? p.touch_expectation(a, from) : Scalar(0);
       p.touch_onset(a, i) = p.touch_expectation(a, i) * (Scalar(1) - before);
     }
+    std::uint8_t mask = 0;
+    for (int k = 0; k < kPoseDim; ++k) {
+      if (pushes_along<Scalar, F>(p.touch_expectation.col(i), k)) mask |= std::uint8_t(1u << k);
+    }
+    p.touch_push_mask[i] = mask;
+    p.pushed_axes |= mask;
     int order[kPoseDim];
-    touch_pose_order(p, i, order);
+    touch_pose_order(mask, order);
     Mat<Scalar, kPoseDim, kPoseDim> s, l;
     for (int r = 0; r < kPoseDim; ++r) {
       for (int c = 0; c < kPoseDim; ++c) s(r, c) = m.covariance[i](pose_index<F>(order[r]), pose_index<F>(order[c]));
     }
     // A permutation of a positive-definite marginal (checked by prepare) stays positive definite.
     cholesky_lower<Scalar, kPoseDim>(s, l);
-    p.touch_pose_cholesky[i] = inverse_diagonal_cholesky<Scalar, kPoseDim>(l);
+    for (int r = 0; r < kPoseDim; ++r) {
+      for (int c = 0; c < r; ++c) p.touch_pose_cholesky[i](packed_index(r, c)) = l(r, c);
+      p.touch_pose_cholesky[i](packed_index(r, r)) = Scalar(1) / l(r, r);
+    }
   }
 }
 

@@ -39,6 +39,10 @@ template <typename Scalar, int Rows, int Cols>
 using Mat = Eigen::Matrix<Scalar, Rows, Cols>;
 
 inline constexpr int kPoseDim = 7;  // [x; q], the marginal the belief uses (eq. 7)
+inline constexpr int kPackedPoseDim = kPoseDim * (kPoseDim + 1) / 2;  // its lower triangle
+
+// Entry (r, c), c <= r, of a lower triangle stored row by row.
+constexpr int packed_index(int r, int c) { return r * (r + 1) / 2 + c; }
 
 // A measured or commanded Cartesian pose, base frame. Quaternion w first (docs/method.md).
 template <typename Scalar>

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <memory>
@@ -45,6 +46,17 @@ class HeaderWriter {
   void integer(const char* name, int v) {
     data_ << "inline constexpr int " << name << " = " << v << ";\n";
     fill_ << "  p." << name << " = " << name << ";\n";
+  }
+  void mask(const char* name, std::uint8_t v) {
+    data_ << "inline constexpr std::uint8_t " << name << " = " << int(v) << ";\n";
+    fill_ << "  p." << name << " = " << name << ";\n";
+  }
+  template <std::size_t K>
+  void masks(const char* name, const std::array<std::uint8_t, K>& a) {
+    data_ << "inline constexpr std::uint8_t " << name << "[" << K << "] = {";
+    for (std::size_t i = 0; i < K; ++i) data_ << (i == 0 ? "" : ", ") << int(a[i]);
+    data_ << "};\n";
+    fill_ << "  for (int i = 0; i < " << K << "; ++i) p." << name << "[i] = " << name << "[i];\n";
   }
   // rows x cols leading block of m (rows may be fewer than m's: the duration table).
   template <class M>
@@ -114,6 +126,8 @@ void write_members(const PreparedModel<Spec>& p, int capacity, Writer& w) {
   w.matrix("touch_expectation", p.touch_expectation);
   w.matrix("touch_onset", p.touch_onset);
   w.matrices("touch_pose_cholesky", p.touch_pose_cholesky);
+  w.masks("touch_push_mask", p.touch_push_mask);
+  w.mask("pushed_axes", p.pushed_axes);
   w.matrix("stiffness_min", p.stiffness_min);
   w.matrix("stiffness_max", p.stiffness_max);
   w.matrix("damping", p.damping);
