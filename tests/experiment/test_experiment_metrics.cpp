@@ -1,9 +1,11 @@
-// The reproduction errors of docs/experiments.md on constructed traces with known answers.
+// The reproduction errors of docs/experiments.md and the scoring of a run, on constructed traces
+// with known answers.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "incontact/experiment/metrics.hpp"
+#include "incontact/experiment/paper_experiment.hpp"
 
 namespace ex = incontact::experiment;
 using incontact::sim::Vec3;
@@ -63,4 +65,45 @@ TEST(ExperimentMetrics, ReadsDemonstrationFiles) {
       << error;
   EXPECT_EQ(demo.size(), 960u);  // 961 lines with the header
   EXPECT_FALSE(ex::read_demo("/nonexistent.csv", demo, error));
+}
+
+// Scoring of one run (paper_experiment.hpp) on constructed traces.
+TEST(ExperimentScore, ButtonSucceedsOnAClickAndMeasuresThePress) {
+  std::vector<ex::TraceRow> rows(10);
+  for (int k = 0; k < 10; ++k) {
+    rows[k].measured_wrench[2] = k >= 4 && k < 7 ? -12.0 : -0.5;  // 3 periods on the cap
+    rows[k].command.wrench[2] = -8.0 - k;
+    rows[k].command.stiffness[2] = 1000.0 - 100.0 * k;
+    rows[k].scene.button_travel = k == 5 ? 0.004 : 0.0;
+  }
+  ex::Result unclicked;
+  ex::score_run(rows, true, 0.01, unclicked);
+  EXPECT_FALSE(unclicked.success);
+  EXPECT_DOUBLE_EQ(unclicked.peak_push, 12.0);
+  EXPECT_DOUBLE_EQ(unclicked.extreme, 4.0);  // mm
+  EXPECT_NEAR(unclicked.contact_time, 0.03, 1e-12);
+  EXPECT_DOUBLE_EQ(unclicked.feedforward_push, 14.0);   // the largest downward f* while on the cap (k = 6)
+  EXPECT_DOUBLE_EQ(unclicked.contact_stiffness, 400.0);  // the lowest k_z then
+  rows[6].scene.click_count = 1;
+  ex::Result clicked;
+  ex::score_run(rows, true, 0.01, clicked);
+  EXPECT_TRUE(clicked.success);
+}
+
+TEST(ExperimentScore, HandleSucceedsOnlyWhenTheLeverIsLetBack) {
+  std::vector<ex::TraceRow> rows(5);
+  for (int k = 0; k < 5; ++k) {
+    rows[k].scene.lever_angle = k == 2 ? 40 * kPi / 180 : 0.0;
+    rows[k].scene.reached_stop = k >= 2;
+    rows[k].measured_wrench.head<3>() = Vec3(3, 4, 0) * (k == 2 ? 2.0 : 1.0);
+  }
+  ex::Result back;
+  ex::score_run(rows, false, 0.01, back);
+  EXPECT_TRUE(back.success);
+  EXPECT_DOUBLE_EQ(back.peak_push, 10.0);
+  EXPECT_NEAR(back.extreme, 40.0, 1e-12);  // deg
+  rows.back().scene.lever_angle = 5 * kPi / 180;  // held down at the end
+  ex::Result held;
+  ex::score_run(rows, false, 0.01, held);
+  EXPECT_FALSE(held.success);
 }

@@ -1,0 +1,80 @@
+// The paper's experiments (Tables I-II): the conditions of each scene, the skill variants run
+// under them (the defaults, the paper's form, the steps between and the ablation), the scoring
+// of one closed-loop run, and its table.csv and REPORT.md (incontact experiment;
+// docs/experiments.md).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "incontact/experiment/closed_loop.hpp"
+#include "incontact/experiment/fri_loop.hpp"
+#include "incontact/experiment/metrics.hpp"
+#include "incontact/skill_controller.hpp"
+
+namespace incontact::experiment {
+
+struct Condition {
+  const char* name;
+  const char* what;
+  Feed feed;
+  double z_offset;
+  // The paper's result (Tables I and II; method.md, last section).
+  double paper_position, paper_orientation, paper_force;
+  const char* paper_outcome;
+};
+
+// The button's conditions 1, 2, 3, 4a, 4b or the handle's one.
+struct Conditions {
+  const Condition* data;
+  int count;
+};
+Conditions experiment_conditions(bool button);
+
+// A skill configuration the experiment runs: the defaults, the paper's form and the steps
+// between them, and (by name, --variants) the defaults with one lever undone: the ablation.
+struct Variant {
+  const char* name;
+  const char* what;
+  SkillOptions (*options)();
+  bool in_table;  // run unless --variants names others
+};
+
+// The variants a comma-separated list names (empty: those of the table), in the table's order.
+bool select_variants(const std::string& list, std::vector<const Variant*>& out, std::string& error);
+
+struct Result {
+  const Condition* condition = nullptr;
+  const Variant* variant = nullptr;
+  Errors errors;
+  bool success = false;
+  bool completed = false;
+  std::string error;
+  double peak_push = 0;     // N, max of -fz (button) or |f| (handle)
+  double extreme = 0;       // button: max travel (mm); handle: max lever angle (deg)
+  int lost_track_ticks = 0;
+  // Button: what the press was made of, over the periods in which the tool pushed on the cap.
+  double contact_time = 0;        // s with a push above 1 N
+  double feedforward_push = 0;    // N, the largest downward feed-forward force sent then
+  double contact_stiffness = -1;  // N/m, the lowest z stiffness sent then (-1: no contact)
+  std::string trace;
+  // The same run through the FRI path (--fri): robot process, remote side over UDP.
+  bool fri_run = false;
+  bool fri_completed = false, fri_success = false;
+  Errors fri_errors;
+  FriOutcome fri;
+  std::string fri_error;
+};
+
+// Scores a run of the scene from its trace: success (button: a click; handle: the stop reached
+// and the lever let back), peak push, travel or angle, lost-track ticks and, for the button,
+// what the press was made of. period: the skill's, s.
+void score_run(const std::vector<TraceRow>& rows, bool button, double period, Result& r);
+
+void write_table_csv(const std::string& path, const std::vector<Result>& results);
+
+// REPORT.md: one table per variant run, the paper's expectations, the FRI path's runs, figures.
+void write_report(const std::string& path, bool button, int states, int demos, int ticks, double period,
+                  const std::vector<Result>& results, bool plots, int fri_period_ms, const std::string& training);
+
+}  // namespace incontact::experiment

@@ -1,0 +1,304 @@
+#include "incontact/experiment/paper_experiment.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include "incontact/sim/scene.hpp"
+
+namespace incontact::experiment {
+namespace {
+
+const Condition kButton[] = {
+    {"1", "pose only, constant k", Feed::pose_only, 0.0, 0.015, 0.543, 10.769, "not pressed"},
+    {"2", "pose + force, constant k", Feed::pose_force, 0.0, 0.015, 0.555, 8.301, "not pressed"},
+    {"3", "pose + force + stiffness (eq. 20)", Feed::full, 0.0, 0.015, 0.613, 4.737, "pressed"},
+    {"4a", "as 3, button 2 cm lower", Feed::full, -0.02, 0.021, 0.534, 5.316, "pressed"},
+    {"4b", "as 3, button 2 cm higher", Feed::full, 0.02, 0.016, 0.547, 4.483, "pressed"},
+};
+const Condition kHandle[] = {
+    {"handle", "pose + force + stiffness (eq. 20)", Feed::full, 0.0, 0.023, 2.874, 6.547, "reached the stop"},
+};
+
+SkillOptions paper_with(PositionIntegration integration, incontact::BeliefKind belief,
+                        incontact::Conditioning conditioning, double radius) {
+  SkillOptions o = incontact::paper_options();
+  o.position_integration = integration;
+  o.belief = belief;
+  o.conditioning = conditioning;
+  o.conditioning_radius = radius;
+  return o;
+}
+
+const Variant kVariants[] = {
+    {"default", "the library's defaults: contact evidence from the F/T sensor, x* from x*, occupancy belief, "
+                "bounded GMR, physical covariance floors (docs/method.md)",
+     [] { return SkillOptions{}; }, true},
+    {"paper", "segment-end belief (eq. 8), separate conditioning (eq. 11), x* from the measured x (eq. 12 as pinned)",
+     [] { return incontact::paper_options(); }, true},
+    {"commanded", "as paper, but x* integrated from the last commanded x* (as eq. 13 does for q*)",
+     [] { return paper_with(PositionIntegration::commanded, incontact::BeliefKind::segment_end, incontact::Conditioning::separate, 0); },
+     true},
+    {"occupancy", "occupancy belief, separate conditioning, x* from x*",
+     [] { return paper_with(PositionIntegration::commanded, incontact::BeliefKind::occupancy, incontact::Conditioning::separate, 0); },
+     true},
+    {"joint", "segment-end belief, joint conditioning on [x; q], x* from x*",
+     [] { return paper_with(PositionIntegration::commanded, incontact::BeliefKind::segment_end, incontact::Conditioning::joint, 0); },
+     true},
+    {"bounded", "as commanded, with the conditioning offsets of eq. 9-11 bounded to 3 standard deviations of the "
+                "states' support",
+     [] { return paper_with(PositionIntegration::commanded, incontact::BeliefKind::segment_end, incontact::Conditioning::separate, 3); },
+     true},
+    {"no-touch-evidence", "default, but the pose-only belief (touch_evidence 0)",
+     [] { SkillOptions o; o.touch_evidence = 0; return o; }, false},
+    {"no-tempering", "default, but log Q untempered (evidence_weight 1)",
+     [] { SkillOptions o; o.evidence_weight = 1; return o; }, false},
+    {"no-measured-contact", "default, but stiffness and f* from the belief alone (measured_contact off)",
+     [] { SkillOptions o; o.measured_contact = false; return o; }, false},
+    {"no-clock", "default, but the press states' durations count down while held (contact_clock off)",
+     [] { SkillOptions o; o.contact_clock = false; return o; }, false},
+    {"no-hold", "default, but x* advances into a measured contact (hold_contact_axes off)",
+     [] { SkillOptions o; o.hold_contact_axes = false; return o; }, false},
+    {"no-mask", "default, but GMR conditions on the pushed axis (mask_pushed_axes off)",
+     [] { SkillOptions o; o.mask_pushed_axes = false; return o; }, false},
+    {"no-damping", "default, but no damping injection (contact_damping_mass 0)",
+     [] { SkillOptions o; o.contact_damping_mass = 0; return o; }, false},
+    {"measured-x", "default, but x* from the measured x (eq. 12 as pinned)",
+     [] { SkillOptions o; o.position_integration = PositionIntegration::measured; return o; }, false},
+    {"segment-end", "default, but the segment-end belief (eq. 8)",
+     [] { SkillOptions o; o.belief = incontact::BeliefKind::segment_end; return o; }, false},
+    {"unbounded", "default, but GMR offsets unbounded (conditioning_radius 0)",
+     [] { SkillOptions o; o.conditioning_radius = 0; return o; }, false},
+};
+constexpr double kLetBack = 2.0 * 3.14159265358979323846 / 180;  // rad: the lever is back
+constexpr double kTouch = 1.0;  // N: the tool pushes on the button's cap
+
+// One line on what a button run's press was made of: whether the tool reached the cap, and
+// how the feed-forward force and the stiffness compare with the button's preload and click.
+std::string press_cause(const Result& r) {
+  const sim::ButtonParams b = sim::SceneConfig::button_scene(r.condition->z_offset).button;
+  const double click_force = b.preload + b.stiffness * b.click_travel;
+  char line[512];
+  if (r.contact_time <= 0) {
+    std::snprintf(line, sizeof line, "the tool never pushed on the cap (peak push %.1f N)", r.peak_push);
+  } else {
+    std::snprintf(line, sizeof line,
+                  "%.2f s on the cap; the feed-forward pushed at most %.1f N (the cap moves past %.0f N, clicks at "
+                  "%.0f N) at stiffness down to %.0f N/m; peak push %.1f N, travel %.2f mm",
+                  r.contact_time, r.feedforward_push, b.preload, click_force, r.contact_stiffness, r.peak_push,
+                  r.extreme);
+  }
+  return line;
+}
+
+const char* yes_no(bool b) { return b ? "yes" : "no"; }
+
+}  // namespace
+
+Conditions experiment_conditions(bool button) {
+  return button ? Conditions{kButton, 5} : Conditions{kHandle, 1};
+}
+
+bool select_variants(const std::string& list, std::vector<const Variant*>& out, std::string& error) {
+  out.clear();
+  if (list.empty()) {
+    for (const Variant& v : kVariants)
+      if (v.in_table) out.push_back(&v);
+    return true;
+  }
+  std::string rest = list + ",";
+  for (std::size_t at = 0; at < rest.size();) {
+    const std::size_t comma = rest.find(',', at);
+    const std::string word = rest.substr(at, comma - at);
+    at = comma + 1;
+    const Variant* found = nullptr;
+    for (const Variant& v : kVariants)
+      if (word == v.name) found = &v;
+    if (found == nullptr) {
+      error = "--variants: no variant '" + word + "' (";
+      for (const Variant& v : kVariants) error += std::string(v.name) + " ";
+      error.back() = ')';
+      return false;
+    }
+    out.push_back(found);
+  }
+  return true;
+}
+
+void score_run(const std::vector<TraceRow>& rows, bool button, double period, Result& r) {
+  for (const TraceRow& row : rows) {
+    if (button) {
+      r.success = r.success || row.scene.click_count > 0;
+      r.peak_push = std::max(r.peak_push, -row.measured_wrench[2]);
+      r.extreme = std::max(r.extreme, row.scene.button_travel * 1e3);
+      if (-row.measured_wrench[2] > kTouch) {
+        r.contact_time += period;
+        r.feedforward_push = std::max(r.feedforward_push, -row.command.wrench[2]);
+        const double k = row.command.stiffness[2];
+        r.contact_stiffness = r.contact_stiffness < 0 ? k : std::min(r.contact_stiffness, k);
+      }
+    } else {
+      r.success = r.success || row.scene.reached_stop;
+      r.peak_push = std::max(r.peak_push, row.measured_wrench.head<3>().norm());
+      r.extreme = std::max(r.extreme, row.scene.lever_angle * 180.0 / 3.14159265358979323846);
+    }
+    if (row.status & step_status::lost_track) ++r.lost_track_ticks;
+  }
+  // The handle succeeds as its demonstrations do: the stop reached and the lever let back (2 deg).
+  if (!button && !rows.empty()) r.success = r.success && rows.back().scene.lever_angle < kLetBack;
+}
+
+void write_table_csv(const std::string& path, const std::vector<Result>& results) {
+  std::ofstream f(path);
+  f << "condition,variant,position_m,orientation_deg,force_n,success,completed,peak_push_n,extreme,lost_track_ticks,"
+       "paper_position_m,paper_orientation_deg,paper_force_n\n";
+  char line[512];
+  for (const Result& r : results) {
+    std::snprintf(line, sizeof line, "%s,%s,%.17g,%.17g,%.17g,%d,%d,%.17g,%.17g,%d,%g,%g,%g\n", r.condition->name,
+                  r.variant->name, r.errors.position, r.errors.orientation, r.errors.force, r.success ? 1 : 0,
+                  r.completed ? 1 : 0, r.peak_push, r.extreme, r.lost_track_ticks, r.condition->paper_position,
+                  r.condition->paper_orientation, r.condition->paper_force);
+    f << line;
+  }
+}
+
+void write_report(const std::string& path, bool button, int states, int demos, int ticks, double period,
+                  const std::vector<Result>& results, bool plots, int fri_period_ms, const std::string& training) {
+  std::ofstream f(path);
+  char line[1024];
+  f << "# " << (button ? "Button" : "Handle") << " experiment (simulation)\n\n";
+  f << "Generated by `incontact experiment " << (button ? "button" : "handle") << "`: " << demos
+    << " demonstrations, " << states << " states, closed loop in lockstep (skill at "
+    << static_cast<int>(std::lround(1.0 / period)) << " Hz, physics at 1 kHz) for " << ticks
+    << " command periods. " << training << " Method, definitions and discussion: docs/experiments.md.\n\n";
+  f << "RMSE: per demonstration over the common length (min of the two lengths, samples paired by "
+       "time index from the start, no alignment), measured pose (forward kinematics) and F/T force "
+       "against the demonstration; Euclidean norm over x y z (m), rotation angle 2 acos|<q, q_d>| (deg), "
+       "norm over fx fy fz (N); then averaged over the demonstrations.\n\n";
+  f << "Success: " << (button ? "the button clicked (travel past 2.5 mm) at least once." :
+                                "the lever reached its 40 deg stop at least once.") << "\n\n";
+  for (const Variant& v : kVariants) {
+    bool ran = false;
+    for (const Result& r : results) ran = ran || r.variant == &v;
+    if (!ran) continue;
+    f << "## Variant `" << v.name << "`: " << v.what << "\n\n";
+    f << "| condition | what is sent | position (m) | orientation (deg) | force (N) | " << (button ? "pressed" : "stop")
+      << " | peak push (N) | " << (button ? "max travel (mm)" : "max angle (deg)")
+      << " | paper: position / orientation / force | paper outcome |\n";
+    f << "|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const Result& r : results) {
+      if (r.variant != &v) continue;
+      std::snprintf(line, sizeof line, "| %s | %s | %.4f | %.3f | %.3f | %s%s | %.1f | %.2f | %.3f / %.3f / %.3f | %s |\n",
+                    r.condition->name, r.condition->what, r.errors.position, r.errors.orientation, r.errors.force,
+                    yes_no(r.success), r.completed ? "" : " (stopped: see below)", r.peak_push, r.extreme,
+                    r.condition->paper_position, r.condition->paper_orientation, r.condition->paper_force,
+                    r.condition->paper_outcome);
+      f << line;
+    }
+    f << "\n";
+  }
+  bool any_error = false;
+  for (const Result& r : results) {
+    if (r.completed) continue;
+    if (!any_error) f << "## Runs that stopped early\n\n";
+    any_error = true;
+    f << "- " << r.condition->name << " / " << r.variant->name << ": " << r.error << "\n";
+  }
+  if (any_error) f << "\n";
+  if (button) {
+    auto find = [&](const char* c, const char* v) -> const Result* {
+      for (const Result& r : results)
+        if (std::string(r.condition->name) == c && std::string(r.variant->name) == v) return &r;
+      return nullptr;
+    };
+    for (const char* variant : {"default", "paper", "commanded", "bounded"}) {
+      const Result* r1 = find("1", variant);
+      const Result* r2 = find("2", variant);
+      const Result* r3 = find("3", variant);
+      const Result* r4a = find("4a", variant);
+      const Result* r4b = find("4b", variant);
+      if (!r1 || !r2 || !r3 || !r4a || !r4b) continue;
+      f << "## The paper's expectations (variant `" << variant << "`)\n\n";
+      f << "- conditions 1 and 2 do not press the button: " << (!r1->success && !r2->success ? "holds" : "DOES NOT HOLD")
+        << " (1: " << yes_no(r1->success) << ", 2: " << yes_no(r2->success) << ")\n";
+      f << "- conditions 3, 4a and 4b press it: "
+        << (r3->success && r4a->success && r4b->success ? "holds" : "DOES NOT HOLD") << " (3: " << yes_no(r3->success)
+        << ", 4a: " << yes_no(r4a->success) << ", 4b: " << yes_no(r4b->success) << ")\n";
+      const bool order = r3->errors.force < r2->errors.force && r2->errors.force < r1->errors.force;
+      std::snprintf(line, sizeof line, "- force RMSE 3 < 2 < 1: %s (%.3f, %.3f, %.3f N)\n",
+                    order ? "holds" : "DOES NOT HOLD", r3->errors.force, r2->errors.force, r1->errors.force);
+      f << line << "\n";
+    }
+    f << "## Why the outcomes differ from the paper\n\n"
+         "In the paper the skill presses by its feed-forward force: on the cap the stiffness falls (eq. 20) "
+         "and the belief moves on through the press states by their durations, whose f* pushes the cap "
+         "down. Every run whose outcome differs from the paper's, and what its press was made of:\n\n";
+    for (const Result& r : results) {
+      const bool paper_pressed = std::string(r.condition->paper_outcome) == "pressed";
+      if (r.success == paper_pressed) continue;
+      f << "- " << r.condition->name << " / " << r.variant->name << ": " << (r.success ? "pressed" : "not pressed")
+        << ", " << press_cause(r) << "\n";
+    }
+    f << "\nThe variant default is the library's: its belief sees measured touch and waits for it, and its "
+         "stiffness and feed-forward wait for measured contact (docs/method.md, \"Measured contact\"). The "
+         "paper-form variants (paper, commanded, occupancy, joint, bounded) see the pose only: the belief "
+         "enters or skips the press states on time, not on touch, so their presses, when there are any, come "
+         "from the setpoint or the stiffness, not from the press states' feed-forward (docs/experiments.md, "
+         "\"Ablation\"). One demonstration set is one sample: `incontact campaign` counts over many.\n\n";
+  } else {
+    f << "## The paper's expectation\n\n";
+    for (const Result& r : results) {
+      f << "- the lever reaches its stop (variant `" << r.variant->name << "`): " << (r.success ? "holds" : "DOES NOT HOLD")
+        << "\n";
+    }
+    f << "\n";
+  }
+  bool any_fri = false;
+  for (const Result& r : results) any_fri = any_fri || r.fri_run;
+  if (any_fri) {
+    f << "## The FRI path (real time, two processes over loopback UDP)\n\n";
+    f << "Each run again with `incontact robot` as its own process and this one as the remote side "
+         "(port::Session, port::SkillRate, the same limits), friOpen(" << fri_period_ms << " ms). RMSE from the "
+         "measurement datagrams (float on the wire), one row per skill step.\n\n";
+    f << "| condition | variant | lockstep: " << (button ? "pressed" : "stop") << " | FRI: " << (button ? "pressed" : "stop")
+      << " | same outcome | FRI position (m) | FRI orientation (deg) | FRI force (N) | FRI " << (button ? "max travel (mm)" : "max angle (deg)")
+      << " | link losses |\n";
+    f << "|---|---|---|---|---|---|---|---|---|---|\n";
+    int same = 0, runs = 0;
+    for (const Result& r : results) {
+      if (!r.fri_run) continue;
+      ++runs;
+      same += r.fri_success == r.success ? 1 : 0;
+      std::snprintf(line, sizeof line, "| %s | %s | %s | %s%s | %s | %.4f | %.3f | %.3f | %.2f | %u |\n", r.condition->name,
+                    r.variant->name, yes_no(r.success), yes_no(r.fri_success), r.fri_completed ? "" : " (stopped: see below)",
+                    yes_no(r.fri_success == r.success), r.fri_errors.position, r.fri_errors.orientation, r.fri_errors.force,
+                    button ? r.fri.max_travel * 1e3 : r.fri.max_lever_angle * 180.0 / 3.14159265358979323846,
+                    r.fri.link_losses);
+      f << line;
+    }
+    f << "\nSame task outcome in " << same << " of " << runs << " runs.\n\n";
+    for (const Result& r : results) {
+      if (r.fri_run && !r.fri_completed) f << "- FRI " << r.condition->name << " / " << r.variant->name << ": " << r.fri_error << "\n";
+    }
+  }
+  if (plots) {
+    f << "## Figures\n\n";
+    if (button) {
+      f << "Figures of the variant `commanded` (the paper variant never reaches the button).\n\n";
+      f << "- Fig. 3 style, |force| mixture and P(C|F) per axis: ![](fig3_contact_model.png)\n";
+      f << "- Fig. 4-5 style, pose and force of condition 3 against the demonstrations and the commanded profile: "
+           "![](fig45_reproduction.png)\n";
+      f << "- Fig. 6 style, stiffness against the belief (condition 3): ![](fig6_stiffness.png)\n";
+      f << "- Fig. 7 style, tool-z force under conditions 1-3: ![](fig7_conditions.png)\n";
+      f << "- Fig. 8 style, tool-z force under 4a/4b: ![](fig8_displaced.png)\n";
+    } else {
+      f << "- Fig. 3 style, |force| mixture and P(C|F) per axis: ![](fig3_contact_model.png)\n";
+      f << "- Fig. 4-5 style, pose and force against the demonstrations and the commanded profile: "
+           "![](fig45_reproduction.png)\n";
+      f << "- Fig. 6 style, stiffness against the belief: ![](fig6_stiffness.png)\n";
+    }
+  }
+}
+
+}  // namespace incontact::experiment
