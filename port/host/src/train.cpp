@@ -1,7 +1,6 @@
 #include "incontact/host/train.hpp"
 
 #include <algorithm>
-#include <cstdarg>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -9,6 +8,7 @@
 #include <sstream>
 #include <utility>
 
+#include "incontact/host/format.hpp"
 #include "incontact/host/model_io.hpp"
 #include "incontact/learn/demo_csv.hpp"
 #include "train_model_file.hpp"
@@ -16,16 +16,6 @@
 namespace incontact::host {
 
 namespace {
-
-std::string format(const char* f, ...) __attribute__((format(printf, 1, 2)));
-std::string format(const char* f, ...) {
-  char line[256];
-  va_list values;
-  va_start(values, f);
-  std::vsnprintf(line, sizeof line, f, values);
-  va_end(values);
-  return line;
-}
 
 void log_iteration(void* context, const learn::IterationReport& r) {
   const TrainRequest& rq = *static_cast<const TrainRequest*>(context);

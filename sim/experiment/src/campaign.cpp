@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdarg>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +10,7 @@
 #include <sstream>
 
 #include "incontact/host/csv.hpp"
+#include "incontact/host/format.hpp"
 
 namespace incontact::experiment {
 
@@ -103,16 +103,6 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-std::string fmt(const char* f, ...) __attribute__((format(printf, 1, 2)));
-std::string fmt(const char* f, ...) {
-  char buf[512];
-  va_list a;
-  va_start(a, f);
-  std::vsnprintf(buf, sizeof buf, f, a);
-  va_end(a);
-  return buf;
-}
-
 // Rows of one variant, and the names in order of first appearance.
 std::vector<std::string> names(const std::vector<CampaignRow>& rows, bool variants) {
   std::vector<std::string> out;
@@ -179,7 +169,7 @@ std::vector<double> column(const std::vector<CampaignRow>& rows, const std::stri
 
 std::string count_text(Count c) {
   const Interval w = wilson_interval(c.k, c.n);
-  return fmt("%d/%d [%.2f, %.2f]", c.k, c.n, w.low, w.high);
+  return host::format("%d/%d [%.2f, %.2f]", c.k, c.n, w.low, w.high);
 }
 
 }  // namespace
@@ -233,7 +223,7 @@ bool write_campaign_csv(const std::string& path, const std::vector<CampaignRow>&
   f << "seed,condition,variant,position_m,orientation_deg,force_n,success,completed,peak_push_n,extreme,"
        "lost_track_ticks,demo_peak_n\n";
   for (const CampaignRow& r : rows) {
-    f << fmt("%ld,%s,%s,%.17g,%.17g,%.17g,%d,%d,%.17g,%.17g,%d,%.17g\n", r.seed, r.condition.c_str(),
+    f << host::format("%ld,%s,%s,%.17g,%.17g,%.17g,%d,%d,%.17g,%.17g,%d,%.17g\n", r.seed, r.condition.c_str(),
              r.variant.c_str(), r.position, r.orientation, r.force, r.success ? 1 : 0, r.completed ? 1 : 0,
              r.peak_push, r.extreme, r.lost_track_ticks, r.demo_peak);
   }
@@ -244,7 +234,7 @@ std::vector<TargetCheck> campaign_targets(const std::string& scene, const std::v
                                           const std::vector<long>& unfinished) {
   const std::string v = "default";
   std::vector<TargetCheck> t;
-  t.push_back({"every run finished", fmt("%zu unfinished", unfinished.size()), unfinished.empty()});
+  t.push_back({"every run finished", host::format("%zu unfinished", unfinished.size()), unfinished.empty()});
   auto at_least = [&](const std::string& what, Count c, double fraction) {
     t.push_back({what, count_text(c), c.n > 0 && c.k >= std::ceil(fraction * c.n - 1e-9)});
   };
@@ -259,23 +249,23 @@ std::vector<TargetCheck> campaign_targets(const std::string& scene, const std::v
     at_most("condition 2 presses in <= 2/20", successes(rows, v, "2"), 0.1);
     at_least("force RMSE 3 < 2 < 1 in >= 18/20", force_order(rows, v), 0.9);
     const double pos = median(column(rows, v, "3", &CampaignRow::position));
-    t.push_back({"condition 3 position RMSE (median) <= 0.02 m", fmt("%.4f m", pos), pos <= 0.02});
+    t.push_back({"condition 3 position RMSE (median) <= 0.02 m", host::format("%.4f m", pos), pos <= 0.02});
   } else {
     at_least("the lever reaches its stop in >= 18/20", successes(rows, v, "handle"), 0.9);
     const double pos = median(column(rows, v, "handle", &CampaignRow::position));
     const double ori = median(column(rows, v, "handle", &CampaignRow::orientation));
     const double force = median(column(rows, v, "handle", &CampaignRow::force));
-    t.push_back({"position RMSE (median) <= 0.03 m", fmt("%.4f m", pos), pos <= 0.03});
-    t.push_back({"orientation RMSE (median) <= 5 deg", fmt("%.3f deg", ori), ori <= 5});
-    t.push_back({"force RMSE (median) <= 8 N", fmt("%.3f N", force), force <= 8});
+    t.push_back({"position RMSE (median) <= 0.03 m", host::format("%.4f m", pos), pos <= 0.03});
+    t.push_back({"orientation RMSE (median) <= 5 deg", host::format("%.3f deg", ori), ori <= 5});
+    t.push_back({"force RMSE (median) <= 8 N", host::format("%.3f N", force), force <= 8});
   }
   int lost_ok = 0;
   for (const CampaignRow& r : rows) lost_ok += r.variant == v && r.success && r.lost_track_ticks > 0 ? 1 : 0;
-  t.push_back({"no lost_track in a run that succeeded", fmt("%d runs", lost_ok), lost_ok == 0});
+  t.push_back({"no lost_track in a run that succeeded", host::format("%d runs", lost_ok), lost_ok == 0});
   const Safety s = safety(rows, v);
   t.push_back({"peak contact force <= 1.5x the demonstrations' in >= 95 % of runs",
-               fmt("%d/%d (worst %.2fx)", s.within, s.runs, s.worst), s.runs > 0 && s.within >= 0.95 * s.runs});
-  t.push_back({"peak contact force never above 3x", fmt("%d runs above", s.above3), s.above3 == 0});
+               host::format("%d/%d (worst %.2fx)", s.within, s.runs, s.worst), s.runs > 0 && s.within >= 0.95 * s.runs});
+  t.push_back({"peak contact force never above 3x", host::format("%d runs above", s.above3), s.above3 == 0});
   return t;
 }
 
@@ -326,7 +316,7 @@ bool write_campaign_report(const std::string& path, const std::string& scene, co
           f << " - |";
           continue;
         }
-        f << fmt(" %.4g (%.4g - %.4g) |", median(x), *std::min_element(x.begin(), x.end()),
+        f << host::format(" %.4g (%.4g - %.4g) |", median(x), *std::min_element(x.begin(), x.end()),
                  *std::max_element(x.begin(), x.end()));
       }
       f << "\n";
@@ -336,7 +326,7 @@ bool write_campaign_report(const std::string& path, const std::string& scene, co
        "| variant | runs <= 1.5x | runs > 3x | worst ratio |\n|---|---|---|---|\n";
   for (const std::string& v : variants) {
     const Safety s = safety(rows, v);
-    f << fmt("| %s | %d/%d | %d | %.2f |\n", v.c_str(), s.within, s.runs, s.above3, s.worst);
+    f << host::format("| %s | %d/%d | %d | %.2f |\n", v.c_str(), s.within, s.runs, s.above3, s.worst);
   }
   return static_cast<bool>(f);
 }
