@@ -1,3 +1,3 @@
 # Main pass: the golden configuration (bitwise-reproducible), every host test.
-build golden
+build golden "${CACHED[@]}"
 record_ctest build/golden

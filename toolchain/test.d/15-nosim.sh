@@ -14,7 +14,11 @@ no_ode_in() {  # no_ode_in BUILD_DIR: no ODE in the cache, the compile and link 
   if [ -n "$found" ]; then echo "ODE reached: $found"; return 1; fi
   echo "no trace of ODE in $dir"
 }
-if timed_build without_ode cmake --preset nosim >/dev/null && timed_build without_ode cmake --build --preset nosim -j "$JOBS"; then
+ccache --zero-stats >/dev/null
+if timed_build without_ode cmake --preset nosim "${CACHED[@]}" >/dev/null &&
+   timed_build without_ode cmake --build --preset nosim -j "$JOBS"; then
+  ccache --show-stats | grep -E '^ *(Hits|Misses):' | sed 's/^ */ccache (stage 10 objects reused): /'
+
   ctest_wrapper=(without_ode)
   record_ctest build/nosim
   ctest_wrapper=()
