@@ -1,4 +1,5 @@
-# Without the simulator (INCONTACT_SIM=OFF, preset nosim): core, learn, port, the host runtime,
+# Without the simulator (INCONTACT_SIM=OFF, preset nosim-test: nosim with the state counts the
+# tests use; stage 10 builds all of them): core, learn, port, the host runtime,
 # the controller, the exporter and their tests configure, build and pass with ODE uninstalled:
 # toolchain/without-ode.sh hides every file of Debian's libode-dev and libode8 from each step
 # (a find of ODE, an ODE header or libode would fail it). Then the build tree is searched for
@@ -15,14 +16,13 @@ no_ode_in() {  # no_ode_in BUILD_DIR: no ODE in the cache, the compile and link 
   echo "no trace of ODE in $dir"
 }
 ccache --zero-stats >/dev/null
-if timed_build without_ode cmake --preset nosim "${CACHED[@]}" >/dev/null &&
-   timed_build without_ode cmake --build --preset nosim -j "$JOBS"; then
+if timed_build without_ode cmake --preset nosim-test "${CACHED[@]}" >/dev/null &&
+   timed_build without_ode cmake --build build/nosim-test -j "$JOBS"; then
   ccache --show-stats | grep -E '^ *(Hits|Misses):' | sed 's/^ */ccache (stage 10 objects reused): /'
-
   ctest_wrapper=(without_ode)
-  record_ctest build/nosim
+  record_ctest build/nosim-test
   ctest_wrapper=()
-  record_check "nosim: no ODE in the build tree" no_ode_in build/nosim
+  record_check "nosim: no ODE in the build tree" no_ode_in build/nosim-test
 else
-  record_check "configure and build preset nosim with ODE hidden" false
+  record_check "configure and build preset nosim-test with ODE hidden" false
 fi
