@@ -61,4 +61,8 @@ echo "  KRC: sent $(value "$r" "robot summary:" sent) answered $(value "$r" "rob
      "fri_starts $(value "$r" "robot summary:" fri_starts) cmd_time $(value "$r" "robot summary:" cmd_time) s"
 echo "  remote: watchdog trips ${trips:-?} (the last after friClose: $(( ${trips:-1} - 1 )) in the run)," \
      "seeds $(value "$c" "controller summary:" seeds), commanded $(value "$c" "controller summary:" commanded)"
-[ "$robot_rc" -eq 0 ] && [ "$controller_rc" -eq 0 ]
+if [ "$robot_rc" -ne 0 ] || [ "$controller_rc" -ne 0 ]; then  # why: the logs' last lines
+  echo "robot log (last lines):"; tail -n 15 "$r" | sed 's/^/  /'
+  echo "controller log (last lines):"; tail -n 15 "$c" | sed 's/^/  /'
+  exit 1
+fi
