@@ -7,13 +7,16 @@
 #include <cstring>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <arpa/inet.h>
 
 #include "incontact/app/args.hpp"
 #include "incontact/host/line_log.hpp"
 #include "incontact/krc/simulated_robot.hpp"
+#include "incontact/sim/demonstrator.hpp"
 #include "incontact/sim/scene.hpp"
+#include "scene_options.hpp"
 
 namespace {
 
@@ -71,15 +74,15 @@ bool get_probability(const Args& args, const char* name, double& out) {
 
 int run(int argc, char** argv) {
   Args args;
-  if (!args.parse(self(), argc, argv,
-                  {{"scene", true}, {"period-ms", true}, {"port", true}, {"remote", true}, {"local-port", true},
-                   {"run-time", true}, {"ready-timeout", true}, {"max-starts", true}, {"z-offset", true},
-                   {"drop", true}, {"delay", true}, {"delay-ms", true}, {"duplicate", true}, {"reorder", true},
-                   {"drop-answers", true}, {"outage-at", true}, {"outage-ms", true}, {"seed", true},
-                   {"status-period", true}, {"rt-priority", true}, {"tool-yaw", true}, {"drives-off-at", true},
-                   {"drives-off-ms", true}, {"trace", true}})) {
-    return incontact::app::kExitUsage;
-  }
+  std::vector<incontact::app::OptionSpec> specs = {
+      {"scene", true}, {"period-ms", true}, {"port", true}, {"remote", true}, {"local-port", true},
+      {"run-time", true}, {"ready-timeout", true}, {"max-starts", true}, {"z-offset", true},
+      {"drop", true}, {"delay", true}, {"delay-ms", true}, {"duplicate", true}, {"reorder", true},
+      {"drop-answers", true}, {"outage-at", true}, {"outage-ms", true}, {"seed", true},
+      {"status-period", true}, {"rt-priority", true}, {"tool-yaw", true}, {"drives-off-at", true},
+      {"drives-off-ms", true}, {"trace", true}, {"sensor-seed", true}};
+  incontact::sim_cli::add_scene_option_specs(specs);
+  if (!args.parse(self(), argc, argv, specs)) return incontact::app::kExitUsage;
   if (args.help()) return 0;
   krc::RobotConfig config;
   incontact::sim::SceneKind kind;
@@ -93,6 +96,17 @@ int run(int argc, char** argv) {
     config.sim.scene = incontact::sim::SceneConfig::button_scene(z_offset);
   } else {
     config.sim.scene = incontact::sim::SceneConfig::handle_scene();
+  }
+  incontact::sim::SceneChanges scene_changes;
+  if (!incontact::sim_cli::parse_scene_options(self(), args, scene_changes)) return incontact::app::kExitUsage;
+  std::string scene_error;
+  if (!scene_changes.apply(config.sim.scene, scene_error)) return usage_error(self(), scene_error);
+  if (args.has("sensor-seed")) {  // the demonstrations' wrist sensor (noise, drift) instead of an ideal one
+    long sensor_seed = 0;
+    if (!args.get_int(self(), "sensor-seed", 0, sensor_seed)) return incontact::app::kExitUsage;
+    if (sensor_seed < 0) return usage_error(self(), "--sensor-seed must be >= 0");
+    config.sim.sensor = incontact::sim::TeachOptions::default_sensor();
+    config.sim.seed = static_cast<std::uint64_t>(sensor_seed);
   }
   if (!(std::fabs(tool_yaw_deg) <= 180)) return usage_error(self(), "--tool-yaw must be -180..180 degrees");
   config.sim.scene.tool_yaw = tool_yaw_deg * 3.14159265358979323846 / 180.0;
@@ -201,6 +215,8 @@ extern const Command incontact_cmd_robot = {
     "usage: incontact robot [--scene button|handle] [--period-ms T] [--port P] [--remote ADDR] [options]\n"
     "  --scene S          button (default) or handle\n"
     "  --z-offset M       move the button along z by M metres (default 0)\n"
+    "  --sensor-seed N    the wrist F/T sensor of the demonstrations (noise, drift), seeded N\n"
+    "                     (default: an ideal sensor)\n"
     "  --period-ms T      friOpen period, 1..100 ms (default 10)\n"
     "  --port P           the remote's UDP port (default 49938)\n"
     "  --remote ADDR      the remote's IPv4 address (default 127.0.0.1)\n"
@@ -218,7 +234,8 @@ extern const Command incontact_cmd_robot = {
     "  --tool-yaw DEG     start with the TCP turned DEG about the tool's axis (default 0)\n"
     "  --trace FILE       CSV, one row per cycle: the measurement sent, the answer applied, the arm\n"
     "  --status-period S  status line every S seconds (default 1; 0: none)\n"
-    "  --rt-priority P    run under SCHED_FIFO at priority P, memory locked (default 0: normal scheduler)\n",
+    "  --rt-priority P    run under SCHED_FIFO at priority P, memory locked (default 0: normal scheduler)\n"
+    INCONTACT_SCENE_OPTIONS_HELP,
     run};
 
 namespace {

@@ -10,6 +10,7 @@
 #include "incontact/experiment/closed_loop.hpp"
 #include "incontact/experiment/fri_loop.hpp"
 #include "incontact/experiment/metrics.hpp"
+#include "incontact/sim/demonstrator.hpp"
 
 namespace ex = incontact::experiment;
 namespace sim = incontact::sim;
@@ -76,4 +77,42 @@ TEST(ExperimentFri, ConditionThreeThroughTheFriPathPressesAsInLockstep) {
   const ex::Errors b = ex::reproduction_errors(rows, demos);
   EXPECT_NEAR(a.position, b.position, 0.005);
   EXPECT_NEAR(a.force, b.force, 1.0);
+}
+
+// The scene options and the wrist sensor reach the robot process: a button whose click needs
+// 60 N does not click through either path, with the same seeded sensor in both.
+TEST(ExperimentFri, TheRobotRunsTheLockstepScene) {
+  auto skill = commanded_skill();
+  ASSERT_TRUE(skill);
+  const ex::LoopSettings settings = condition_3(*skill);
+  std::string error;
+  sim::SceneChanges stiff;
+  stiff.click_force = 60;
+  sim::SimulationConfig config;
+  config.scene = sim::SceneConfig::button_scene(0.0);
+  ASSERT_TRUE(stiff.apply(config.scene, error)) << error;
+  config.sensor = sim::TeachOptions::default_sensor();
+  config.seed = 1002;
+  std::vector<ex::TraceRow> lockstep;
+  ASSERT_TRUE(ex::run_closed_loop(*skill, config, settings, lockstep, error)) << error;
+  int lockstep_clicks = 0;
+  double lockstep_travel = 0;
+  for (const ex::TraceRow& r : lockstep) {
+    lockstep_clicks = std::max(lockstep_clicks, r.scene.click_count);
+    lockstep_travel = std::max(lockstep_travel, r.scene.button_travel);
+  }
+  EXPECT_EQ(lockstep_clicks, 0);
+
+  ex::FriSettings fri;
+  fri.cli = INCONTACT_CLI;
+  fri.robot_log = ::testing::TempDir() + "experiment_fri_stiff_robot.log";
+  fri.sensor_seed = 1002;
+  fri.scene_options = {"--click-force", "60"};
+  std::vector<ex::TraceRow> rows;
+  ex::FriOutcome outcome;
+  ASSERT_TRUE(ex::run_fri_loop(*skill, settings, fri, rows, outcome, error)) << error;
+  EXPECT_EQ(outcome.fallbacks, 0);
+  EXPECT_EQ(outcome.clicks, 0);
+  EXPECT_GT(outcome.max_travel, 0.0025);  // pressed, not clicked: the default scene clicks here
+  EXPECT_NEAR(outcome.max_travel, lockstep_travel, 0.002);
 }

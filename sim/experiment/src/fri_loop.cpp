@@ -75,11 +75,16 @@ bool run_fri_loop(host::AnySkill& skill, const LoopSettings& settings, const Fri
   std::snprintf(number[0], sizeof number[0], "%.17g", fri.z_offset);
   std::snprintf(number[1], sizeof number[1], "%.6f", run_time);
   std::snprintf(number[2], sizeof number[2], "%.3f", fri.ready_timeout);
-  const host::Process robot =
-      host::spawn({fri.cli, "robot", "--scene", fri.scene, "--z-offset", number[0], "--period-ms",
-                  std::to_string(fri.period_ms), "--port", std::to_string(transport.local_port()), "--run-time",
-                  number[1], "--ready-timeout", number[2], "--max-starts", "1", "--status-period", "0"},
-                 fri.robot_log);
+  std::vector<std::string> robot_args = {
+      fri.cli, "robot", "--scene", fri.scene, "--z-offset", number[0], "--period-ms", std::to_string(fri.period_ms),
+      "--port", std::to_string(transport.local_port()), "--run-time", number[1], "--ready-timeout", number[2],
+      "--max-starts", "1", "--status-period", "0"};
+  if (fri.sensor_seed >= 0) {
+    robot_args.push_back("--sensor-seed");
+    robot_args.push_back(std::to_string(fri.sensor_seed));
+  }
+  robot_args.insert(robot_args.end(), fri.scene_options.begin(), fri.scene_options.end());
+  const host::Process robot = host::spawn(robot_args, fri.robot_log);
   if (robot.pid < 0) {
     error = "cannot start " + fri.cli + " robot";
     return false;

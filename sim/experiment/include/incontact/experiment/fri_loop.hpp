@@ -19,6 +19,8 @@ struct FriSettings {
   int period_ms = 10;        // friOpen(T)
   std::string robot_log;     // the robot process's output
   double ready_timeout = 10; // s
+  long sensor_seed = -1;     // >= 0: the demonstrations' wrist sensor, seeded (robot --sensor-seed)
+  std::vector<std::string> scene_options;  // robot arguments: --click-force 20 ... (sim::SceneChanges)
 };
 
 // What the robot process reported (its summary line).
