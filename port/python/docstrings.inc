@@ -70,7 +70,7 @@ constexpr const char* Skill = R"(A skill running a model step by step, as the bo
 
 Skill(model, **options): options as `incontact replay` takes them, with '_' for '-':
 belief="ends"|"occupancy" (eq. 8), conditioning="separate"|"joint" (eq. 11),
-initial_segment="standard"|"printed", stiffness_law="compliant"|"printed" (eq. 20),
+initial_segment="standard"|"printed", stiffness_law="compliant"|"printed"|"constant" (eq. 20),
 integrate="measured"|"commanded" (eq. 12), conditioning_radius=R (eq. 9-11); see
 skill_options(). Poses are (7,) arrays x, y, z, qw, qx, qy, qz (m, w-first unit quaternion).)";
 constexpr const char* Skill_init = "Skill(model, **options): loads the model with the options; ValueError on a bad one.";

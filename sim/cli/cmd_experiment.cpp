@@ -154,6 +154,9 @@ int run(int argc, char** argv) {
     for (int c = 0; c < count; ++c) {
       const ex::Condition& cond = conditions.data[c];
       incontact::SkillOptions options = v.options();
+      // Conditions 1 and 2 hold k constant: the skill is told, so that nothing it derives from
+      // its stiffness (released axes, damping injection) assumes a release that is not applied.
+      if (cond.feed != ex::Feed::full) options.stiffness_law = incontact::StiffnessLaw::constant;
       if (options.conditioning_radius > 0) options.conditioning_radius = conditioning_radius;
       auto skill = incontact::host::load_skill(model, options, error);
       if (!skill) {
@@ -190,6 +193,8 @@ int run(int argc, char** argv) {
         fs_settings.z_offset = cond.z_offset;
         fs_settings.period_ms = static_cast<int>(fri_period_ms);
         fs_settings.robot_log = out + "/traces/" + cond.name + "_" + v.name + "_fri_robot.log";
+        fs_settings.sensor_seed = static_cast<long>(config.seed);  // the lockstep run's sensor
+        fs_settings.scene_options = incontact::sim_cli::scene_option_words(args);
         std::vector<ex::TraceRow> fri_rows;
         r.fri_run = true;
         r.fri_completed = ex::run_fri_loop(*skill, settings, fs_settings, fri_rows, r.fri, r.fri_error);
@@ -276,7 +281,7 @@ extern const incontact::app::Command incontact_cmd_experiment = {
     "  --floors F, --duration-spread C  passed to `incontact train` (docs/training.md, \"Floors\")\n"
     "  --variants LIST comma-separated variants (default: default,paper,commanded,occupancy,joint,\n"
     "                  bounded); the ablation's: no-touch-evidence, no-tempering, no-measured-contact,\n"
-    "                  no-clock, no-hold, no-mask, no-damping, measured-x, segment-end, unbounded\n"
+    "                  no-clock, no-hold, no-follow, no-mask, no-damping, measured-x, segment-end, unbounded\n"
     "  --sensor-seed S seed of the F/T sensor's noise and drift in the runs (default 1000)\n"
     INCONTACT_SCENE_OPTIONS_HELP
     "Variant default is the library's defaults; paper the paper's form (segment-end belief,\n"

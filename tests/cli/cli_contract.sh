@@ -18,7 +18,7 @@ expect "replay missing option" 2 "missing required option '--out'" "$cli" replay
 expect "replay bad belief" 2 "--belief takes ends or occupancy" "$cli" replay --model "$model" --input "$poses" --out "$work/o.csv" --belief maybe
 # Skill and training options come from one table (incontact/host/options.hpp, train.hpp).
 expect "replay bad integrate" 2 "--integrate takes measured or commanded" "$cli" replay --model "$model" --input "$poses" --out "$work/o.csv" --integrate sideways
-expect "controller bad law" 2 "--stiffness-law takes compliant or printed" "$cli" controller --model "$model" --stiffness-law soft
+expect "controller bad law" 2 "--stiffness-law takes compliant or printed or constant" "$cli" controller --model "$model" --stiffness-law soft
 expect "train bad gamma" 2 "--gamma must be in \\(0, 2\\]" "$cli" train --demos "$src/fixtures/demos/button" --states 2 --gamma 3 --out "$work/m.model"
 expect "train bad kmin" 2 "--kmin: 'soft' is not a number" "$cli" train --demos "$src/fixtures/demos/button" --states 2 --kmin soft --out "$work/m.model"
 expect "replay missing model" 1 "cannot open" "$cli" replay --model "$work/none.model" --input "$poses" --out "$work/o.csv"
@@ -45,6 +45,11 @@ if [ "$sim" = ON ]; then want="campaign controller experiment export replay robo
 else want="controller export replay train "; fi
 if [ "$listed" = "$want" ]; then echo "ok   subcommands: $listed"
 else echo "FAIL subcommands: listed '$listed', want '$want'"; failures=$((failures + 1)); fi
+if [ "$sim" = ON ]; then  # the robot takes the scene options of teach and experiment (scene_options.hpp)
+  expect "robot bad click force" 2 "the click force must exceed the preload" "$cli" robot --click-force 1
+  expect "robot bad lever stop" 2 "the lever's stop must be 0.05..1.4 rad" "$cli" robot --scene handle --lever-stop 90
+  expect "robot bad sensor seed" 2 "--sensor-seed must be >= 0" "$cli" robot --sensor-seed -3
+fi
 [ "$sim" = ON ] && expect "experiment prior with a model" 2 "--covariance-prior is a training option: not with --model" \
   "$cli" experiment button --model "$src/fixtures/models/button.model" --covariance-prior 300 --out "$work/x"
 echo "$failures failures"

@@ -254,6 +254,11 @@ TEST(Stiffness, FollowsContactProbabilityWithinBounds) {
   EXPECT_DOUBLE_EQ(k(2), 2000.0 - 0.25 * 1990.0);
   const Vec<double, 6> printed = modulated_stiffness(p, h, StiffnessLaw::printed);
   EXPECT_DOUBLE_EQ(printed(2), 10.0 + 0.25 * 1990.0);
+  // Constant (the paper's conditions 1 and 2): k_max whatever the belief and the contact.
+  EXPECT_EQ(modulated_stiffness(p, h, StiffnessLaw::constant), m.stiffness_max);
+  const Vec<double, 3> touching(1.0, 1.0, 1.0);
+  EXPECT_EQ(modulated_stiffness(p, Vec<double, 4>(0.0, 1.0, 0.0, 0.0), StiffnessLaw::constant, &touching),
+            m.stiffness_max);
   // Any belief, even an unnormalised one, stays within [k_min, k_max].
   for (int trial = 0; trial < 200; ++trial) {
     for (int i = 0; i < 4; ++i) h(i) = rng.uniform(0.0, 3.0);

@@ -241,6 +241,55 @@ TEST(SkillController, IntegratesThePositionFromTheLastCommandWhenAsked) {
   EXPECT_EQ(commanded.step(far).command.pose.position, far.position);
 }
 
+// Released axes (SkillOptions::follow_released_axes): where the setpoint lies behind the push
+// ((x* - x) f < 0), x* starts from x* - (1 - k / k_max) g (x* - x); otherwise from x*, exactly
+// as with the option off. The velocity step tau xdot* is the one the option-off controller adds
+// (the regression sees only the measured pose), so each step is checked against it.
+TEST(SkillController, ReleasedAxesStartFromTheMeasuredPositionBehindThePush) {
+  Random rng(35);
+  Model<D4> m = test::random_model<D4>(rng, 30);
+  m.contact_probability.setConstant(0.9);  // every state in contact: the stiffness is released
+  SkillOptions off;
+  off.follow_released_axes = false;
+  SkillController<D4> follow, keep;
+  ASSERT_TRUE(follow.load(m).ok());
+  ASSERT_TRUE(keep.load(m, off).ok());
+  const auto poses = test::random_poses<D4>(rng, m, 60);
+  ASSERT_TRUE(follow.reset(pose_of<D4>(poses[0])));
+  ASSERT_TRUE(keep.reset(pose_of<D4>(poses[0])));
+  Vec<double, 3> follow_last = pose_of<D4>(poses[0]).position, keep_last = follow_last;
+  int moved = 0, kept = 0;
+  for (const auto& z : poses) {
+    const Pose<double> x = pose_of<D4>(z);
+    Vec<double, 6> wrench = Vec<double, 6>::Zero();
+    for (int a = 0; a < 3; ++a) wrench(a) = rng.uniform(-20.0, 20.0);  // pushes either way
+    const SkillStep<D4> f = follow.step(x, wrench);
+    const SkillStep<D4> k = keep.step(x, wrench);
+    ASSERT_EQ(f.status & step_status::lost_track, 0);
+    ASSERT_EQ(f.belief, k.belief);
+    ASSERT_EQ(f.command.stiffness, k.command.stiffness);
+    const Vec<double, 3> step = k.command.pose.position - keep_last;  // tau xdot*
+    for (int a = 0; a < 3; ++a) {
+      const double offset = follow_last(a) - x.position(a);
+      double origin = follow_last(a);
+      if (offset * wrench(a) < 0) {
+        const double released = 1.0 - f.command.stiffness(a) / m.stiffness_max(a);
+        const double g = touch_function(follow.model().touch_scale(a), std::fabs(wrench(a)));
+        origin -= released * g * offset;
+        if (released * g > 0.5) ++moved;
+      } else {
+        ++kept;
+      }
+      EXPECT_NEAR(f.command.pose.position(a), origin + step(a), 1e-12) << "axis " << a;
+    }
+    follow_last = f.command.pose.position;
+    keep_last = k.command.pose.position;
+  }
+  EXPECT_GT(moved, 20);  // both branches are exercised
+  EXPECT_GT(kept, 20);
+  EXPECT_GT((follow_last - keep_last).norm(), 1e-3);
+}
+
 template <class Spec>
 void rests_in_the_final_state() {
   using Scalar = typename Spec::Scalar;

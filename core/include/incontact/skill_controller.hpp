@@ -60,6 +60,10 @@ struct SkillOptions {
   // state's touch expectation > 1/2: the force channel pushes there); it may move out of it,
   // and it slides freely along the others (friction is no push).
   bool hold_contact_axes = true;
+  // Where the stiffness is released, x* starts from the measured x in proportion to the
+  // release (origin x + (k / k_max)(x* - x)): a compliant axis keeps no setpoint offset to
+  // spring back with when the stiffness returns (docs/method.md, "Released axes").
+  bool follow_released_axes = true;
   // GMR does not condition on the position along the axes a touching state pushes.
   bool mask_pushed_axes = true;
   // > 0 (kg): where the stiffness is released, the wrench adds the damping the release took
@@ -84,6 +88,7 @@ inline SkillOptions paper_options() {
   o.measured_contact = false;
   o.contact_clock = false;
   o.hold_contact_axes = false;
+  o.follow_released_axes = false;
   o.mask_pushed_axes = false;
   o.contact_damping_mass = 0;
   return o;
@@ -195,17 +200,28 @@ class SkillController {
         regress(model_, belief_, pose, options_.conditioning, static_cast<Scalar>(options_.conditioning_radius),
                 lik.mahalanobis_squared, options_.mask_pushed_axes ? &pushed : nullptr);
 
+    ImpedanceCommand<Scalar>& cmd = out.command;
+    cmd.stiffness = modulated_stiffness(model_, belief_, options_.stiffness_law,
+                                        options_.measured_contact ? &g : nullptr);  // (eq. 20)
     // Commanded pose: x* from the measured or the last commanded x (eq. 12), q* from the
     // commanded q* (eq. 13).
-    const Vec<Scalar, 3>& origin =
+    Vec<Scalar, 3> origin =
         options_.position_integration == PositionIntegration::commanded ? last_.command.pose.position : x;
+    if (options_.follow_released_axes) {
+      for (int a = 0; a < 3 && a < F; ++a) {
+        const Scalar offset = origin(a) - x(a);
+        if (!(offset * wrench(a) < Scalar(0))) continue;  // only a setpoint behind the push
+        const Scalar held = model_.stiffness_max(a) > Scalar(0) ? cmd.stiffness(a) / model_.stiffness_max(a) : Scalar(1);
+        const Scalar released = Scalar(1) - std::fmin(std::fmax(held, Scalar(0)), Scalar(1));
+        origin(a) -= released * g(a) * offset;
+      }
+    }
     Vec<Scalar, 3> velocity = regression.velocity;
     if (options_.hold_contact_axes) {
       for (int a = 0; a < 3 && a < F; ++a) {
         if (model_.pushed_axis(a) && velocity(a) * wrench(a) > Scalar(0)) velocity(a) *= Scalar(1) - g(a);
       }
     }
-    ImpedanceCommand<Scalar>& cmd = out.command;
     cmd.pose.position = origin + model_.period * velocity;
     cmd.pose.orientation = integrate_orientation<Scalar>(last_.command.pose.orientation,
                                                          angular_velocity<Scalar>(regression.orientation_rate, q),
@@ -215,8 +231,6 @@ class SkillController {
     if (options_.measured_contact) {
       for (int a = 0; a < F; ++a) cmd.wrench(a) *= g(a);
     }
-    cmd.stiffness = modulated_stiffness(model_, belief_, options_.stiffness_law,
-                                        options_.measured_contact ? &g : nullptr);  // (eq. 20)
     cmd.damping = model_.damping;
     if (options_.contact_damping_mass > 0 && has_previous_) {
       const Scalar mass = static_cast<Scalar>(options_.contact_damping_mass);

@@ -16,6 +16,7 @@ namespace incontact {
 enum class StiffnessLaw : std::uint8_t {
   compliant_in_contact,  // k_max - sum_i h_i eta_i (k_max - k_min)  (default)
   printed,               // k_min + sum_i h_i eta_i (k_max - k_min)   (eq. 20 as printed)
+  constant,              // k_max throughout: no modulation (the paper's conditions 1 and 2)
 };
 
 template <class Spec>
@@ -28,6 +29,7 @@ Vec<typename Spec::Scalar, 6> modulated_stiffness(const PreparedModel<Spec>& p,
   Vec<Scalar, F> contact = p.contact_probability * h;  // sum_i h_i eta_i, per force axis
   if (measured != nullptr) contact = contact.cwiseProduct(*measured);
   Vec<Scalar, 6> k = p.stiffness_max;  // 3-force model: rotations keep k_max (docs/method.md)
+  if (law == StiffnessLaw::constant) return k;
   for (int a = 0; a < F; ++a) {
     const Scalar range = p.stiffness_max(a) - p.stiffness_min(a);
     k(a) = law == StiffnessLaw::compliant_in_contact ? p.stiffness_max(a) - contact(a) * range

@@ -140,12 +140,13 @@ const char kUsage[] =
     "  --belief ends|occupancy          eq. 8 'segment ends at t' or 'state active at t' (default)\n"
     "  --conditioning separate|joint    eq. 11 as in the paper (default) or joint on [x; q]\n"
     "  --initial-segment standard|printed   the first segment (method.md; default standard)\n"
-    "  --stiffness-law compliant|printed    eq. 20 (docs/method.md; default compliant in contact)\n"
+    "  --stiffness-law compliant|printed|constant   eq. 20 (docs/method.md; default compliant in contact)\n"
     "  --integrate measured|commanded       x* from the measured (eq. 12) or the commanded x (default)\n"
     "  --conditioning-radius R  bound GMR's conditioning offsets to R standard deviations (default 3)\n"
     "  --touch-evidence EPS, --evidence-weight W, --measured-contact on|off, --contact-clock on|off,\n"
-    "  --hold-contact-axes on|off, --mask-pushed-axes on|off, --contact-damping-mass M: measured\n"
-    "                           contact (defaults 0.02, 0.03, on, on, on, on, 4 kg; docs/method.md)\n"
+    "  --hold-contact-axes on|off, --follow-released-axes on|off, --mask-pushed-axes on|off,\n"
+    "  --contact-damping-mass M: measured contact (defaults 0.02, 0.03, on, on, on, on, on, 4 kg;\n"
+    "                           docs/method.md)\n"
     "  status bits: 1 lost track, 2 belief held, 4 bad measurement, 8 not ready\n";
 
 }  // namespace

@@ -13,7 +13,8 @@ const std::vector<OptionInfo>& skill_options() {
       {"belief", true, false, "ends|occupancy: eq. 8 'segment ends at t' or 'state active at t' (default)"},
       {"conditioning", true, false, "separate|joint: eq. 11 as in the paper (default) or joint on [x; q]"},
       {"initial-segment", true, false, "standard|printed: the first segment (docs/method.md; default standard)"},
-      {"stiffness-law", true, false, "compliant|printed: eq. 20 (docs/method.md; default compliant in contact)"},
+      {"stiffness-law", true, false,
+       "compliant|printed|constant: eq. 20 (docs/method.md; default compliant in contact), constant: k_max"},
       {"integrate", true, false, "measured|commanded: x* from the measured (eq. 12) or the last commanded x (default)"},
       {"conditioning-radius", true, false,
        "R: bound GMR's conditioning offsets to R standard deviations (default 3; 0: eq. 9-11 as printed)"},
@@ -22,6 +23,8 @@ const std::vector<OptionInfo>& skill_options() {
       {"measured-contact", true, false, "on|off: stiffness drop and feed-forward wait for measured contact (default on)"},
       {"contact-clock", true, false, "on|off: a state expecting touch waits until touch is measured (default on)"},
       {"hold-contact-axes", true, false, "on|off: x* does not advance into a measured push (default on)"},
+      {"follow-released-axes", true, false,
+       "on|off: where the stiffness is released, x* starts from the measured x (default on)"},
       {"mask-pushed-axes", true, false, "on|off: GMR ignores the position along a touching state's push (default on)"},
       {"contact-damping-mass", true, false, "M: kg of damping injected where the stiffness is released (default 4; 0: off)"},
   };
@@ -56,6 +59,7 @@ bool set_skill_option(SkillOptions& o, const std::string& name, const std::strin
   bool* flag = name == "measured-contact" ? &o.measured_contact
                : name == "contact-clock"  ? &o.contact_clock
                : name == "hold-contact-axes" ? &o.hold_contact_axes
+               : name == "follow-released-axes" ? &o.follow_released_axes
                : name == "mask-pushed-axes"  ? &o.mask_pushed_axes
                                              : nullptr;
   if (flag != nullptr) return choose(value, shown, "on", true, "off", false, *flag, error);
@@ -87,8 +91,16 @@ bool set_skill_option(SkillOptions& o, const std::string& name, const std::strin
                   o.initial_segment, error);
   }
   if (name == "stiffness-law") {
-    return choose(value, shown, "compliant", StiffnessLaw::compliant_in_contact, "printed", StiffnessLaw::printed,
-                  o.stiffness_law, error);
+    if (value == "constant") {
+      o.stiffness_law = StiffnessLaw::constant;
+      return true;
+    }
+    if (choose(value, shown, "compliant", StiffnessLaw::compliant_in_contact, "printed", StiffnessLaw::printed,
+               o.stiffness_law, error)) {
+      return true;
+    }
+    error += " or constant";
+    return false;
   }
   if (name == "integrate") {
     return choose(value, shown, "measured", PositionIntegration::measured, "commanded", PositionIntegration::commanded,

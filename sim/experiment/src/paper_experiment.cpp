@@ -60,6 +60,8 @@ const Variant kVariants[] = {
      [] { SkillOptions o; o.contact_clock = false; return o; }, false},
     {"no-hold", "default, but x* advances into a measured contact (hold_contact_axes off)",
      [] { SkillOptions o; o.hold_contact_axes = false; return o; }, false},
+    {"no-follow", "default, but x* keeps its offset on a released axis (follow_released_axes off)",
+     [] { SkillOptions o; o.follow_released_axes = false; return o; }, false},
     {"no-mask", "default, but GMR conditions on the pushed axis (mask_pushed_axes off)",
      [] { SkillOptions o; o.mask_pushed_axes = false; return o; }, false},
     {"no-damping", "default, but no damping injection (contact_damping_mass 0)",
