@@ -37,7 +37,7 @@ for name in "${targets[@]}"; do
   set -e
   tail -n 15 "$out/run.log"
   execs=$(grep -o 'stat::number_of_executed_units: [0-9]*' "$out/run.log" | tail -n 1 | awk '{print $2}')
-  datagrams=$(grep -o 'datagrams through the session: [0-9]*' "$out/run.log" | tail -n 1 | awk '{print $5}')
+  datagrams=$(grep -o 'datagrams through the session: [0-9]*' "$out/run.log" | tail -n 1 | awk '{print $5}' || true)  # fuzz_fri only
   grown=$(find "$out/grown" -type f | wc -l)
   # -merge=1: the smallest subset of the seeds and the grown corpus with the same coverage.
   "$fuzzer" -merge=1 "$out/minimised" "$seeds" "$out/grown" >"$out/merge.log" 2>&1
