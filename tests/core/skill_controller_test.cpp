@@ -163,6 +163,33 @@ TEST(SkillController, RefusesBadMeasurementsAndHolds) {
   EXPECT_FALSE(c.reset(nan_pose));
 }
 
+// Each option that reads the wrench, alone, makes a non-finite wrench a bad measurement.
+TEST(SkillController, EveryWrenchReadingOptionRefusesANonFiniteWrench) {
+  Random rng(6);
+  const Model<D4> m = test::random_model<D4>(rng, 30);
+  const auto poses = test::random_poses<D4>(rng, m, 4);
+  const auto only = [](void (*set)(SkillOptions&)) {
+    SkillOptions o = paper_options();  // nothing reads the wrench
+    set(o);
+    return o;
+  };
+  const SkillOptions each[] = {
+      only([](SkillOptions& o) { o.touch_evidence = 0.02; }), only([](SkillOptions& o) { o.measured_contact = true; }),
+      only([](SkillOptions& o) { o.contact_clock = true; }), only([](SkillOptions& o) { o.hold_contact_axes = true; }),
+      only([](SkillOptions& o) { o.follow_released_axes = true; }),
+      only([](SkillOptions& o) { o.mask_pushed_axes = true; }), only([](SkillOptions& o) { o.contact_damping_mass = 4; })};
+  EXPECT_FALSE(reads_wrench(paper_options()));
+  Vec<double, 6> wrench = Vec<double, 6>::Zero();
+  wrench(2) = std::numeric_limits<double>::quiet_NaN();
+  for (const SkillOptions& o : each) {
+    EXPECT_TRUE(reads_wrench(o));
+    SkillController<D4> c;
+    ASSERT_TRUE(c.load(m, o).ok());
+    ASSERT_TRUE(c.reset(pose_of<D4>(poses[0])));
+    EXPECT_EQ(c.step(pose_of<D4>(poses[1]), wrench).status, step_status::bad_measurement);
+  }
+}
+
 TEST(SkillController, RefusesAnInvalidModelWithItsReason) {
   Random rng(5);
   Model<D4> m = test::random_model<D4>(rng, 30);

@@ -60,9 +60,9 @@ struct SkillOptions {
   // state's touch expectation > 1/2: the force channel pushes there); it may move out of it,
   // and it slides freely along the others (friction is no push).
   bool hold_contact_axes = true;
-  // Where the stiffness is released, x* starts from the measured x in proportion to the
-  // release (origin x + (k / k_max)(x* - x)): a compliant axis keeps no setpoint offset to
-  // spring back with when the stiffness returns (docs/method.md, "Released axes").
+  // Where the stiffness is released and x* lies behind the push ((x* - x) f < 0), x* starts
+  // from x* - (1 - k / k_max) g (x* - x): a released axis keeps no setpoint offset to spring
+  // back with when the stiffness returns (docs/method.md, "Released axes").
   bool follow_released_axes = true;
   // GMR does not condition on the position along the axes a touching state pushes.
   bool mask_pushed_axes = true;
@@ -96,7 +96,8 @@ inline SkillOptions paper_options() {
 
 // Whether any option reads the measured wrench.
 inline bool reads_wrench(const SkillOptions& o) {
-  return o.touch_evidence > 0 || o.measured_contact || o.contact_clock || o.hold_contact_axes || o.mask_pushed_axes ||
+  return o.touch_evidence > 0 || o.measured_contact || o.contact_clock || o.hold_contact_axes ||
+         o.follow_released_axes || o.mask_pushed_axes ||
          o.contact_damping_mass > 0;
 }
 
@@ -211,8 +212,9 @@ class SkillController {
       for (int a = 0; a < 3 && a < F; ++a) {
         const Scalar offset = origin(a) - x(a);
         if (!(offset * wrench(a) < Scalar(0))) continue;  // only a setpoint behind the push
-        const Scalar held = model_.stiffness_max(a) > Scalar(0) ? cmd.stiffness(a) / model_.stiffness_max(a) : Scalar(1);
-        const Scalar released = Scalar(1) - std::fmin(std::fmax(held, Scalar(0)), Scalar(1));
+        if (!(model_.stiffness_max(a) > Scalar(0))) continue;  // never stiff: nothing released
+        // k is within [k_min, k_max], k_min >= 0 (modulated_stiffness, prepare): released in [0, 1].
+        const Scalar released = Scalar(1) - cmd.stiffness(a) / model_.stiffness_max(a);
         origin(a) -= released * g(a) * offset;
       }
     }
