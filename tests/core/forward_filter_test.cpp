@@ -295,6 +295,61 @@ TEST(ForwardFilter, TheBeliefWaitsWhileTheStateIsHeld) {
   EXPECT_LT(half, 1.0);
 }
 
+// touch_wait_fraction: with fraction f < 1 only a segment with less than f E left (E the state's
+// expected duration) waits. Held long enough, the state keeps the same mass as when every
+// segment waits, but once the hold ends it ends within f E steps, where the fully held one
+// still has its whole duration to run; at f = 0 nothing waits (the plain filter).
+TEST(ForwardFilter, OnlyTheLastFractionOfAStateWaits) {
+  auto c = make_case<D5>(5, 15, 20);
+  c.prepared.initial.setZero();
+  c.prepared.initial(0) = 1.0;
+  c.prepared.transition.setZero();
+  for (int i = 0; i < 4; ++i) c.prepared.transition(i, i + 1) = 1.0;
+  c.prepared.transition(4, 4) = 1.0;
+  const Vec<double, 5> lq = Vec<double, 5>::Zero();
+  const double expected = c.prepared.duration_expected(0);
+  ASSERT_GT(expected, 4.0);
+  struct Run {
+    double held;          // occupancy of state 0 at the end of the hold
+    int steps_to_leave;   // steps after the hold until its occupancy is below 1/2
+  };
+  auto run = [&](double fraction, int hold_steps) {
+    ForwardFilter<D5> f;
+    f.reset();
+    Vec<double, 5> clock = Vec<double, 5>::Ones();
+    clock(0) = 0.0;
+    Vec<double, 5> h = Vec<double, 5>::Zero();
+    for (int t = 0; t < hold_steps; ++t) EXPECT_TRUE(f.update(c.prepared, lq, InitialSegment::standard, &clock, fraction));
+    EXPECT_TRUE(f.belief(BeliefKind::occupancy, h));
+    Run r{h(0), 0};
+    clock(0) = 1.0;
+    while (h(0) >= 0.5 && r.steps_to_leave < 4 * c.prepared.t_max) {
+      EXPECT_TRUE(f.update(c.prepared, lq, InitialSegment::standard, &clock, fraction));
+      EXPECT_TRUE(f.belief(BeliefKind::occupancy, h));
+      ++r.steps_to_leave;
+    }
+    return r;
+  };
+  const int beyond = 2 * c.prepared.t_max;
+  const Run full = run(1.0, beyond), part = run(0.5, beyond), none = run(0.0, beyond);
+  EXPECT_GT(full.held, 0.5);
+  EXPECT_NEAR(part.held, full.held, 1e-12);
+  EXPECT_LT(none.held, 1e-12);
+  EXPECT_LE(part.steps_to_leave, static_cast<int>(std::ceil(0.5 * expected)));
+  EXPECT_GE(full.steps_to_leave, static_cast<int>(std::floor(0.5 * expected)) + 2);
+  // Fraction 0 is the plain filter; fraction 1 the whole-segment wait of the test above.
+  ForwardFilter<D5> a, b;
+  a.reset();
+  b.reset();
+  Vec<double, 5> clock = Vec<double, 5>::Ones();
+  clock(0) = 0.0;
+  for (int t = 0; t < 12; ++t) {
+    ASSERT_TRUE(a.update(c.prepared, lq, InitialSegment::standard, &clock, 0.0));
+    ASSERT_TRUE(b.update(c.prepared, lq, InitialSegment::standard));
+    for (int i = 0; i < 5; ++i) EXPECT_NEAR(a.alpha()(i), b.alpha()(i), 1e-15) << t;
+  }
+}
+
 }  // namespace
 }  // namespace incontact
 

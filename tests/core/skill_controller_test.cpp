@@ -269,10 +269,12 @@ TEST(SkillController, IntegratesThePositionFromTheLastCommandWhenAsked) {
 }
 
 // Released axes (SkillOptions::follow_released_axes): where the setpoint lies behind the push
-// ((x* - x) f < 0), x* starts from x* - (1 - k / k_max) g (x* - x); otherwise from x*, exactly
-// as with the option off. The velocity step tau xdot* is the one the option-off controller adds
-// (the regression sees only the measured pose), so each step is checked against it.
-TEST(SkillController, ReleasedAxesStartFromTheMeasuredPositionBehindThePush) {
+// ((x* - x) f < 0) or the regressed velocity backs off from it (xdot* f < 0), x* starts from
+// x* - (1 - k / k_max) g (x* - x); otherwise from x*, exactly as with the option off. The
+// velocity step tau xdot* is the one the option-off controller adds (the regression sees only
+// the measured pose; holding a contact axis only scales a step into the push), so each step is
+// checked against it.
+TEST(SkillController, ReleasedAxesStartFromTheMeasuredPositionBehindOrLeavingThePush) {
   Random rng(35);
   Model<D4> m = test::random_model<D4>(rng, 30);
   m.contact_probability.setConstant(0.9);  // every state in contact: the stiffness is released
@@ -285,7 +287,7 @@ TEST(SkillController, ReleasedAxesStartFromTheMeasuredPositionBehindThePush) {
   ASSERT_TRUE(follow.reset(pose_of<D4>(poses[0])));
   ASSERT_TRUE(keep.reset(pose_of<D4>(poses[0])));
   Vec<double, 3> follow_last = pose_of<D4>(poses[0]).position, keep_last = follow_last;
-  int moved = 0, kept = 0;
+  int behind = 0, leaving = 0, kept = 0;
   for (const auto& z : poses) {
     const Pose<double> x = pose_of<D4>(z);
     Vec<double, 6> wrench = Vec<double, 6>::Zero();
@@ -299,11 +301,13 @@ TEST(SkillController, ReleasedAxesStartFromTheMeasuredPositionBehindThePush) {
     for (int a = 0; a < 3; ++a) {
       const double offset = follow_last(a) - x.position(a);
       double origin = follow_last(a);
-      if (offset * wrench(a) < 0) {
+      const bool is_behind = offset * wrench(a) < 0;
+      const bool is_leaving = step(a) * wrench(a) < 0;
+      if (is_behind || is_leaving) {
         const double released = 1.0 - f.command.stiffness(a) / m.stiffness_max(a);
         const double g = touch_function(follow.model().touch_scale(a), std::fabs(wrench(a)));
         origin -= released * g * offset;
-        if (released * g > 0.5) ++moved;
+        if (released * g > 0.5) ++(is_behind ? behind : leaving);
       } else {
         ++kept;
       }
@@ -312,7 +316,8 @@ TEST(SkillController, ReleasedAxesStartFromTheMeasuredPositionBehindThePush) {
     follow_last = f.command.pose.position;
     keep_last = k.command.pose.position;
   }
-  EXPECT_GT(moved, 20);  // both branches are exercised
+  EXPECT_GT(behind, 20);  // every branch is exercised
+  EXPECT_GT(leaving, 10);
   EXPECT_GT(kept, 20);
   EXPECT_GT((follow_last - keep_last).norm(), 1e-3);
 }

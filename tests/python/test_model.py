@@ -51,7 +51,7 @@ def test_the_option_tables_are_the_command_lines():
     assert list(incontact.skill_options()) == ["paper", "belief", "conditioning", "initial_segment", "stiffness_law",
                                                "integrate", "conditioning_radius", "touch_evidence",
                                                "evidence_weight", "measured_contact", "contact_clock",
-                                               "hold_contact_axes", "follow_released_axes", "mask_pushed_axes",
+                                               "touch_wait_fraction", "hold_contact_axes", "follow_released_axes", "mask_pushed_axes",
                                                "contact_damping_mass"]
     train = incontact.train_options()
     assert "covariance_prior_relative" in train and train["gamma"].endswith("eq. 3 (default 2)")

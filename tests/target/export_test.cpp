@@ -160,6 +160,7 @@ TEST(TargetExport, FilledPreparedModelEqualsPrepareOfTheFile) {
   EXPECT_EQ(flash->period, prepared->period);
   EXPECT_TRUE((flash->transition.array() == prepared->transition.array()).all());
   EXPECT_TRUE((flash->duration_pmf.array() == prepared->duration_pmf.array()).all());
+  EXPECT_TRUE((flash->duration_expected.array() == prepared->duration_expected.array()).all());
   for (int i = 0; i < Spec::N; ++i) {
     EXPECT_TRUE((flash->pose_cholesky[i].array() == prepared->pose_cholesky[i].array()).all()) << i;
     EXPECT_TRUE((flash->joint_gain_force[i].array() == prepared->joint_gain_force[i].array()).all()) << i;

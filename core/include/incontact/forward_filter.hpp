@@ -48,8 +48,11 @@ class ForwardFilter {
   // Advances one step with the pose log-likelihoods log Q_i(t). Returns false, changing
   // nothing, when the pose is impossible under every reachable state (the normaliser
   // vanishes): the caller treats that as lost track.
+  // clock (optional): the rate at which each state's segment advances. With wait_fraction < 1
+  // only a segment with less than that fraction of the state's expected duration left is
+  // slowed, the others advance at 1; with 1 every segment of the state is slowed.
   bool update(const PreparedModel<Spec>& p, const Vec<Scalar, N>& log_q, InitialSegment initial,
-              const Vec<Scalar, N>* clock = nullptr) {
+              const Vec<Scalar, N>* clock = nullptr, Scalar wait_fraction = Scalar(1)) {
     const bool first = steps_ == 0;
     Vec<Scalar, N> entry;  // b_i: a segment of i starts now
     if (first) {
@@ -88,7 +91,9 @@ class ForwardFilter {
     } else {
       for (int i = 0; i < N; ++i) {
         if (clock != nullptr && (*clock)(i) < Scalar(1)) {
-          wait_state(p, i, q_scaled(i) / total, entry(i), (*clock)(i));
+          const Scalar wait_below =
+              wait_fraction < Scalar(1) ? wait_fraction * p.duration_expected(i) : Scalar(p.t_max);
+          wait_state(p, i, q_scaled(i) / total, entry(i), (*clock)(i), wait_below);
         } else {
           shift_state(p, i, q_scaled(i) / total, entry(i));
         }
@@ -149,22 +154,22 @@ class ForwardFilter {
     carried_(i) = (m0 + m1) + (m2 + m3);
   }
 
-  // As shift_state, but the segment in progress advances with probability `rate` and waits
-  // (its residual duration does not count down) otherwise: the belief waits in a state whose
-  // progress is held (an extension, docs/method.md).
-  void wait_state(const PreparedModel<Spec>& p, int i, Scalar scale, Scalar b, Scalar rate) {
+  // As shift_state, but a segment in progress with fewer than `wait_below` steps left advances
+  // with probability `rate` and waits (its residual duration does not count down) otherwise:
+  // the belief waits in a state whose progress is held (an extension, docs/method.md).
+  void wait_state(const PreparedModel<Spec>& p, int i, Scalar scale, Scalar b, Scalar rate, Scalar wait_below) {
     const int t_max = p.t_max;
     Scalar* r = residual_.col(i).data();
     const Scalar* pmf = p.duration_pmf.col(i).data();
-    const Scalar hold = Scalar(1) - rate;
     Scalar carried = Scalar(0);
-    // r[0] (ends now) from segments with residual 1 that advanced; the rest advance or wait.
-    const Scalar r1 = t_max > 1 ? r[1] : Scalar(0);
-    r[0] = scale * (b * pmf[0] + rate * r1);
-    for (int k = 1; k < t_max; ++k) {
+    // r[k] (ends k steps from now) from segments with k + 1 steps left that advanced, and from
+    // those with k left that waited.
+    for (int k = 0; k < t_max; ++k) {
+      const Scalar advance = Scalar(k + 1) < wait_below ? rate : Scalar(1);
       const Scalar next = k + 1 < t_max ? r[k + 1] : Scalar(0);
-      r[k] = scale * (b * pmf[k] + rate * next + hold * r[k]);
-      carried += r[k];
+      const Scalar waited = k > 0 && Scalar(k) < wait_below ? (Scalar(1) - rate) * r[k] : Scalar(0);
+      r[k] = scale * (b * pmf[k] + advance * next + waited);
+      if (k > 0) carried += r[k];
     }
     alpha_(i) = r[0];
     carried_(i) = carried;

@@ -54,6 +54,7 @@ struct PreparedModel {
 
   // pD_i(d) at (d - 1, i), normalised over d = 1..t_max, zero beyond (eq. 2, docs/method.md).
   Mat<Scalar, TMax, N> duration_pmf;
+  Vec<Scalar, N> duration_expected;  // sum_d d pD_i(d), steps (the contact clock's wait)
 
   Mat<Scalar, F, N> contact_probability;  // eta (eq. 19)
   // Contact evidence (docs/method.md, "Measured contact"). touch_scale: per force axis the
@@ -309,6 +310,8 @@ ModelCheck prepare(const Model<Spec>& m, PreparedModel<Spec>& p) {
       total += p.duration_pmf(d - 1, i);
     }
     for (int d = 1; d <= m.t_max; ++d) p.duration_pmf(d - 1, i) /= total;
+    p.duration_expected(i) = Scalar(0);
+    for (int d = 1; d <= m.t_max; ++d) p.duration_expected(i) += Scalar(d) * p.duration_pmf(d - 1, i);
     for (int d = m.t_max + 1; d <= Spec::TMax; ++d) p.duration_pmf(d - 1, i) = Scalar(0);
   }
 

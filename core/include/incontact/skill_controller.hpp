@@ -56,13 +56,17 @@ struct SkillOptions {
   // A state that expects touch (its onset) waits, its duration not counting down, until touch
   // is measured.
   bool contact_clock = true;
+  // What of such a state waits: a segment with less than this fraction of the state's expected
+  // duration left; one with more counts down (1: the whole segment waits).
+  double touch_wait_fraction = 0.25;
   // x* does not advance into a measured contact along an axis the skill pushes along (some
   // state's touch expectation > 1/2: the force channel pushes there); it may move out of it,
   // and it slides freely along the others (friction is no push).
   bool hold_contact_axes = true;
-  // Where the stiffness is released and x* lies behind the push ((x* - x) f < 0), x* starts
-  // from x* - (1 - k / k_max) g (x* - x): a released axis keeps no setpoint offset to spring
-  // back with when the stiffness returns (docs/method.md, "Released axes").
+  // Where the stiffness is released and x* lies behind the push ((x* - x) f < 0) or the
+  // regressed velocity backs off from it (xdot* f < 0), x* starts from
+  // x* - (1 - k / k_max) g (x* - x): a released axis keeps no setpoint offset to spring back
+  // with when the stiffness returns (docs/method.md, "Released axes").
   bool follow_released_axes = true;
   // GMR does not condition on the position along the axes a touching state pushes.
   bool mask_pushed_axes = true;
@@ -188,7 +192,8 @@ class SkillController {
       }
     }
     if (lik.min_mahalanobis_squared > lost_track_threshold_ ||
-        !filter_.update(model_, log_q, options_.initial_segment, options_.contact_clock ? &clock : nullptr)) {
+        !filter_.update(model_, log_q, options_.initial_segment, options_.contact_clock ? &clock : nullptr,
+                        static_cast<Scalar>(options_.touch_wait_fraction))) {
       return hold(out, x, step_status::lost_track);
     }
     std::uint8_t status = step_status::ok;
@@ -211,7 +216,9 @@ class SkillController {
     if (options_.follow_released_axes) {
       for (int a = 0; a < 3 && a < F; ++a) {
         const Scalar offset = origin(a) - x(a);
-        if (!(offset * wrench(a) < Scalar(0))) continue;  // only a setpoint behind the push
+        const bool behind = offset * wrench(a) < Scalar(0);
+        const bool leaving = regression.velocity(a) * wrench(a) < Scalar(0);  // demonstrated motion backs off
+        if (!behind && !leaving) continue;
         if (!(model_.stiffness_max(a) > Scalar(0))) continue;  // never stiff: nothing released
         // k is within [k_min, k_max], k_min >= 0 (modulated_stiffness, prepare): released in [0, 1].
         const Scalar released = Scalar(1) - cmd.stiffness(a) / model_.stiffness_max(a);

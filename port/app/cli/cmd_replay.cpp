@@ -144,8 +144,9 @@ const char kUsage[] =
     "  --integrate measured|commanded       x* from the measured (eq. 12) or the commanded x (default)\n"
     "  --conditioning-radius R  bound GMR's conditioning offsets to R standard deviations (default 3)\n"
     "  --touch-evidence EPS, --evidence-weight W, --measured-contact on|off, --contact-clock on|off,\n"
-    "  --hold-contact-axes on|off, --follow-released-axes on|off, --mask-pushed-axes on|off,\n"
-    "  --contact-damping-mass M: measured contact (defaults 0.02, 0.03, on, on, on, on, on, 4 kg;\n"
+    "  --touch-wait-fraction F, --hold-contact-axes on|off, --follow-released-axes on|off,\n"
+    "  --mask-pushed-axes on|off, --contact-damping-mass M: measured contact (defaults 0.02, 0.03,\n"
+    "  on, on, 0.25, on, on, on, 4 kg;\n"
     "                           docs/method.md)\n"
     "  status bits: 1 lost track, 2 belief held, 4 bad measurement, 8 not ready\n";
 

@@ -121,6 +121,7 @@ void write_members(const PreparedModel<Spec>& p, int capacity, Writer& w) {
   w.matrices("joint_gain_rate", p.joint_gain_rate);
   w.matrices("joint_gain_force", p.joint_gain_force);
   w.matrix("duration_pmf", p.duration_pmf, capacity);
+  w.matrix("duration_expected", p.duration_expected);
   w.matrix("contact_probability", p.contact_probability);
   w.matrix("touch_scale", p.touch_scale);
   w.matrix("touch_expectation", p.touch_expectation);

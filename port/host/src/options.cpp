@@ -22,6 +22,8 @@ const std::vector<OptionInfo>& skill_options() {
       {"evidence-weight", true, false, "W: log Q of each step scaled by W (default 0.03; 1: eq. 7 as printed)"},
       {"measured-contact", true, false, "on|off: stiffness drop and feed-forward wait for measured contact (default on)"},
       {"contact-clock", true, false, "on|off: a state expecting touch waits until touch is measured (default on)"},
+      {"touch-wait-fraction", true, false,
+       "F: of a state expecting touch, the last F of its expected duration waits for touch (default 0.25; 1: all)"},
       {"hold-contact-axes", true, false, "on|off: x* does not advance into a measured push (default on)"},
       {"follow-released-axes", true, false,
        "on|off: where the stiffness is released, x* starts from the measured x (default on)"},
@@ -65,16 +67,18 @@ bool set_skill_option(SkillOptions& o, const std::string& name, const std::strin
   if (flag != nullptr) return choose(value, shown, "on", true, "off", false, *flag, error);
   double* number = name == "touch-evidence"         ? &o.touch_evidence
                    : name == "evidence-weight"      ? &o.evidence_weight
+                   : name == "touch-wait-fraction"  ? &o.touch_wait_fraction
                    : name == "contact-damping-mass" ? &o.contact_damping_mass
                                                     : nullptr;
   if (number != nullptr) {
     if (!parse_number(value, shown, *number, error)) return false;
-    const bool ok = name == "touch-evidence" ? *number >= 0 && *number < 0.5
-                    : name == "evidence-weight" ? *number > 0 && *number <= 1
-                                                : *number >= 0 && *number <= 100;
+    const bool ok = name == "touch-evidence"        ? *number >= 0 && *number < 0.5
+                    : name == "evidence-weight"     ? *number > 0 && *number <= 1
+                    : name == "touch-wait-fraction" ? *number >= 0 && *number <= 1
+                                                    : *number >= 0 && *number <= 100;
     if (!ok) {
       error = shown + ": " + value + " is out of range (touch-evidence 0..0.5, evidence-weight (0, 1], "
-                                     "contact-damping-mass 0..100 kg)";
+                                     "touch-wait-fraction 0..1, contact-damping-mass 0..100 kg)";
       return false;
     }
     return true;

@@ -58,6 +58,8 @@ const Variant kVariants[] = {
      [] { SkillOptions o; o.measured_contact = false; return o; }, false},
     {"no-clock", "default, but the press states' durations count down while held (contact_clock off)",
      [] { SkillOptions o; o.contact_clock = false; return o; }, false},
+    {"full-wait", "default, but the whole of a state expecting touch waits for it (touch_wait_fraction 1)",
+     [] { SkillOptions o; o.touch_wait_fraction = 1; return o; }, false},
     {"no-hold", "default, but x* advances into a measured contact (hold_contact_axes off)",
      [] { SkillOptions o; o.hold_contact_axes = false; return o; }, false},
     {"no-follow", "default, but x* keeps its offset on a released axis (follow_released_axes off)",
