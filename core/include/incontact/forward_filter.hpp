@@ -161,14 +161,33 @@ class ForwardFilter {
     const int t_max = p.t_max;
     Scalar* r = residual_.col(i).data();
     const Scalar* pmf = p.duration_pmf.col(i).data();
+    const Scalar hold = Scalar(1) - rate;
+    // Indices k < waiting hold segments that wait (k >= 1) or receive them slowed.
+    int waiting = t_max;
+    if (wait_below < Scalar(t_max)) {
+      waiting = wait_below > Scalar(0) ? static_cast<int>(wait_below) : 0;
+      if (Scalar(waiting) < wait_below) ++waiting;  // ceil: k < wait_below <=> k < waiting
+    }
     Scalar carried = Scalar(0);
     // r[k] (ends k steps from now) from segments with k + 1 steps left that advanced, and from
     // those with k left that waited.
-    for (int k = 0; k < t_max; ++k) {
-      const Scalar advance = Scalar(k + 1) < wait_below ? rate : Scalar(1);
+    int k = 0;
+    if (waiting >= 2) {
+      r[0] = scale * (b * pmf[0] + rate * r[1]);
+      for (k = 1; k + 1 < waiting; ++k) {
+        r[k] = scale * (b * pmf[k] + rate * r[k + 1] + hold * r[k]);
+        carried += r[k];
+      }
+    }
+    if (k < waiting) {  // k = waiting - 1: it waits, the segments arriving from k + 1 do not
       const Scalar next = k + 1 < t_max ? r[k + 1] : Scalar(0);
-      const Scalar waited = k > 0 && Scalar(k) < wait_below ? (Scalar(1) - rate) * r[k] : Scalar(0);
-      r[k] = scale * (b * pmf[k] + advance * next + waited);
+      r[k] = k > 0 ? scale * (b * pmf[k] + next + hold * r[k]) : scale * (b * pmf[k] + next);
+      if (k > 0) carried += r[k];
+      ++k;
+    }
+    for (; k < t_max; ++k) {
+      const Scalar next = k + 1 < t_max ? r[k + 1] : Scalar(0);
+      r[k] = scale * (b * pmf[k] + next);
       if (k > 0) carried += r[k];
     }
     alpha_(i) = r[0];
