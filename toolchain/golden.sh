@@ -42,9 +42,10 @@ experiments() {  # the paper's experiments: models, tables, traces, reports and 
     run "$CLI" experiment "$s" --out "$out/$s"
     run cp "$out/$s/$s.model" "$out/$s/table.csv" "$out/$s/REPORT.md" "$out/$s"/*.png fixtures/golden/experiments/$s/
   done
-  run cp "$out/button/traces/3_paper.csv" "$out/button/traces/3_commanded.csv" fixtures/golden/experiments/button/
-  run cp "$out/handle/traces/handle_paper.csv" "$out/handle/traces/handle_commanded.csv" \
-    fixtures/golden/experiments/handle/
+  run cp "$out/button/traces/3_default.csv" "$out/button/traces/3_paper.csv" "$out/button/traces/3_commanded.csv" \
+    fixtures/golden/experiments/button/
+  run cp "$out/handle/traces/handle_default.csv" "$out/handle/traces/handle_paper.csv" \
+    "$out/handle/traces/handle_commanded.csv" fixtures/golden/experiments/handle/
   rm -rf "$out"
 }
 
