@@ -322,6 +322,118 @@ TEST(SkillController, ReleasedAxesStartFromTheMeasuredPositionBehindOrLeavingThe
   EXPECT_GT((follow_last - keep_last).norm(), 1e-3);
 }
 
+// eq. 10-11 from the raw model at the pose [x; q], independently of prepare() and regress(), in
+// long double with Eigen's LU: the quaternion rate qdot* and the force f*.
+struct RateAndForce {
+  Vec<long double, 4> rate;
+  Vec<long double, 3> force;
+};
+RateAndForce regressed_rate_and_force(const Model<D4>& m, const Vec<double, 4>& h, const Vec<double, 3>& x,
+                                      const Vec<double, 4>& q) {
+  using L = D4::Layout;
+  RateAndForce out{Vec<long double, 4>::Zero(), Vec<long double, 3>::Zero()};
+  for (int i = 0; i < D4::N; ++i) {
+    const Mat<long double, D4::ObsDim, D4::ObsDim> s = m.covariance[static_cast<std::size_t>(i)].cast<long double>();
+    const Vec<long double, D4::ObsDim> mu = m.mean.col(i).cast<long double>();
+    const Vec<long double, 3> dx = x.cast<long double>() - mu.segment<3>(L::position);
+    const Vec<long double, 4> dq = q.cast<long double>() - mu.segment<4>(L::orientation);
+    const Mat<long double, 4, 4> s_qq = s.block<4, 4>(L::orientation, L::orientation);
+    const Mat<long double, 3, 3> s_xx = s.block<3, 3>(L::position, L::position);
+    out.rate += static_cast<long double>(h(i)) *
+                (mu.segment<4>(L::orientation_rate) + s.block<4, 4>(L::orientation_rate, L::orientation) * s_qq.fullPivLu().solve(dq));
+    out.force += static_cast<long double>(h(i)) * (mu.segment<3>(L::force) +
+                                                   s.block<3, 4>(L::force, L::orientation) * s_qq.fullPivLu().solve(dq) +
+                                                   s.block<3, 3>(L::force, L::position) * s_xx.fullPivLu().solve(dx));
+  }
+  return out;
+}
+
+// regression_orientation: eq. 10-11 are evaluated at [x; q*_t] (commanded, the default) or at the
+// measured [x; q_t], and eq. 13 turns qdot* into omega at that same orientation. Each step's q*
+// and f* are checked against the raw formulas at the orientation the option names (the paper's
+// form otherwise: unbounded GMR, no contact options).
+TEST(SkillController, RegressesTheOrientationRateAndForceWhereTheOptionSays) {
+  Random rng(37);
+  const Model<D4> m = test::random_model<D4>(rng, 30);
+  const auto poses = test::random_poses<D4>(rng, m, 60);
+  double gap = 0;  // between the two forms' q*
+  Vec<double, 4> other_last = Vec<double, 4>::Zero();
+  for (const RegressionOrientation where : {RegressionOrientation::commanded, RegressionOrientation::measured}) {
+    SkillOptions options = paper_options();
+    options.regression_orientation = where;
+    SkillController<D4> c;
+    ASSERT_TRUE(c.load(m, options).ok());
+    ASSERT_TRUE(c.reset(pose_of<D4>(poses[0])));
+    Vec<double, 4> q_cmd = on_hemisphere<double>(pose_of<D4>(poses[0]).orientation, c.model().hemisphere);
+    for (const auto& z : poses) {
+      const Pose<double> p = pose_of<D4>(z);
+      const SkillStep<D4> out = c.step(p);
+      ASSERT_EQ(out.status & (step_status::lost_track | step_status::bad_measurement), 0);
+      const Vec<double, 4> q_measured = on_hemisphere<double>(p.orientation, c.model().hemisphere);
+      const Vec<double, 4> at = where == RegressionOrientation::commanded ? q_cmd : q_measured;
+      const RateAndForce r = regressed_rate_and_force(m, out.belief, p.position, at);
+      const Vec<double, 4> expected = integrate_orientation<double>(
+          q_cmd, angular_velocity<double>(r.rate.cast<double>(), at), m.period, c.model().hemisphere);
+      EXPECT_LT((out.command.pose.orientation - expected).norm(), 1e-12);
+      EXPECT_LT((out.command.wrench.head<3>().cast<long double>() - r.force).norm(), 1e-9L);
+      q_cmd = out.command.pose.orientation;
+    }
+    if (where == RegressionOrientation::measured) gap = (q_cmd - other_last).norm();
+    other_last = q_cmd;
+  }
+  EXPECT_GT(gap, 1e-4);  // the two forms really differ on this sequence
+}
+
+// damp_relative_to_regression: where the stiffness is released, the injected damping resists
+// v - g xdot* (on) or all of v (off); nothing else of the step depends on it, so the two
+// controllers' wrenches differ by exactly lost * g * xdot*, lost = 2 zeta sqrt(m)(sqrt(k_max) -
+// sqrt(k)) and xdot* eq. 9 (unbounded, unmasked, at the measured pose for this check).
+TEST(SkillController, InjectedDampingResistsTheDepartureFromTheRegressedVelocity) {
+  Random rng(38);
+  Model<D4> m = test::random_model<D4>(rng, 30);
+  m.contact_probability.setConstant(0.9);  // every state in contact: the stiffness is released
+  SkillOptions relative;
+  relative.conditioning_radius = 0;
+  relative.mask_pushed_axes = false;
+  relative.regression_orientation = RegressionOrientation::measured;
+  SkillOptions at_rest = relative;
+  at_rest.damp_relative_to_regression = false;
+  SkillController<D4> a, b;
+  ASSERT_TRUE(a.load(m, relative).ok());
+  ASSERT_TRUE(b.load(m, at_rest).ok());
+  const auto poses = test::random_poses<D4>(rng, m, 60);
+  ASSERT_TRUE(a.reset(pose_of<D4>(poses[0])));
+  ASSERT_TRUE(b.reset(pose_of<D4>(poses[0])));
+  int checked = 0, differing = 0;
+  bool first = true;
+  for (const auto& z : poses) {
+    const Pose<double> x = pose_of<D4>(z);
+    Vec<double, 6> wrench = Vec<double, 6>::Zero();
+    for (int k = 0; k < 3; ++k) wrench(k) = rng.uniform(-20.0, 20.0);
+    const SkillStep<D4> ra = a.step(x, wrench);
+    const SkillStep<D4> rb = b.step(x, wrench);
+    ASSERT_EQ(ra.status & step_status::lost_track, 0);
+    ASSERT_EQ(ra.belief, rb.belief);
+    ASSERT_EQ(ra.command.pose.position, rb.command.pose.position);
+    ASSERT_EQ(ra.command.stiffness, rb.command.stiffness);
+    const Vec<long double, 3> v_star = regressed_velocity(m, ra.belief, x.position);
+    for (int k = 0; k < 3; ++k) {
+      const double lost = first ? 0.0  // no velocity before the second step: no injection
+                                : 2 * m.damping(k) * std::sqrt(relative.contact_damping_mass) *
+                                      (std::sqrt(m.stiffness_max(k)) - std::sqrt(ra.command.stiffness(k)));
+      const double g = touch_function(a.model().touch_scale(k), std::fabs(wrench(k)));
+      const long double expected = static_cast<long double>(lost * g) * v_star(k);
+      EXPECT_NEAR(double(ra.command.wrench(k) - rb.command.wrench(k)), double(expected), 1e-9) << "axis " << k;
+      ++checked;
+      if (std::fabs(double(expected)) > 1e-3) ++differing;
+    }
+    EXPECT_EQ(ra.command.wrench.tail<3>(), rb.command.wrench.tail<3>());
+    first = false;
+  }
+  EXPECT_EQ(checked, 180);
+  EXPECT_GT(differing, 60);  // the reference really acts
+}
+
 template <class Spec>
 void rests_in_the_final_state() {
   using Scalar = typename Spec::Scalar;

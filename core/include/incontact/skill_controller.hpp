@@ -31,6 +31,12 @@ enum class PositionIntegration : std::uint8_t {
   commanded,  // x*_{t+1} = x*_t + tau xdot*_t: as eq. 13 does for q* (docs/method.md)
 };
 
+// The orientation GMR conditions on (eq. 10-11) and eq. 13 turns the rate into omega at.
+enum class RegressionOrientation : std::uint8_t {
+  measured,   // the measured q: eq. 10-11 as printed
+  commanded,  // the last commanded q*, the orientation eq. 13 integrates (docs/method.md)
+};
+
 // The defaults are the combination the campaign supports (docs/experiments.md, "Ablation");
 // paper_options() is the paper's form. Every departure is an extension documented in
 // docs/method.md.
@@ -40,6 +46,7 @@ struct SkillOptions {
   InitialSegment initial_segment = InitialSegment::standard;
   StiffnessLaw stiffness_law = StiffnessLaw::compliant_in_contact;
   PositionIntegration position_integration = PositionIntegration::commanded;
+  RegressionOrientation regression_orientation = RegressionOrientation::commanded;
   // > 0: GMR's conditioning offsets bounded to this many standard deviations of each state's
   // pose marginal (gmr.hpp, an extension); 0: eq. 9-11 as printed.
   double conditioning_radius = 3;
@@ -73,6 +80,9 @@ struct SkillOptions {
   // > 0 (kg): where the stiffness is released, the wrench adds the damping the release took
   // away (the KRC's damping is a ratio, D = 2 zeta sqrt(k Lambda); Lambda about this mass).
   double contact_damping_mass = 4;
+  // That damping resists v - g xdot* (the departure from the regressed velocity where the tool
+  // touches) instead of all of v: a touching axis moves at the demonstrated speed unresisted.
+  bool damp_relative_to_regression = true;
   // Lost track when the smallest squared Mahalanobis distance of the pose to any state's
   // pose marginal exceeds this (7 degrees of freedom; 1e3 is about 30 standard deviations).
   double lost_track_mahalanobis_squared = 1e3;
@@ -86,6 +96,7 @@ inline SkillOptions paper_options() {
   SkillOptions o;
   o.belief = BeliefKind::segment_end;
   o.position_integration = PositionIntegration::measured;
+  o.regression_orientation = RegressionOrientation::measured;
   o.conditioning_radius = 0;
   o.touch_evidence = 0;
   o.evidence_weight = 1;
@@ -199,12 +210,18 @@ class SkillController {
     std::uint8_t status = step_status::ok;
     if (!filter_.belief(options_.belief, belief_)) status |= step_status::belief_held;
 
-    // Regression of velocity, quaternion rate and force (eq. 9-11).
+    // Regression of velocity, quaternion rate and force (eq. 9-11) at [x; q] or [x; q*].
     Mat<Scalar, F, N> pushed;  // how much each state pushes along each axis now: tau g
     for (int i = 0; i < N; ++i) pushed.col(i) = model_.touch_expectation.col(i).cwiseProduct(g);
+    Vec<Scalar, kPoseDim> input = pose;
+    Vec<Scalar, N> input_distances = lik.mahalanobis_squared;  // the bound's, of the input
+    if (options_.regression_orientation == RegressionOrientation::commanded) {
+      input.template tail<4>() = last_.command.pose.orientation;
+      if (options_.conditioning_radius > 0) input_distances = pose_likelihood(model_, input).mahalanobis_squared;
+    }
     const GmrOutput<Spec> regression =
-        regress(model_, belief_, pose, options_.conditioning, static_cast<Scalar>(options_.conditioning_radius),
-                lik.mahalanobis_squared, options_.mask_pushed_axes ? &pushed : nullptr);
+        regress(model_, belief_, input, options_.conditioning, static_cast<Scalar>(options_.conditioning_radius),
+                input_distances, options_.mask_pushed_axes ? &pushed : nullptr);
 
     ImpedanceCommand<Scalar>& cmd = out.command;
     cmd.stiffness = modulated_stiffness(model_, belief_, options_.stiffness_law,
@@ -233,7 +250,8 @@ class SkillController {
     }
     cmd.pose.position = origin + model_.period * velocity;
     cmd.pose.orientation = integrate_orientation<Scalar>(last_.command.pose.orientation,
-                                                         angular_velocity<Scalar>(regression.orientation_rate, q),
+                                                         angular_velocity<Scalar>(regression.orientation_rate,
+                                                                                  Quat<Scalar>(input.template tail<4>())),
                                                          model_.period, model_.hemisphere);
     cmd.wrench.setZero();
     cmd.wrench.template head<F>() = regression.force;
@@ -247,7 +265,8 @@ class SkillController {
         const Scalar v = (x(a) - previous_x_(a)) / model_.period;
         const Scalar lost = Scalar(2) * model_.damping(a) * std::sqrt(mass) *
                             (std::sqrt(model_.stiffness_max(a)) - std::sqrt(cmd.stiffness(a)));
-        cmd.wrench(a) -= lost * v;
+        const Scalar reference = options_.damp_relative_to_regression ? g(a) * regression.velocity(a) : Scalar(0);
+        cmd.wrench(a) -= lost * (v - reference);
       }
     }
     previous_x_ = x;

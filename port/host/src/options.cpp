@@ -16,6 +16,8 @@ const std::vector<OptionInfo>& skill_options() {
       {"stiffness-law", true, false,
        "compliant|printed|constant: eq. 20 (docs/method.md; default compliant in contact), constant: k_max"},
       {"integrate", true, false, "measured|commanded: x* from the measured (eq. 12) or the last commanded x (default)"},
+      {"regression-orientation", true, false,
+       "measured|commanded: GMR conditions on the measured q (eq. 10-11) or the commanded q* (default)"},
       {"conditioning-radius", true, false,
        "R: bound GMR's conditioning offsets to R standard deviations (default 3; 0: eq. 9-11 as printed)"},
       {"touch-evidence", true, false, "EPS: the belief sees measured touch with this error rate (default 0.02; 0: pose only)"},
@@ -29,6 +31,8 @@ const std::vector<OptionInfo>& skill_options() {
        "on|off: where the stiffness is released, x* starts from the measured x (default on)"},
       {"mask-pushed-axes", true, false, "on|off: GMR ignores the position along a touching state's push (default on)"},
       {"contact-damping-mass", true, false, "M: kg of damping injected where the stiffness is released (default 4; 0: off)"},
+      {"damp-relative-to-regression", true, false,
+       "on|off: that damping resists v - g xdot*, the departure from the regressed velocity (default on), or all of v"},
   };
   return table;
 }
@@ -63,6 +67,7 @@ bool set_skill_option(SkillOptions& o, const std::string& name, const std::strin
                : name == "hold-contact-axes" ? &o.hold_contact_axes
                : name == "follow-released-axes" ? &o.follow_released_axes
                : name == "mask-pushed-axes"  ? &o.mask_pushed_axes
+               : name == "damp-relative-to-regression" ? &o.damp_relative_to_regression
                                              : nullptr;
   if (flag != nullptr) return choose(value, shown, "on", true, "off", false, *flag, error);
   double* number = name == "touch-evidence"         ? &o.touch_evidence
@@ -109,6 +114,10 @@ bool set_skill_option(SkillOptions& o, const std::string& name, const std::strin
   if (name == "integrate") {
     return choose(value, shown, "measured", PositionIntegration::measured, "commanded", PositionIntegration::commanded,
                   o.position_integration, error);
+  }
+  if (name == "regression-orientation") {
+    return choose(value, shown, "measured", RegressionOrientation::measured, "commanded",
+                  RegressionOrientation::commanded, o.regression_orientation, error);
   }
   if (name == "conditioning-radius") {
     if (!parse_number(value, shown, o.conditioning_radius, error)) return false;
