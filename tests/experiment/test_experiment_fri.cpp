@@ -111,8 +111,14 @@ TEST(ExperimentFri, TheRobotRunsTheLockstepScene) {
   std::vector<ex::TraceRow> rows;
   ex::FriOutcome outcome;
   ASSERT_TRUE(ex::run_fri_loop(*skill, settings, fri, rows, outcome, error)) << error;
-  EXPECT_EQ(outcome.fallbacks, 0);
-  EXPECT_EQ(outcome.clicks, 0);
-  EXPECT_GT(outcome.max_travel, 0.0025);  // pressed, not clicked: the default scene clicks here
-  EXPECT_NEAR(outcome.max_travel, lockstep_travel, 0.002);
+  // What a real-time run's failure needs to be told apart from the skill's.
+  const std::string run = "FRI run: " + std::to_string(outcome.fri_starts) + " starts, " +
+                          std::to_string(outcome.link_losses) + " link losses, " +
+                          std::to_string(outcome.skill_steps) + " skill steps, " +
+                          std::to_string(outcome.cycles_commanded) + " cycles in CMD, " +
+                          std::to_string(rows.size()) + " rows; robot log " + fri.robot_log;
+  EXPECT_EQ(outcome.fallbacks, 0) << run;
+  EXPECT_EQ(outcome.clicks, 0) << run;
+  EXPECT_GT(outcome.max_travel, 0.0025) << run;  // pressed, not clicked: the default scene clicks here
+  EXPECT_NEAR(outcome.max_travel, lockstep_travel, 0.002) << run;
 }
