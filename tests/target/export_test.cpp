@@ -39,7 +39,7 @@ std::vector<incontact::Pose<Scalar>> golden_inputs(const std::string& bin) {
   golden::Header h;
   std::memcpy(&h, data.data(), sizeof h);
   if (h.scalar_bytes != sizeof(Scalar)) return poses;
-  const std::size_t record = (h.input_values + h.output_values) * sizeof(Scalar);
+  const std::size_t record = golden::record_values(h) * sizeof(Scalar);
   for (std::uint32_t k = 0; k < h.steps; ++k) {
     Scalar in[golden::kInputValues];
     std::memcpy(in, data.data() + sizeof h + k * record, sizeof in);

@@ -1,18 +1,21 @@
 // The on-target golden files (fixtures/golden/target/*.bin): a header, then per step the
-// measured pose fed to SkillController::step and the SkillStep the host computed, all in the
-// Spec's Scalar, little-endian. Shared by the host generator (golden_tool.cpp) and the
+// measured pose fed to SkillController::step, the SkillStep the host computed and the wrench's
+// allowance (wrench_allowance in golden_tool.cpp), all in the Spec's Scalar, little-endian. Shared by the host generator (golden_tool.cpp) and the
 // firmware (firmware/skill_replay.cpp); no heap, so both can include it.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
 #include "incontact/skill_controller.hpp"
 
 namespace incontact::target_golden {
 
-inline constexpr char kMagic[8] = {'I', 'C', 'G', 'O', 'L', 'D', '1', '\0'};
+inline constexpr char kMagic[8] = {'I', 'C', 'G', 'O', 'L', 'D', '2', '\0'};
 inline constexpr int kFixtureTMax = 100;  // t_max of the fixture models: the firmware's TMax
 inline constexpr int kInputValues = kPoseDim;  // [x; q]
+inline constexpr int kWrenchFirst = 7;            // the wrench's first output value (pack)
+inline constexpr int kWrenchAllowanceValues = 6;  // one per wrench axis, after the outputs
 
 struct Header {
   char magic[8];
@@ -75,12 +78,19 @@ struct Tolerance<double> {
 // `scale` is the magnitude of the operands when the value is a difference of large terms:
 // the stiffness k_max - sum h eta (k_max - k_min) (eq. 20) near contact is a few N/m left
 // from 2000 N/m, so its rounding error is relative to k_max, not to the result.
+// `allowance` is what the value may move because the values it is computed from moved within
+// their own tolerances (the wrench's, from the belief and the stiffness: wrench_allowance).
 template <typename Scalar>
-bool within_tolerance(Scalar got, Scalar expected, Scalar scale = Scalar(0)) {
+bool within_tolerance(Scalar got, Scalar expected, Scalar scale = Scalar(0), Scalar allowance = Scalar(0)) {
   const Scalar diff = got > expected ? got - expected : expected - got;
   Scalar magnitude = expected < Scalar(0) ? -expected : expected;
   if (scale > magnitude) magnitude = scale;
-  return diff <= Tolerance<Scalar>::relative * magnitude + Tolerance<Scalar>::absolute;
+  return diff <= Tolerance<Scalar>::relative * magnitude + Tolerance<Scalar>::absolute + allowance;
+}
+
+// Scalars per step in the file: the input, the outputs, the wrench's allowance.
+inline std::size_t record_values(const Header& h) {
+  return h.input_values + h.output_values + kWrenchAllowanceValues;
 }
 
 // The operand scale of output value k (see within_tolerance): k_max for the stiffness.

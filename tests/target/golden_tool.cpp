@@ -8,6 +8,7 @@
 //                                      the same poses as FRI measurement datagrams and the
 //                                      replies of this build's Session<SkillClient>
 // toolchain/target/make-golden.sh runs the replays (and incontact export) for the firmware.
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -70,6 +71,106 @@ std::vector<incontact::Vec<double, incontact::kPoseDim>> golden_poses(const std:
   return poses;
 }
 
+// How far the wrench may move on a target because the values it is computed from may (docs/
+// porting.md, Golden tests). Libm's exp and log differ by a few ULP between targets, so the
+// belief h and with it the stiffness k and q* agree only within Tolerance; the wrench adds
+// terms of those. Per axis a, first order in each:
+//   f* = sum_i h_i F_i (eq. 11, F_i the state's regression at the step's input): the belief's
+//        tolerance (rel h_i + abs) times |F_i,a|, and q*'s (rel + abs per component) through
+//        the states' force gains on the orientation;
+//   the injected damping 2 zeta sqrt(m) (sqrt(k_max) - sqrt(k)) v: sqrt(k) moves by
+//        sqrt(k + dk) - sqrt(k) where k moves by dk = rel k_max + abs (the stiffness's own).
+// Computed in long double from the host's step; `input` is the regression's input [x; q or
+// q*], `velocity` the damping's v (nullptr before a previous measurement exists).
+template <class Spec>
+std::array<typename Spec::Scalar, golden::kWrenchAllowanceValues> wrench_allowance(
+    const incontact::SkillController<Spec>& controller, const incontact::SkillStep<Spec>& step,
+    const incontact::Vec<typename Spec::Scalar, incontact::kPoseDim>& input,
+    const incontact::Vec<typename Spec::Scalar, 3>* velocity) {
+  using Scalar = typename Spec::Scalar;
+  using Real = long double;
+  constexpr int N = Spec::N;
+  constexpr int F = Spec::ForceDim;
+  const Real rel = golden::Tolerance<Scalar>::relative, abs = golden::Tolerance<Scalar>::absolute;
+  const auto& model = controller.model();
+  const incontact::SkillOptions& options = controller.options();
+  std::array<Scalar, golden::kWrenchAllowanceValues> allowance{};
+  if (step.status & (incontact::step_status::lost_track | incontact::step_status::bad_measurement)) {
+    return allowance;  // a hold commands no wrench
+  }
+  // The step's own regression inputs with zero measured wrench (the replay carries none).
+  incontact::Vec<Scalar, F> g;
+  for (int a = 0; a < F; ++a) g(a) = incontact::touch_function(model.touch_scale(a), Scalar(0));
+  incontact::Mat<Scalar, F, N> pushed;
+  for (int i = 0; i < N; ++i) pushed.col(i) = model.touch_expectation.col(i).cwiseProduct(g);
+  const auto distances = incontact::pose_likelihood(model, input).mahalanobis_squared;
+  std::array<Real, F> bound{};
+  for (int i = 0; i < N; ++i) {
+    incontact::Vec<Scalar, N> one_hot = incontact::Vec<Scalar, N>::Zero();
+    one_hot(i) = Scalar(1);
+    const auto state = incontact::regress(model, one_hot, input, options.conditioning,
+                                          static_cast<Scalar>(options.conditioning_radius), distances,
+                                          options.mask_pushed_axes ? &pushed : nullptr);
+    const Real h = step.belief(i);
+    for (int a = 0; a < F; ++a) {
+      Real gain_row = 0;  // sum_c |d f_a / d q_c| of state i
+      for (int c = 0; c < 4; ++c) {
+        gain_row += std::fabs(static_cast<Real>(options.conditioning == incontact::Conditioning::separate
+                                                    ? model.gain_force_orientation[i](a, c)
+                                                    : model.joint_gain_force[i](a, 3 + c)));
+      }
+      const Real gate = options.measured_contact ? static_cast<Real>(g(a)) : Real(1);
+      bound[a] += gate * ((rel * h + abs) * std::fabs(static_cast<Real>(state.force(a))) + h * gain_row * (rel + abs));
+    }
+  }
+  if (velocity != nullptr && options.contact_damping_mass > 0) {
+    for (int a = 0; a < 3 && a < F; ++a) {
+      const Real k = step.command.stiffness(a);
+      const Real dk = rel * static_cast<Real>(model.stiffness_max(a)) + abs;
+      const Real d_sqrt_k = std::sqrt(k + dk) - std::sqrt(k);
+      bound[a] += 2 * static_cast<Real>(model.damping(a)) * std::sqrt(static_cast<Real>(options.contact_damping_mass)) *
+                  d_sqrt_k * std::fabs(static_cast<Real>((*velocity)(a)));
+    }
+  }
+  for (int a = 0; a < F; ++a) allowance[a] = static_cast<Scalar>(bound[a]);
+  return allowance;
+}
+
+// What the controller kept from earlier steps that the allowance needs (SkillController::step
+// keeps the same): q* before the step and the last measured position a step used.
+template <typename Scalar>
+struct StepInputs {
+  incontact::Quat<Scalar> commanded_q = incontact::Quat<Scalar>(1, 0, 0, 0);
+  incontact::Vec<Scalar, 3> previous_x = incontact::Vec<Scalar, 3>::Zero();
+  bool has_previous = false;
+
+  template <class Spec>
+  void seed(const incontact::SkillController<Spec>& controller, const incontact::Pose<Scalar>& pose) {
+    commanded_q = incontact::on_hemisphere<Scalar>(pose.orientation.normalized(), controller.model().hemisphere);
+    has_previous = false;
+  }
+
+  // The allowance of the step just taken from `pose`; then the step's own state is kept.
+  template <class Spec>
+  std::array<Scalar, golden::kWrenchAllowanceValues> allowance(const incontact::SkillController<Spec>& controller,
+                                                               const incontact::SkillStep<Spec>& step,
+                                                               const incontact::Pose<Scalar>& pose) {
+    incontact::Vec<Scalar, incontact::kPoseDim> input;
+    input << pose.position,
+        controller.options().regression_orientation == incontact::RegressionOrientation::commanded
+            ? commanded_q
+            : incontact::on_hemisphere<Scalar>(pose.orientation.normalized(), controller.model().hemisphere);
+    const incontact::Vec<Scalar, 3> velocity = (pose.position - previous_x) / controller.model().period;
+    const auto a = wrench_allowance(controller, step, input, has_previous ? &velocity : nullptr);
+    if (!(step.status & (incontact::step_status::lost_track | incontact::step_status::bad_measurement))) {
+      previous_x = pose.position;
+      has_previous = true;
+    }
+    commanded_q = step.command.pose.orientation;
+    return a;
+  }
+};
+
 template <typename Scalar, int N, int F>
 int replay(const std::string& model_path, const std::string& out_path) {
   using Spec = SkillSpec<Scalar, N, golden::kFixtureTMax, F>;
@@ -98,13 +199,20 @@ int replay(const std::string& model_path, const std::string& out_path) {
 
   Scalar in[golden::kInputValues];
   Scalar expected[golden::output_values<Spec>()];
+  StepInputs<Scalar> inputs;
   for (int k = 0; k < kSteps; ++k) {
     for (int i = 0; i < golden::kInputValues; ++i) in[i] = static_cast<Scalar>(poses[k](i));
     const incontact::Pose<Scalar> pose = golden::unpack_pose(in);
-    if (k == 0 && !controller->reset(pose)) return 1;
-    golden::pack(controller->step(pose), expected);
+    if (k == 0) {
+      if (!controller->reset(pose)) return 1;
+      inputs.seed(*controller, pose);
+    }
+    const incontact::SkillStep<Spec> step = controller->step(pose);
+    golden::pack(step, expected);
+    const auto allowance = inputs.allowance(*controller, step, pose);
     out.write(reinterpret_cast<const char*>(in), sizeof in);
     out.write(reinterpret_cast<const char*>(expected), sizeof expected);
+    out.write(reinterpret_cast<const char*>(allowance.data()), sizeof(Scalar) * allowance.size());
   }
   out.close();
   if (!out) return 1;
@@ -138,17 +246,29 @@ int fri_replay(const std::string& model_path, const std::string& out_path) {
   out.write(reinterpret_cast<const char*>(&h), sizeof h);
   std::uint8_t msr[incontact::port::fri::kMsrSize];
   std::uint8_t cmd[incontact::port::fri::kCmdSize];
+  StepInputs<Scalar> inputs;
   for (int k = 0; k < kSteps; ++k) {
     Scalar in[golden::kInputValues];
     for (int i = 0; i < golden::kInputValues; ++i) in[i] = static_cast<Scalar>(poses[k](i));
-    const auto m = golden::fri_measurement(static_cast<std::uint32_t>(k), golden::unpack_pose(in));
+    const incontact::Pose<Scalar> pose = golden::unpack_pose(in);
+    const auto m = golden::fri_measurement(static_cast<std::uint32_t>(k), pose);
     if (incontact::port::fri::encode(m, msr, sizeof msr) != sizeof msr) return 1;
     std::memset(cmd, 0, sizeof cmd);
+    const bool seeds = session->needs_seed();
+    const std::uint32_t commanded_before = session->counters().cycles_commanded;
     const std::uint32_t size = static_cast<std::uint32_t>(
         session->step(msr, sizeof msr, golden::fri_time(static_cast<std::uint32_t>(k)), cmd, sizeof cmd));
+    golden::WireAllowance wire{0.0f, 0.0f};
+    if (session->counters().cycles_commanded != commanded_before) {  // the skill stepped
+      if (seeds) inputs.seed(*controller, pose);
+      const auto allowance = inputs.allowance(*controller, client.last_step(), pose);
+      for (int a = 0; a < 3; ++a) wire.force += static_cast<float>(allowance[a]);
+      for (int a = 3; a < 6; ++a) wire.torque += static_cast<float>(allowance[a]);
+    }
     out.write(reinterpret_cast<const char*>(msr), sizeof msr);
     out.write(reinterpret_cast<const char*>(&size), sizeof size);
     out.write(reinterpret_cast<const char*>(cmd), sizeof cmd);
+    out.write(reinterpret_cast<const char*>(&wire), sizeof wire);
   }
   out.close();
   if (!out) return 1;

@@ -1,6 +1,7 @@
 // On-target golden test of the skill: the exported model (incontact export, compiled into
 // flash) drives a SkillController that replays the host's golden pose sequence and compares
-// every SkillStep with the host's within Tolerance<Scalar> (golden_format.hpp); the golden file
+// every SkillStep with the host's within Tolerance<Scalar> (golden_format.hpp; the wrench also
+// within the host's allowance for it, wrench_allowance in golden_tool.cpp); the golden file
 // streams in over semihosting one step at a time, so it costs no RAM.
 //   skill_<cfg> GOLDEN.bin [fri=GOLDEN.fri] [max_instructions=N] [max_step_stack=BYTES]
 // With fri=, the same poses then go through the FRI codec and session on target
@@ -96,10 +97,13 @@ int replay_fri(const char* golden_path, const char* fri_path, std::uint64_t& ins
   for (std::uint32_t k = 0; k < fh.steps; ++k) {
     Scalar in[golden::kInputValues];
     Scalar skip[kOutputs];
+    Scalar skip_allowance[golden::kWrenchAllowanceValues];
+    golden::WireAllowance allowance;
     std::uint32_t host_size = 0;
     if (!read_exactly(poses, in, sizeof in) || !read_exactly(poses, skip, sizeof skip) ||
+        !read_exactly(poses, skip_allowance, sizeof skip_allowance) ||
         !read_exactly(file, host_msr, sizeof host_msr) || !read_exactly(file, &host_size, sizeof host_size) ||
-        !read_exactly(file, host_cmd, sizeof host_cmd)) {
+        !read_exactly(file, host_cmd, sizeof host_cmd) || !read_exactly(file, &allowance, sizeof allowance)) {
       return -1;
     }
     const fri::MsrDatagram m = golden::fri_measurement(k, golden::unpack_pose(in));
@@ -126,7 +130,7 @@ int replay_fri(const char* golden_path, const char* fri_path, std::uint64_t& ins
         differences = 1;
       } else {
         const float scale = static_cast<float>(g_controller.model().stiffness_max.maxCoeff());
-        differences = golden::fri_reply_differences(got, want, scale, field);
+        differences = golden::fri_reply_differences(got, want, scale, allowance, field);
       }
     }
     if (!encoded || differences > 0) {
@@ -173,12 +177,16 @@ int t::firmware_main() {
 
   int mismatches = 0;
   double worst_relative = 0;  // max |got - expected| / max(|expected|, tiny), for the report
+  const char* worst_value = "none";  // the output worst_relative comes from
+  double wrench_worst_used = 0;  // max |got - expected| / allowed over the wrench values
   std::uint64_t instructions_total = 0, instructions_max = 0;
   std::uint64_t heap_calls = 0;  // during the steps (skill, then FRI cycles)
   for (std::uint32_t k = 0; k < h.steps; ++k) {
     Scalar in[golden::kInputValues];
     Scalar expected[kOutputs];
-    if (!read_exactly(file, in, sizeof in) || !read_exactly(file, expected, sizeof expected)) {
+    Scalar allowance[golden::kWrenchAllowanceValues];
+    if (!read_exactly(file, in, sizeof in) || !read_exactly(file, expected, sizeof expected) ||
+        !read_exactly(file, allowance, sizeof allowance)) {
       return fail("golden file truncated");
     }
     const incontact::Pose<Scalar> pose = golden::unpack_pose(in);
@@ -196,13 +204,25 @@ int t::firmware_main() {
     golden::pack(out, got);
     for (int v = 0; v < kOutputs; ++v) {
       const bool is_status = v == kOutputs - 1;
-      const bool ok = is_status ? got[v] == expected[v]
-                                : golden::within_tolerance(got[v], expected[v],
-                                                           golden::output_scale(g_controller.model(), v));
       const double magnitude = static_cast<double>(expected[v] < 0 ? -expected[v] : expected[v]);
       const double diff = static_cast<double>(got[v] > expected[v] ? got[v] - expected[v] : expected[v] - got[v]);
+      const int wrench_axis = v - golden::kWrenchFirst;
+      const Scalar extra = wrench_axis >= 0 && wrench_axis < golden::kWrenchAllowanceValues ? allowance[wrench_axis]
+                                                                                          : Scalar(0);
+      const bool ok = is_status ? got[v] == expected[v]
+                                : golden::within_tolerance(got[v], expected[v],
+                                                           golden::output_scale(g_controller.model(), v), extra);
+      if (wrench_axis >= 0 && wrench_axis < golden::kWrenchAllowanceValues) {
+        const double allowed = static_cast<double>(golden::Tolerance<Scalar>::relative) * magnitude +
+                               static_cast<double>(golden::Tolerance<Scalar>::absolute) + static_cast<double>(extra);
+        const double used = diff / allowed;
+        if (used > wrench_worst_used) wrench_worst_used = used;
+      }
       const double relative = diff / (magnitude > 1e-3 ? magnitude : 1e-3);
-      if (relative > worst_relative) worst_relative = relative;
+      if (relative > worst_relative) {
+        worst_relative = relative;
+        worst_value = golden::output_name(v);
+      }
       if (!ok && ++mismatches <= 10) {
         t::Line().str("MISMATCH step ").unum(k).str(" value ").num(v).str(" (").str(golden::output_name(v))
             .str(") target ").sci(got[v], 9).str(" host ").sci(expected[v], 9).str(" bits ").bits(got[v])
@@ -236,7 +256,7 @@ int t::firmware_main() {
 
   t::Line line;
   line.str("PROOF config=").str(kConfig).str(" steps=").unum(h.steps).str(" mismatches=").num(mismatches)
-      .str(" worst_relative=").sci(worst_relative, 2).str(" controller_bytes=").unum(sizeof(g_controller))
+      .str(" worst_relative=").sci(worst_relative, 2).str(" worst_value=").str(worst_value).str(" wrench_worst_of_allowed=").sci(wrench_worst_used, 2).str(" controller_bytes=").unum(sizeof(g_controller))
       .str(" prepared_model_bytes=").unum(sizeof(incontact::PreparedModel<Spec>));
   if (t::instructions_available()) {
     line.str(" instructions_mean=").unum(instructions_total / (h.steps ? h.steps : 1))
