@@ -128,8 +128,8 @@ void expect_six_axis_bit_identical(const char* bin_name, void (*fill)(incontact:
   static_assert(Spec::N == 8 && Spec::TMax == golden::kFixtureTMax && Spec::ForceDim == 6);
   int torque_steps = 0;
   expect_bit_identical<Spec>("skill_n8f6.model", bin_name, fill, &torque_steps);
-  // The paper-form half sends its feed-forward torque in most steps; the defaults gate it by
-  // measured contact, and these inputs carry no wrench.
+  // The paper-form half sends its feed-forward torque in most steps (the defaults too: measured
+  // contact is off by default; these inputs carry no wrench).
   EXPECT_GT(torque_steps, 8 * 300 / 2);
 }
 

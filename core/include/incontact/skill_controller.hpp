@@ -57,9 +57,10 @@ struct SkillOptions {
   // log Q of every step scaled by this: 100 Hz samples are strongly correlated, and at 1 the
   // evidence compounds and shortens the belief's durations (1: eq. 7 as printed).
   double evidence_weight = 0.03;
-  // The stiffness drop (eq. 20 with sum h eta g) and the feed-forward force (f* g) wait for
-  // measured contact.
-  bool measured_contact = true;
+  // On: the stiffness drop (eq. 20 with sum h eta g) and the feed-forward force (f* g) wait
+  // for measured contact. Off (default): both follow the belief (eq. 20, eq. 11), which the
+  // touch evidence and the contact clock already hold back until the touch (docs/method.md).
+  bool measured_contact = false;
   // A state that expects touch (its onset) waits, its duration not counting down, until touch
   // is measured.
   bool contact_clock = true;
