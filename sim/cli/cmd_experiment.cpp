@@ -280,9 +280,9 @@ extern const incontact::app::Command incontact_cmd_experiment = {
     "                  states' breadth; docs/experiments.md, \"The covariance prior\")\n"
     "  --floors F, --duration-spread C  passed to `incontact train` (docs/training.md, \"Floors\")\n"
     "  --variants LIST comma-separated variants (default: default,paper,commanded,occupancy,joint,\n"
-    "                  bounded); the ablation's: no-touch-evidence, no-tempering, measured-contact,\n"
-    "                  no-clock, full-wait, no-hold, no-follow, no-mask, no-damping, damping-at-rest,\n"
-    "                  measured-q, measured-x, segment-end, unbounded\n"
+    "                  bounded); the ablation's: no-touch-evidence, no-tempering, tempered-0.03,\n"
+    "                  measured-contact, no-clock, full-wait, no-hold, no-follow, no-mask, no-damping,\n"
+    "                  damping-at-rest, measured-q, measured-x, segment-end, unbounded\n"
     "  --sensor-seed S seed of the F/T sensor's noise and drift in the runs (default 1000)\n"
     INCONTACT_SCENE_OPTIONS_HELP
     "Variant default is the library's defaults; paper the paper's form (segment-end belief,\n"

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <limits>
+#include <vector>
 
 #include "random_model.hpp"
 
@@ -382,6 +383,60 @@ TEST(SkillController, RegressesTheOrientationRateAndForceWhereTheOptionSays) {
     other_last = q_cmd;
   }
   EXPECT_GT(gap, 1e-4);  // the two forms really differ on this sequence
+}
+
+// evidence_weight w: each step's log Q (eq. 7) enters the forward variable times w, so the
+// belief is the filter's run on w log Q; at w = 0 it follows the durations alone (the same
+// belief whatever poses come, as long as the track holds).
+TEST(SkillController, TemperedEvidenceIsEachStepsLogLikelihoodTimesTheWeight) {
+  Random rng(39);
+  const Model<D4> m = test::random_model<D4>(rng, 30);
+  const auto poses = test::random_poses<D4>(rng, m, 60);
+  auto options_with = [](double w) {
+    SkillOptions o;
+    o.touch_evidence = 0;
+    o.contact_clock = false;
+    o.evidence_weight = w;
+    return o;
+  };
+  auto beliefs = [&](const SkillOptions& o, const std::vector<Vec<double, kPoseDim>>& seq) {
+    SkillController<D4> c;
+    EXPECT_TRUE(c.load(m, o).ok());
+    EXPECT_TRUE(c.reset(pose_of<D4>(seq[0])));
+    std::vector<Vec<double, 4>> out;
+    for (const auto& z : seq) {
+      const SkillStep<D4> s = c.step(pose_of<D4>(z));
+      EXPECT_EQ(s.status & (step_status::lost_track | step_status::bad_measurement), 0);
+      out.push_back(s.belief);
+    }
+    return out;
+  };
+  const double w = SkillOptions{}.evidence_weight;
+  const SkillOptions tempered = options_with(w);
+  SkillController<D4> c;
+  ASSERT_TRUE(c.load(m, tempered).ok());
+  ForwardFilter<D4> reference;
+  reference.reset();
+  const auto got = beliefs(tempered, poses);
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    Vec<double, kPoseDim> z;
+    const Pose<double> p = pose_of<D4>(poses[k]);
+    z << p.position, on_hemisphere<double>(p.orientation, c.model().hemisphere);
+    const Vec<double, 4> log_q = pose_likelihood(c.model(), z).log_q * w;
+    ASSERT_TRUE(reference.update(c.model(), log_q, tempered.initial_segment));
+    Vec<double, 4> h;
+    reference.belief(tempered.belief, h);
+    EXPECT_LT((got[k] - h).norm(), 1e-12) << "step " << k;
+  }
+  const auto untempered = beliefs(options_with(1), poses);
+  double gap = 0;
+  for (std::size_t k = 0; k < poses.size(); ++k) gap = std::max(gap, (got[k] - untempered[k]).norm());
+  EXPECT_GT(gap, 1e-2);  // the weight changes the belief on this sequence
+
+  // w = 0: the poses do not move the belief.
+  std::vector<Vec<double, kPoseDim>> shuffled(poses.rbegin(), poses.rend());
+  const auto a = beliefs(options_with(0), poses), b = beliefs(options_with(0), shuffled);
+  for (std::size_t k = 0; k < poses.size(); ++k) EXPECT_LT((a[k] - b[k]).norm(), 1e-12) << "step " << k;
 }
 
 // damp_relative_to_regression: where the stiffness is released, the injected damping resists

@@ -55,8 +55,9 @@ struct SkillOptions {
   // discounts the position along the axes a touching state pushes (0: the pose-only belief).
   double touch_evidence = 0.02;
   // log Q of every step scaled by this: 100 Hz samples are strongly correlated, and at 1 the
-  // evidence compounds and shortens the belief's durations (1: eq. 7 as printed).
-  double evidence_weight = 0.03;
+  // evidence compounds and shortens the belief's durations (1: eq. 7 as printed). At 0.002 the
+  // belief follows the durations and the contact clock, the pose correcting it slowly.
+  double evidence_weight = 0.002;
   // On: the stiffness drop (eq. 20 with sum h eta g) and the feed-forward force (f* g) wait
   // for measured contact. Off (default): both follow the belief (eq. 20, eq. 11), which the
   // touch evidence and the contact clock already hold back until the touch (docs/method.md).

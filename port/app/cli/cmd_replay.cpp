@@ -146,7 +146,7 @@ const char kUsage[] =
     "  --touch-evidence EPS, --evidence-weight W, --measured-contact on|off, --contact-clock on|off,\n"
     "  --touch-wait-fraction F, --hold-contact-axes on|off, --follow-released-axes on|off,\n"
     "  --mask-pushed-axes on|off, --contact-damping-mass M, --damp-relative-to-regression on|off,\n"
-    "  --regression-orientation measured|commanded: measured contact (defaults 0.02, 0.03,\n"
+    "  --regression-orientation measured|commanded: measured contact (defaults 0.02, 0.002,\n"
     "  off, on, 0.25, on, on, on, 4 kg, on, commanded;\n"
     "                           docs/method.md)\n"
     "  status bits: 1 lost track, 2 belief held, 4 bad measurement, 8 not ready\n";

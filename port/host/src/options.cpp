@@ -21,7 +21,7 @@ const std::vector<OptionInfo>& skill_options() {
       {"conditioning-radius", true, false,
        "R: bound GMR's conditioning offsets to R standard deviations (default 3; 0: eq. 9-11 as printed)"},
       {"touch-evidence", true, false, "EPS: the belief sees measured touch with this error rate (default 0.02; 0: pose only)"},
-      {"evidence-weight", true, false, "W: log Q of each step scaled by W (default 0.03; 1: eq. 7 as printed)"},
+      {"evidence-weight", true, false, "W: log Q of each step scaled by W (default 0.002; 1: eq. 7 as printed)"},
       {"measured-contact", true, false, "on|off: stiffness drop and feed-forward wait for measured contact (default off)"},
       {"contact-clock", true, false, "on|off: a state expecting touch waits until touch is measured (default on)"},
       {"touch-wait-fraction", true, false,

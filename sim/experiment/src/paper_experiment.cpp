@@ -54,6 +54,8 @@ const Variant kVariants[] = {
      [] { SkillOptions o; o.touch_evidence = 0; return o; }, false},
     {"no-tempering", "default, but log Q untempered (evidence_weight 1)",
      [] { SkillOptions o; o.evidence_weight = 1; return o; }, false},
+    {"tempered-0.03", "default, but the evidence weight before (evidence_weight 0.03)",
+     [] { SkillOptions o; o.evidence_weight = 0.03; return o; }, false},
     {"measured-contact", "default, but the stiffness drop and f* wait for measured contact (measured_contact on)",
      [] { SkillOptions o; o.measured_contact = true; return o; }, false},
     {"no-clock", "default, but the press states' durations count down while held (contact_clock off)",
