@@ -59,8 +59,8 @@ struct SkillOptions {
   // belief follows the durations and the contact clock, the pose correcting it slowly.
   double evidence_weight = 0.002;
   // On: the stiffness drop (eq. 20 with sum h eta g) and the feed-forward force (f* g) wait
-  // for measured contact. Off (default): both follow the belief (eq. 20, eq. 11), which the
-  // touch evidence and the contact clock already hold back until the touch (docs/method.md).
+  // for measured contact. Off (default): both follow the belief (eq. 20, eq. 11), as in the
+  // paper (docs/method.md, "Measured contact").
   bool measured_contact = false;
   // A state that expects touch (its onset) waits, its duration not counting down, until touch
   // is measured.
