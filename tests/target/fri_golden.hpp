@@ -1,6 +1,7 @@
 // The on-target FRI golden files (skill_<cfg>.fri): the measurement datagrams of the golden
 // pose sequence as the KRC would send them, the reply datagrams the host's
-// Session<SkillClient> answered and their WireAllowance. Shared by the host generator and the firmware: both build
+// Session<SkillClient> answered and their WireAllowance. Shared by the host generator and the
+// firmware: both build
 // the same measurements here, the firmware checks that its encoder gives the host's bytes,
 // decodes them, runs its own session and compares the decoded replies field by field.
 #pragma once

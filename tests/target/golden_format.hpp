@@ -1,6 +1,7 @@
 // The on-target golden files (fixtures/golden/target/*.bin): a header, then per step the
 // measured pose fed to SkillController::step, the SkillStep the host computed and the wrench's
-// allowance (wrench_allowance in golden_tool.cpp), all in the Spec's Scalar, little-endian. Shared by the host generator (golden_tool.cpp) and the
+// allowance (wrench_allowance in golden_tool.cpp), all in the Spec's Scalar, little-endian.
+// Shared by the host generator (golden_tool.cpp) and the
 // firmware (firmware/skill_replay.cpp); no heap, so both can include it.
 #pragma once
 
@@ -81,11 +82,16 @@ struct Tolerance<double> {
 // `allowance` is what the value may move because the values it is computed from moved within
 // their own tolerances (the wrench's, from the belief and the stiffness: wrench_allowance).
 template <typename Scalar>
-bool within_tolerance(Scalar got, Scalar expected, Scalar scale = Scalar(0), Scalar allowance = Scalar(0)) {
-  const Scalar diff = got > expected ? got - expected : expected - got;
+Scalar allowed_deviation(Scalar expected, Scalar scale = Scalar(0), Scalar allowance = Scalar(0)) {
   Scalar magnitude = expected < Scalar(0) ? -expected : expected;
   if (scale > magnitude) magnitude = scale;
-  return diff <= Tolerance<Scalar>::relative * magnitude + Tolerance<Scalar>::absolute + allowance;
+  return Tolerance<Scalar>::relative * magnitude + Tolerance<Scalar>::absolute + allowance;
+}
+
+template <typename Scalar>
+bool within_tolerance(Scalar got, Scalar expected, Scalar scale = Scalar(0), Scalar allowance = Scalar(0)) {
+  const Scalar diff = got > expected ? got - expected : expected - got;
+  return diff <= allowed_deviation(expected, scale, allowance);
 }
 
 // Scalars per step in the file: the input, the outputs, the wrench's allowance.

@@ -209,13 +209,11 @@ int t::firmware_main() {
       const int wrench_axis = v - golden::kWrenchFirst;
       const Scalar extra = wrench_axis >= 0 && wrench_axis < golden::kWrenchAllowanceValues ? allowance[wrench_axis]
                                                                                           : Scalar(0);
-      const bool ok = is_status ? got[v] == expected[v]
-                                : golden::within_tolerance(got[v], expected[v],
-                                                           golden::output_scale(g_controller.model(), v), extra);
+      const Scalar scale = golden::output_scale(g_controller.model(), v);
+      const bool ok = is_status ? got[v] == expected[v] : golden::within_tolerance(got[v], expected[v], scale, extra);
+      const Scalar allowed = golden::allowed_deviation(expected[v], scale, extra);
       if (wrench_axis >= 0 && wrench_axis < golden::kWrenchAllowanceValues) {
-        const double allowed = static_cast<double>(golden::Tolerance<Scalar>::relative) * magnitude +
-                               static_cast<double>(golden::Tolerance<Scalar>::absolute) + static_cast<double>(extra);
-        const double used = diff / allowed;
+        const double used = diff / static_cast<double>(allowed);
         if (used > wrench_worst_used) wrench_worst_used = used;
       }
       const double relative = diff / (magnitude > 1e-3 ? magnitude : 1e-3);
@@ -256,7 +254,8 @@ int t::firmware_main() {
 
   t::Line line;
   line.str("PROOF config=").str(kConfig).str(" steps=").unum(h.steps).str(" mismatches=").num(mismatches)
-      .str(" worst_relative=").sci(worst_relative, 2).str(" worst_value=").str(worst_value).str(" wrench_worst_of_allowed=").sci(wrench_worst_used, 2).str(" controller_bytes=").unum(sizeof(g_controller))
+      .str(" worst_relative=").sci(worst_relative, 2).str(" worst_value=").str(worst_value)
+      .str(" wrench_worst_of_allowed=").sci(wrench_worst_used, 2).str(" controller_bytes=").unum(sizeof(g_controller))
       .str(" prepared_model_bytes=").unum(sizeof(incontact::PreparedModel<Spec>));
   if (t::instructions_available()) {
     line.str(" instructions_mean=").unum(instructions_total / (h.steps ? h.steps : 1))
