@@ -282,7 +282,7 @@ extern const incontact::app::Command incontact_cmd_experiment = {
     "  --variants LIST comma-separated variants (default: default,paper,commanded,occupancy,joint,\n"
     "                  bounded); the ablation's: no-touch-evidence, no-tempering, tempered-0.03,\n"
     "                  measured-contact, no-clock, full-wait, no-hold, no-follow, no-mask, no-damping,\n"
-    "                  damping-at-rest, measured-q, measured-x, segment-end, unbounded\n"
+    "                  damping-at-rest, measured-q, measured-x, segment-end, unbounded, no-settle\n"
     "  --sensor-seed S seed of the F/T sensor's noise and drift in the runs (default 1000)\n"
     INCONTACT_SCENE_OPTIONS_HELP
     "Variant default is the library's defaults; paper the paper's form (segment-end belief,\n"

@@ -123,6 +123,53 @@ TEST(Gmr, BoundedOffsetsChangeNothingInsideAndStopGrowingOutside) {
   EXPECT_NEAR((far_free.force - p.force_mean.col(2)).norm(), term_at_radius * 50.0 / 3.0, 1e-6 * term_at_radius * 17);
 }
 
+// conditional_orientation (SkillOptions::settle_rate): E[q | x] = sum_i h_i (mu_q + S_qx
+// S_xx^-1 (x - mu_x)), normalised, from the raw covariances; bounded, each state's offset is
+// cut to R standard deviations of its position marginal along the same ray.
+TEST(Gmr, ConditionalOrientationIsTheBeliefsConditionalPoseMean) {
+  Random rng(6);
+  const Model<D4> m = test::random_model<D4>(rng, 30);
+  PreparedModel<D4> p;
+  ASSERT_TRUE(prepare(m, p).ok());
+  Vec<double, D4::N> h;
+  for (int i = 0; i < D4::N; ++i) h(i) = rng.uniform(0.1, 1.0);
+  h /= h.sum();
+  auto expected = [&](const Vec<double, 3>& x, double radius) {
+    Eigen::VectorXd sum = Eigen::VectorXd::Zero(4);
+    for (int i = 0; i < D4::N; ++i) {
+      const Eigen::VectorXd mu = m.mean.col(i);
+      const Eigen::MatrixXd s = m.covariance[i];
+      Eigen::VectorXd dx = x - mu.segment<3>(L::position);
+      const double d = std::sqrt(dx.dot(s.block<3, 3>(L::position, L::position).ldlt().solve(dx)));
+      if (radius > 0 && d > radius) dx *= radius / d;
+      sum += h(i) * conditional_mean(mu, s, range(L::orientation, 4), range(L::position, 3),
+                                     Eigen::VectorXd(mu.segment<3>(L::position) + dx));
+    }
+    return Vec<double, 4>(sum.normalized());
+  };
+  const Vec<double, 3> near = 0.5 * (p.pose_mean.col(1).head<3>() + p.pose_mean.col(2).head<3>());
+  const Vec<double, 3> far = near + Vec<double, 3>(0.3, -0.2, 0.1);
+  Quat<double> got;
+  for (const Vec<double, 3>& x : {near, far}) {
+    ASSERT_TRUE(conditional_orientation(p, h, x, 0.0, got));
+    EXPECT_LE((got - expected(x, 0)).norm(), 1e-10);
+    ASSERT_TRUE(conditional_orientation(p, h, x, 3.0, got));
+    EXPECT_LE((got - expected(x, 3)).norm(), 1e-10);
+  }
+  // The cut matters far away (the unbounded mean there is another orientation) ...
+  EXPECT_GT((expected(far, 3) - expected(far, 0)).norm(), 1e-2);
+  // ... and the mean moves with x: the cross-covariance is really used.
+  EXPECT_GT((expected(near, 0) - Vec<double, 4>((h(0) * p.pose_mean.col(0).tail<4>() + h(1) * p.pose_mean.col(1).tail<4>() +
+                                                 h(2) * p.pose_mean.col(2).tail<4>() + h(3) * p.pose_mean.col(3).tail<4>())
+                                                    .normalized()))
+                .norm(),
+            1e-3);
+  // No state believed: no direction, the output untouched.
+  const Quat<double> before = got;
+  EXPECT_FALSE(conditional_orientation(p, Vec<double, D4::N>::Zero().eval(), near, 3.0, got));
+  EXPECT_EQ(got, before);
+}
+
 // Touch evidence (docs/method.md, "Measured contact"): the push masks follow tau > 1/2; with
 // no measured touch the pose term is the full Mahalanobis distance (eq. 7), and with full touch
 // a state that surely pushes along an axis no longer sees the position along it.

@@ -385,6 +385,62 @@ TEST(SkillController, RegressesTheOrientationRateAndForceWhereTheOptionSays) {
   EXPECT_GT(gap, 1e-4);  // the two forms really differ on this sequence
 }
 
+// E[q | x] from the raw model (unbounded): sum_i h_i (mu_q + S_qx S_xx^-1 (x - mu_x)), normalised.
+Vec<double, 4> conditional_orientation_of(const Model<D4>& m, const Vec<double, 4>& h, const Vec<double, 3>& x) {
+  using L = D4::Layout;
+  Vec<long double, 4> sum = Vec<long double, 4>::Zero();
+  for (int i = 0; i < D4::N; ++i) {
+    const Mat<long double, D4::ObsDim, D4::ObsDim> s = m.covariance[static_cast<std::size_t>(i)].cast<long double>();
+    const Vec<long double, D4::ObsDim> mu = m.mean.col(i).cast<long double>();
+    const Vec<long double, 3> dx = x.cast<long double>() - mu.segment<3>(L::position);
+    sum += static_cast<long double>(h(i)) *
+           (mu.segment<4>(L::orientation) +
+            s.block<4, 3>(L::orientation, L::position) * s.block<3, 3>(L::position, L::position).fullPivLu().solve(dx));
+  }
+  return sum.normalized().cast<double>();
+}
+
+// settle_rate kappa, settle_speed W: omega = omega* + max(0, 1 - |omega*| / W) 2 kappa vec(qbar (x)
+// conj(q*_t)), qbar = E[q | x] on q*_t's hemisphere, then eq. 13. Each step is checked against
+// the raw formulas (the paper's form otherwise), with W such that the pull is partial on some steps
+// and off on others of this sequence.
+TEST(SkillController, SettlingDrawsQStarTowardsTheConditionalOrientationWhereTheRotationIsSlow) {
+  Random rng(41);
+  const Model<D4> m = test::random_model<D4>(rng, 30);
+  const auto poses = test::random_poses<D4>(rng, m, 60);
+  SkillOptions options = paper_options();
+  options.regression_orientation = RegressionOrientation::commanded;
+  options.settle_rate = 5;
+  options.settle_speed = 4;
+  SkillController<D4> c;
+  ASSERT_TRUE(c.load(m, options).ok());
+  ASSERT_TRUE(c.reset(pose_of<D4>(poses[0])));
+  Vec<double, 4> q_cmd = on_hemisphere<double>(pose_of<D4>(poses[0]).orientation, c.model().hemisphere);
+  int partial = 0, off = 0;
+  double pulled = 0;  // the largest change of q* the pull made
+  for (const auto& z : poses) {
+    const Pose<double> p = pose_of<D4>(z);
+    const SkillStep<D4> out = c.step(p);
+    ASSERT_EQ(out.status & (step_status::lost_track | step_status::bad_measurement), 0);
+    const Vec<double, 3> omega =
+        angular_velocity<double>(regressed_rate_and_force(m, out.belief, p.position, q_cmd).rate.cast<double>(), q_cmd);
+    const double gate = std::max(0.0, 1 - omega.norm() / (options.settle_speed * 3.14159265358979323846 / 180));
+    off += gate == 0.0;
+    partial += gate > 0 && gate < 1;
+    Vec<double, 4> target = conditional_orientation_of(m, out.belief, p.position);
+    if (target.dot(q_cmd) < 0) target = -target;
+    const Vec<double, 3> pull = 2 * options.settle_rate * quat_multiply<double>(target, quat_conjugate<double>(q_cmd)).tail<3>();
+    const Vec<double, 4> expected =
+        integrate_orientation<double>(q_cmd, Vec<double, 3>(omega + gate * pull), m.period, c.model().hemisphere);
+    EXPECT_LT((out.command.pose.orientation - expected).norm(), 1e-12);
+    pulled = std::max(pulled, (expected - integrate_orientation<double>(q_cmd, omega, m.period, c.model().hemisphere)).norm());
+    q_cmd = out.command.pose.orientation;
+  }
+  EXPECT_GT(partial, 5);
+  EXPECT_GT(off, 5);
+  EXPECT_GT(pulled, 1e-4);  // the pull is not negligible on this sequence
+}
+
 // evidence_weight w: each step's log Q (eq. 7) enters the forward variable times w, so the
 // belief is the filter's run on w log Q; at w = 0 it follows the durations alone (the same
 // belief whatever poses come, as long as the track holds).

@@ -52,6 +52,7 @@ def test_the_option_tables_are_the_command_lines():
                                                "integrate", "regression_orientation", "conditioning_radius", "touch_evidence",
                                                "evidence_weight", "measured_contact", "contact_clock",
                                                "touch_wait_fraction", "hold_contact_axes", "follow_released_axes", "mask_pushed_axes",
-                                               "contact_damping_mass", "damp_relative_to_regression"]
+                                               "contact_damping_mass", "damp_relative_to_regression",
+                                               "settle_rate", "settle_speed"]
     train = incontact.train_options()
     assert "covariance_prior_relative" in train and train["gamma"].endswith("eq. 3 (default 2)")

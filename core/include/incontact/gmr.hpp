@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "incontact/prepared_model.hpp"
+#include "incontact/quaternion.hpp"
 
 namespace incontact {
 
@@ -67,6 +68,37 @@ GmrOutput<Spec> regress(const PreparedModel<Spec>& p, const Vec<typename Spec::S
                         const Vec<typename Spec::Scalar, kPoseDim>& pose, Conditioning conditioning) {
   using Scalar = typename Spec::Scalar;
   return regress(p, h, pose, conditioning, Scalar(0), Vec<Scalar, Spec::N>::Zero().eval());
+}
+
+// E[q | x] under the belief: sum_i h_i (mu_q,i + S_qx,i S_xx,i^-1 (x - mu_x,i)), normalised,
+// from each state's pose marginal (its factor L: S_qx S_xx^-1 = L_qx L_xx^-1). The whitened
+// offset L_xx^-1 (x - mu_x) is bounded to offset_radius (> 0) as regress() bounds its own.
+// Returns false, `out` untouched, when the mixture has no direction (states too weak or
+// opposed).
+template <class Spec>
+bool conditional_orientation(const PreparedModel<Spec>& p, const Vec<typename Spec::Scalar, Spec::N>& h,
+                             const Vec<typename Spec::Scalar, 3>& x, typename Spec::Scalar offset_radius,
+                             Quat<typename Spec::Scalar>& out) {
+  using Scalar = typename Spec::Scalar;
+  constexpr Scalar kNegligible = Scalar(1e-9);
+  Quat<Scalar> sum = Quat<Scalar>::Zero();
+  for (int i = 0; i < Spec::N; ++i) {
+    if (!(h(i) > kNegligible)) continue;
+    const Mat<Scalar, kPoseDim, kPoseDim>& l = p.pose_cholesky[i];  // inverse diagonal
+    Vec<Scalar, 3> w;
+    for (int r = 0; r < 3; ++r) {
+      Scalar s = x(r) - p.pose_mean(r, i);
+      for (int k = 0; k < r; ++k) s -= l(r, k) * w(k);
+      w(r) = s * l(r, r);
+    }
+    const Scalar n2 = w.squaredNorm();
+    if (offset_radius > Scalar(0) && n2 > offset_radius * offset_radius) w *= offset_radius / std::sqrt(n2);
+    sum += h(i) * (p.pose_mean.col(i).template tail<4>() + l.template block<4, 3>(3, 0) * w);
+  }
+  const Scalar norm = sum.norm();
+  if (!(norm > Scalar(1e-6))) return false;
+  out = sum / norm;
+  return true;
 }
 
 }  // namespace incontact

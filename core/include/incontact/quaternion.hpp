@@ -8,6 +8,8 @@
 
 namespace incontact {
 
+inline constexpr double kRadiansPerDegree = 3.14159265358979323846 / 180;
+
 template <typename Scalar>
 using Quat = Vec<Scalar, 4>;
 

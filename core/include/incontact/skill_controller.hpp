@@ -85,6 +85,12 @@ struct SkillOptions {
   // That damping resists v - g xdot* (the departure from the regressed velocity where the tool
   // touches) instead of all of v: a touching axis moves at the demonstrated speed unresisted.
   bool damp_relative_to_regression = true;
+  // > 0 (1/s): where the regressed rotation is slower than settle_speed, q* is drawn at this
+  // rate towards the believed states' orientation given the measured position (E[q | x],
+  // conditional_orientation), the pull fading linearly to 0 at settle_speed. Eq. 13 alone
+  // keeps any tilt q* took on; 0: eq. 13 as printed (docs/method.md, "Settling q*").
+  double settle_rate = 5;
+  double settle_speed = 10;  // deg/s
   // Lost track when the smallest squared Mahalanobis distance of the pose to any state's
   // pose marginal exceeds this (7 degrees of freedom; 1e3 is about 30 standard deviations).
   double lost_track_mahalanobis_squared = 1e3;
@@ -108,6 +114,7 @@ inline SkillOptions paper_options() {
   o.follow_released_axes = false;
   o.mask_pushed_axes = false;
   o.contact_damping_mass = 0;
+  o.settle_rate = 0;
   return o;
 }
 
@@ -251,10 +258,17 @@ class SkillController {
       }
     }
     cmd.pose.position = origin + model_.period * velocity;
-    cmd.pose.orientation = integrate_orientation<Scalar>(last_.command.pose.orientation,
-                                                         angular_velocity<Scalar>(regression.orientation_rate,
-                                                                                  Quat<Scalar>(input.template tail<4>())),
-                                                         model_.period, model_.hemisphere);
+    const Quat<Scalar>& previous_q = last_.command.pose.orientation;
+    Vec<Scalar, 3> omega = angular_velocity<Scalar>(regression.orientation_rate, Quat<Scalar>(input.template tail<4>()));
+    Quat<Scalar> settled;
+    if (settle_rate_ > Scalar(0) &&
+        conditional_orientation(model_, belief_, x, static_cast<Scalar>(options_.conditioning_radius), settled)) {
+      const Scalar gate = std::fmax(Scalar(0), Scalar(1) - omega.norm() / settle_speed_);
+      const Quat<Scalar> error = quat_multiply<Scalar>(on_hemisphere<Scalar>(settled, previous_q),
+                                                       quat_conjugate<Scalar>(previous_q));
+      omega += gate * Scalar(2) * settle_rate_ * error.template tail<3>();  // 2 vec(e): the rotation angle's axis
+    }
+    cmd.pose.orientation = integrate_orientation<Scalar>(previous_q, omega, model_.period, model_.hemisphere);
     cmd.wrench.setZero();
     cmd.wrench.template head<F>() = regression.force;
     if (options_.measured_contact) {
@@ -289,6 +303,8 @@ class SkillController {
     options_ = options;
     lost_track_threshold_ = static_cast<Scalar>(options.lost_track_mahalanobis_squared);
     quaternion_tolerance_ = static_cast<Scalar>(options.quaternion_norm_tolerance);
+    settle_rate_ = static_cast<Scalar>(options.settle_rate);
+    settle_speed_ = static_cast<Scalar>(options.settle_speed * kRadiansPerDegree);
     reads_wrench_ = reads_wrench(options);
     loaded_ = true;
     ready_ = false;
@@ -322,6 +338,8 @@ class SkillController {
   SkillStep<Spec> last_{};
   Scalar lost_track_threshold_ = Scalar(0);
   Scalar quaternion_tolerance_ = Scalar(0);
+  Scalar settle_rate_ = Scalar(0);   // 1/s
+  Scalar settle_speed_ = Scalar(1);  // rad/s
   Vec<Scalar, 3> previous_x_ = Vec<Scalar, 3>::Zero();  // the last measured position
   bool has_previous_ = false;
   bool reads_wrench_ = false;

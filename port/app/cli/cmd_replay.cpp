@@ -146,8 +146,9 @@ const char kUsage[] =
     "  --touch-evidence EPS, --evidence-weight W, --measured-contact on|off, --contact-clock on|off,\n"
     "  --touch-wait-fraction F, --hold-contact-axes on|off, --follow-released-axes on|off,\n"
     "  --mask-pushed-axes on|off, --contact-damping-mass M, --damp-relative-to-regression on|off,\n"
-    "  --regression-orientation measured|commanded: measured contact (defaults 0.02, 0.002,\n"
-    "  off, on, 0.25, on, on, on, 4 kg, on, commanded;\n"
+    "  --regression-orientation measured|commanded, --settle-rate R, --settle-speed W: measured\n"
+    "  contact and q*'s settling (defaults 0.02, 0.002, off, on, 0.25, on, on, on, 4 kg, on,\n"
+    "  commanded, 5 1/s, 10 deg/s;\n"
     "                           docs/method.md)\n"
     "  status bits: 1 lost track, 2 belief held, 4 bad measurement, 8 not ready\n";
 

@@ -33,6 +33,9 @@ const std::vector<OptionInfo>& skill_options() {
       {"contact-damping-mass", true, false, "M: kg of damping injected where the stiffness is released (default 4; 0: off)"},
       {"damp-relative-to-regression", true, false,
        "on|off: that damping resists v - g xdot*, the departure from the regressed velocity (default on), or all of v"},
+      {"settle-rate", true, false,
+       "R: 1/s at which q* is drawn towards E[q | x] where the regressed rotation is slow (default 5; 0: eq. 13 alone)"},
+      {"settle-speed", true, false, "W: deg/s of regressed rotation at which that pull has faded to 0 (default 10)"},
   };
   return table;
 }
@@ -74,16 +77,20 @@ bool set_skill_option(SkillOptions& o, const std::string& name, const std::strin
                    : name == "evidence-weight"      ? &o.evidence_weight
                    : name == "touch-wait-fraction"  ? &o.touch_wait_fraction
                    : name == "contact-damping-mass" ? &o.contact_damping_mass
+                   : name == "settle-rate"          ? &o.settle_rate
+                   : name == "settle-speed"         ? &o.settle_speed
                                                     : nullptr;
   if (number != nullptr) {
     if (!parse_number(value, shown, *number, error)) return false;
     const bool ok = name == "touch-evidence"        ? *number >= 0 && *number < 0.5
                     : name == "evidence-weight"     ? *number > 0 && *number <= 1
                     : name == "touch-wait-fraction" ? *number >= 0 && *number <= 1
+                    : name == "settle-speed"        ? *number > 0 && *number <= 360
                                                     : *number >= 0 && *number <= 100;
     if (!ok) {
       error = shown + ": " + value + " is out of range (touch-evidence 0..0.5, evidence-weight (0, 1], "
-                                     "touch-wait-fraction 0..1, contact-damping-mass 0..100 kg)";
+                                     "touch-wait-fraction 0..1, contact-damping-mass 0..100 kg, settle-rate "
+                                     "0..100 1/s, settle-speed (0, 360] deg/s)";
       return false;
     }
     return true;

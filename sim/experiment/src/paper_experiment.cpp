@@ -80,6 +80,8 @@ const Variant kVariants[] = {
      [] { SkillOptions o; o.belief = incontact::BeliefKind::segment_end; return o; }, false},
     {"unbounded", "default, but GMR offsets unbounded (conditioning_radius 0)",
      [] { SkillOptions o; o.conditioning_radius = 0; return o; }, false},
+    {"no-settle", "default, but q* from eq. 13 alone, not drawn towards E[q | x] (settle_rate 0)",
+     [] { SkillOptions o; o.settle_rate = 0; return o; }, false},
 };
 constexpr double kLetBack = 2.0 * 3.14159265358979323846 / 180;  // rad: the lever is back
 constexpr double kTouch = 1.0;  // N: the tool pushes on the button's cap
