@@ -439,6 +439,19 @@ TEST(SkillController, SettlingDrawsQStarTowardsTheConditionalOrientationWhereThe
   EXPECT_GT(partial, 5);
   EXPECT_GT(off, 5);
   EXPECT_GT(pulled, 1e-4);  // the pull is not negligible on this sequence
+
+  // A speed that is not positive means no pull: eq. 13 alone, as with the rate 0.
+  SkillOptions no_speed = options, no_rate = options;
+  no_speed.settle_speed = -1;
+  no_rate.settle_rate = 0;
+  SkillController<D4> a, b;
+  ASSERT_TRUE(a.load(m, no_speed).ok());
+  ASSERT_TRUE(b.load(m, no_rate).ok());
+  ASSERT_TRUE(a.reset(pose_of<D4>(poses[0])));
+  ASSERT_TRUE(b.reset(pose_of<D4>(poses[0])));
+  for (const auto& z : poses) {
+    EXPECT_EQ(a.step(pose_of<D4>(z)).command.pose.orientation, b.step(pose_of<D4>(z)).command.pose.orientation);
+  }
 }
 
 // evidence_weight w: each step's log Q (eq. 7) enters the forward variable times w, so the

@@ -90,7 +90,7 @@ struct SkillOptions {
   // conditional_orientation), the pull fading linearly to 0 at settle_speed. Eq. 13 alone
   // keeps any tilt q* took on; 0: eq. 13 as printed (docs/method.md, "Settling q*").
   double settle_rate = 5;
-  double settle_speed = 10;  // deg/s
+  double settle_speed = 10;  // deg/s; not > 0: no pull
   // Lost track when the smallest squared Mahalanobis distance of the pose to any state's
   // pose marginal exceeds this (7 degrees of freedom; 1e3 is about 30 standard deviations).
   double lost_track_mahalanobis_squared = 1e3;
@@ -261,12 +261,12 @@ class SkillController {
     const Quat<Scalar>& previous_q = last_.command.pose.orientation;
     Vec<Scalar, 3> omega = angular_velocity<Scalar>(regression.orientation_rate, Quat<Scalar>(input.template tail<4>()));
     Quat<Scalar> settled;
-    if (settle_rate_ > Scalar(0) &&
+    if (settle_rate_ > Scalar(0) && settle_speed_ > Scalar(0) &&
         conditional_orientation(model_, belief_, x, static_cast<Scalar>(options_.conditioning_radius), settled)) {
       const Scalar gate = std::fmax(Scalar(0), Scalar(1) - omega.norm() / settle_speed_);
       const Quat<Scalar> error = quat_multiply<Scalar>(on_hemisphere<Scalar>(settled, previous_q),
                                                        quat_conjugate<Scalar>(previous_q));
-      omega += gate * Scalar(2) * settle_rate_ * error.template tail<3>();  // 2 vec(e): the rotation angle's axis
+      omega += gate * Scalar(2) * settle_rate_ * error.template tail<3>();  // 2 vec(e): about the rotation vector q* -> qbar
     }
     cmd.pose.orientation = integrate_orientation<Scalar>(previous_q, omega, model_.period, model_.hemisphere);
     cmd.wrench.setZero();
