@@ -260,13 +260,16 @@ class SkillController {
     cmd.pose.position = origin + model_.period * velocity;
     const Quat<Scalar>& previous_q = last_.command.pose.orientation;
     Vec<Scalar, 3> omega = angular_velocity<Scalar>(regression.orientation_rate, Quat<Scalar>(input.template tail<4>()));
+    const Scalar gate =  // the settling's share: 0 while the regressed rotation is fast
+        settle_rate_ > Scalar(0) && settle_speed_ > Scalar(0)
+            ? std::fmax(Scalar(0), Scalar(1) - omega.norm() / settle_speed_)
+            : Scalar(0);
     Quat<Scalar> settled;
-    if (settle_rate_ > Scalar(0) && settle_speed_ > Scalar(0) &&
+    if (gate > Scalar(0) &&
         conditional_orientation(model_, belief_, x, static_cast<Scalar>(options_.conditioning_radius), settled)) {
-      const Scalar gate = std::fmax(Scalar(0), Scalar(1) - omega.norm() / settle_speed_);
       const Quat<Scalar> error = quat_multiply<Scalar>(on_hemisphere<Scalar>(settled, previous_q),
                                                        quat_conjugate<Scalar>(previous_q));
-      omega += gate * Scalar(2) * settle_rate_ * error.template tail<3>();  // 2 vec(e): about the rotation vector q* -> qbar
+      omega += gate * Scalar(2) * settle_rate_ * error.template tail<3>();  // 2 vec(e): ~ the rotation q* -> qbar
     }
     cmd.pose.orientation = integrate_orientation<Scalar>(previous_q, omega, model_.period, model_.hemisphere);
     cmd.wrench.setZero();
