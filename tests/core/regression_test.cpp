@@ -40,6 +40,14 @@ std::vector<int> range(int from, int n) {
   return v;
 }
 
+// A belief with every state between 0.1 and 1 before normalising: each term counts.
+template <int N>
+Vec<double, N> spread_belief(Random& rng) {
+  Vec<double, N> h;
+  for (int i = 0; i < N; ++i) h(i) = rng.uniform(0.1, 1.0);
+  return h / h.sum();
+}
+
 template <class Spec>
 void check_gmr_against_conditionals(std::uint64_t seed) {
   constexpr int F = Spec::ForceDim;
@@ -48,9 +56,7 @@ void check_gmr_against_conditionals(std::uint64_t seed) {
   const Model<Spec> m = test::random_model<Spec>(rng, 30);
   PreparedModel<Spec> p;
   ASSERT_TRUE(prepare(m, p).ok());
-  Vec<double, Spec::N> h;
-  for (int i = 0; i < Spec::N; ++i) h(i) = rng.uniform(0.1, 1.0);
-  h /= h.sum();
+  const Vec<double, Spec::N> h = spread_belief<Spec::N>(rng);
   Vec<double, kPoseDim> pose;
   pose << 0.52, 0.01, 0.38, 0.99, 0.05, -0.03, 0.08;
   const Eigen::VectorXd x = pose.head<3>(), q = pose.tail<4>(), xq = pose;
@@ -131,9 +137,7 @@ TEST(Gmr, ConditionalOrientationIsTheBeliefsConditionalPoseMean) {
   const Model<D4> m = test::random_model<D4>(rng, 30);
   PreparedModel<D4> p;
   ASSERT_TRUE(prepare(m, p).ok());
-  Vec<double, D4::N> h;
-  for (int i = 0; i < D4::N; ++i) h(i) = rng.uniform(0.1, 1.0);
-  h /= h.sum();
+  const Vec<double, D4::N> h = spread_belief<D4::N>(rng);
   auto expected = [&](const Vec<double, 3>& x, double radius) {
     Eigen::VectorXd sum = Eigen::VectorXd::Zero(4);
     for (int i = 0; i < D4::N; ++i) {
