@@ -163,11 +163,8 @@ TEST(Gmr, ConditionalOrientationIsTheBeliefsConditionalPoseMean) {
   // The cut matters far away (the unbounded mean there is another orientation) ...
   EXPECT_GT((expected(far, 3) - expected(far, 0)).norm(), 1e-2);
   // ... and the mean moves with x: the cross-covariance is really used.
-  EXPECT_GT((expected(near, 0) - Vec<double, 4>((h(0) * p.pose_mean.col(0).tail<4>() + h(1) * p.pose_mean.col(1).tail<4>() +
-                                                 h(2) * p.pose_mean.col(2).tail<4>() + h(3) * p.pose_mean.col(3).tail<4>())
-                                                    .normalized()))
-                .norm(),
-            1e-3);
+  const Vec<double, 4> unconditional = (p.pose_mean.bottomRows<4>() * h).normalized();
+  EXPECT_GT((expected(near, 0) - unconditional).norm(), 1e-3);
   // No state believed: no direction, the output untouched.
   const Quat<double> before = got;
   EXPECT_FALSE(conditional_orientation(p, Vec<double, D4::N>::Zero().eval(), near, 3.0, got));

@@ -424,7 +424,7 @@ TEST(SkillController, SettlingDrawsQStarTowardsTheConditionalOrientationWhereThe
     ASSERT_EQ(out.status & (step_status::lost_track | step_status::bad_measurement), 0);
     const Vec<double, 3> omega =
         angular_velocity<double>(regressed_rate_and_force(m, out.belief, p.position, q_cmd).rate.cast<double>(), q_cmd);
-    const double gate = std::max(0.0, 1 - omega.norm() / (options.settle_speed * 3.14159265358979323846 / 180));
+    const double gate = std::max(0.0, 1 - omega.norm() / (options.settle_speed * kRadiansPerDegree));
     off += gate == 0.0;
     partial += gate > 0 && gate < 1;
     Vec<double, 4> target = conditional_orientation_of(m, out.belief, p.position);
