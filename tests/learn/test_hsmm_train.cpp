@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <vector>
 
 #include <Eigen/Eigenvalues>
 
@@ -103,6 +104,93 @@ TEST(HsmmForward, MatchesLiteralSegmentSum) {
     EXPECT_NEAR(fast, literal, 1e-9 * std::fabs(literal)) << "demo " << d;
     EXPECT_TRUE(std::isfinite(literal));
   }
+}
+
+// Two states in order; the demonstration opens with a sample at state 1's mean, 80 sd (3,200
+// nats) from state 0, the only state it can be in at t = 1. Scaled by the best of all states,
+// the step underflows to zero; the likelihood itself is finite.
+struct FarSampleCase {
+  Truth truth = test::make_left_to_right<kDim, kMaxStates>(2, 5, 4.0, 12.0, 2.0);
+  HsmmParameters<kDim, kMaxStates> p;
+  std::vector<Vec<double, kDim>> z;
+  double gap_nats = 0;  // log b_1(z_1) - log b_0(z_1)
+  FarSampleCase() {
+    p.states = 2;
+    p.t_max = 24;
+    p.initial.head(2) << 1, 0;
+    p.transition.topLeftCorner(2, 2) << 0, 1, 0, 0;
+    for (int j = 0; j < 2; ++j) {
+      truth.mean[j].setConstant(j == 0 ? 0.0 : 1.0);
+      p.mean[j] = truth.mean[j];
+      p.covariance[j] = Mat<double, kDim, kDim>::Identity() * (j == 0 ? kDim / (80.0 * 80.0) : 1.0);
+      p.duration_mean(j) = 12;
+      p.duration_variance(j) = 4;
+    }
+    Random rng(7);
+    for (int t = 0; t < 24; ++t) {
+      Vec<double, kDim> x = truth.mean[t < 12 ? 0 : 1];
+      for (int k = 0; k < kDim; ++k) x(k) += (t < 12 ? 0.01 / std::sqrt(kDim) : 0.5) * rng.normal();
+      z.push_back(x);
+    }
+    z[0] = truth.mean[1];
+    gap_nats = log_gauss(z[0], p.mean[1], p.covariance[1]) - log_gauss(z[0], p.mean[0], p.covariance[0]);
+  }
+};
+
+TEST(HsmmForward, ASampleThousandsOfNatsFromTheReachableStatesKeepsAFiniteLikelihood) {
+  FarSampleCase c;
+  ASSERT_GT(c.gap_nats, 3000);
+  auto trainer = std::make_unique<TrainerT>();
+  SequenceList<kDim, kMaxDemos> list;
+  list.count = 1;
+  list.data[0] = c.z.data();
+  list.length[0] = static_cast<int>(c.z.size());
+  TrainError error;
+  int demo;
+  const double fast = trainer->log_likelihood(list, c.p, error, demo);
+  ASSERT_EQ(error, TrainError::none) << to_string(error);
+  const double literal = reference_log_likelihood(c.p, c.z.data(), list.length[0]);
+  ASSERT_TRUE(std::isfinite(literal));
+  EXPECT_NEAR(fast, literal, 1e-9 * std::fabs(literal));
+}
+
+// log P(O) of an HMM by the literal log-domain forward recursion.
+double reference_hmm_log_likelihood(const Vec<double, kMaxStates>& pi, const Mat<double, kMaxStates, kMaxStates>& a,
+                                    const HsmmParameters<kDim, kMaxStates>& p, const Vec<double, kDim>* z, int len) {
+  const int n = p.states;
+  std::vector<double> f(n), g(n);
+  for (int j = 0; j < n; ++j) f[j] = std::log(pi(j)) + log_gauss(z[0], p.mean[j], p.covariance[j]);
+  for (int t = 1; t < len; ++t) {
+    for (int j = 0; j < n; ++j) {
+      double acc = -kInfinity;
+      for (int i = 0; i < n; ++i) acc = log_add(acc, f[i] + std::log(a(i, j)));
+      g[j] = acc + log_gauss(z[t], p.mean[j], p.covariance[j]);
+    }
+    f = g;
+  }
+  double total = -kInfinity;
+  for (int j = 0; j < n; ++j) total = log_add(total, f[j]);
+  return total;
+}
+
+TEST(HmmForward, CountedModesForwardKeepsAFiniteLikelihoodForAFarSample) {
+  FarSampleCase c;
+  auto w = std::make_unique<TrainerT::Workspace>();
+  ASSERT_TRUE(w->prepare(c.p));
+  w->hmm_initial.setZero();
+  w->hmm_initial.head(2) << 1, 0;
+  w->hmm_transition.setZero();
+  w->hmm_transition.topLeftCorner(2, 2) << 11.0 / 12, 1.0 / 12, 0, 1;
+  const int len = static_cast<int>(c.z.size());
+  w->emissions(c.z.data(), len, 2);
+  w->reset_accumulators(2);
+  double ll = 0;
+  ASSERT_TRUE(hmm_forward_backward(*w, c.z.data(), len, 2, ll));
+  const double literal = reference_hmm_log_likelihood(w->hmm_initial, w->hmm_transition, c.p, c.z.data(), len);
+  ASSERT_TRUE(std::isfinite(literal));
+  EXPECT_NEAR(ll, literal, 1e-9 * std::fabs(literal));
+  // The posteriors still sum to one sample per step.
+  EXPECT_NEAR(w->weight[0] + w->weight[1], len, 1e-9 * len);
 }
 
 TrainOptions options_for(int states, DurationMode mode, test::ProgressLog* log) {

@@ -17,10 +17,9 @@ template <class W>
 bool hmm_forward_backward(W& w, const typename W::Obs* z, int length, int n, double& log_likelihood) {
   constexpr int MaxStates = W::MaxStates;
   double log_sum = 0;
+  bool reachable[MaxStates];
   for (int t = 0; t < length; ++t) {
-    const double* b = &w.emission[static_cast<std::size_t>(t) * MaxStates];
     double* a = &w.alpha_end[static_cast<std::size_t>(t) * MaxStates];
-    double total = 0;
     for (int j = 0; j < n; ++j) {
       double s = 0;
       if (t == 0) {
@@ -29,10 +28,20 @@ bool hmm_forward_backward(W& w, const typename W::Obs* z, int length, int n, dou
         const double* prev = &w.alpha_end[static_cast<std::size_t>(t - 1) * MaxStates];
         for (int i = 0; i < n; ++i) s += prev[i] * w.hmm_transition(i, j);
       }
-      a[j] = s * b[j];
+      a[j] = s;
+      reachable[j] = s > 0;
+    }
+    w.scale_emissions(t, n, reachable);
+    const double* b = &w.emission[static_cast<std::size_t>(t) * MaxStates];
+    double total = 0;
+    for (int j = 0; j < n; ++j) {
+      a[j] *= b[j];
       total += a[j];
     }
-    if (!(total > 0) || !std::isfinite(total)) return false;
+    if (!(total > 0) || !std::isfinite(total)) {
+      w.failed_step = t;
+      return false;
+    }
     for (int j = 0; j < n; ++j) a[j] /= total;
     w.scale[t] = total;
     log_sum += std::log(total) + w.emission_shift[t];
@@ -52,7 +61,7 @@ bool hmm_forward_backward(W& w, const typename W::Obs* z, int length, int n, dou
     const double* b = &w.emission[static_cast<std::size_t>(t) * MaxStates];
     const double* prev = &w.alpha_end[static_cast<std::size_t>(t - 1) * MaxStates];
     const double inv_c = 1 / w.scale[t];
-    for (int j = 0; j < n; ++j) next[j] = b[j] * beta[j] * inv_c;
+    for (int j = 0; j < n; ++j) next[j] = std::fmin(b[j] * beta[j] * inv_c, W::kBetaMax);
     for (int i = 0; i < n; ++i) {
       double s = 0;
       for (int j = 0; j < n; ++j) {
@@ -72,10 +81,10 @@ void viterbi(W& w, int length, int n) {
   double score[MaxStates];
   double next[MaxStates];
   for (int j = 0; j < n; ++j) {
-    score[j] = std::log(w.hmm_initial(j)) + std::log(w.emission[j]);
+    score[j] = std::log(w.hmm_initial(j)) + (w.emission[j] - w.emission_shift[0]);
   }
   for (int t = 1; t < length; ++t) {
-    const double* b = &w.emission[static_cast<std::size_t>(t) * MaxStates];
+    const double* log_b = &w.emission[static_cast<std::size_t>(t) * MaxStates];  // unscaled (emissions())
     std::uint8_t* back = &w.back[static_cast<std::size_t>(t) * MaxStates];
     for (int j = 0; j < n; ++j) {
       double best = -kInfinity;
@@ -84,7 +93,7 @@ void viterbi(W& w, int length, int n) {
         const double v = score[i] + std::log(w.hmm_transition(i, j));
         if (v > best) best = v, arg = i;
       }
-      next[j] = best + std::log(b[j]);
+      next[j] = best + (log_b[j] - w.emission_shift[t]);
       back[j] = static_cast<std::uint8_t>(arg);
     }
     for (int j = 0; j < n; ++j) score[j] = next[j];
@@ -134,6 +143,7 @@ TrainSummary run_counted(W& w, const typename W::Sequences& seqs, const TrainOpt
       if (!hmm_forward_backward(w, seqs.data[d], seqs.length[d], n, ll_d)) {
         s.error = TrainError::zero_likelihood;
         s.demo = d;
+        s.step = w.failed_step;
         return s;
       }
       ll += ll_d;
@@ -141,6 +151,13 @@ TrainSummary run_counted(W& w, const typename W::Sequences& seqs, const TrainOpt
     const double objective = ll + w.log_prior;
     const double change = iteration == 0 ? 0.0 : (objective - previous) / std::fabs(previous);
     report_iteration(o, iteration, ll, objective, change);
+    if (iteration > 0 && std::fabs(change) >= o.tolerance && change < 0) {  // keep_previous (hsmm_em.hpp)
+      p = w.previous_params;
+      w.hmm_transition = w.previous_hmm_transition;
+      w.hmm_initial = w.previous_hmm_initial;
+      s.objective_fell = previous - objective;
+      break;
+    }
     s.iterations = iteration;
     if (iteration > 0 && std::fabs(change) < o.tolerance) {
       s.converged = true;
@@ -148,6 +165,9 @@ TrainSummary run_counted(W& w, const typename W::Sequences& seqs, const TrainOpt
     }
     if (iteration == o.max_iterations) break;
     previous = objective;
+    w.previous_params = p;
+    w.previous_hmm_transition = w.hmm_transition;
+    w.previous_hmm_initial = w.hmm_initial;
     w.gaussian_mstep(p);
     w.transitions_from_counts(w.hmm_transition, n);
     for (int j = 0; j < n; ++j) w.hmm_initial(j) = w.initial_count(j) / seqs.count;

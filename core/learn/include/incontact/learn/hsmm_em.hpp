@@ -25,7 +25,6 @@ bool hsmm_forward(W& w, int length, const typename W::Params& p, double& log_lik
   for (int j = 0; j < n; ++j) w.live[j] = false;
   double log_sum = 0;
   for (int t = 0; t < length; ++t) {
-    const double* b = &w.emission[static_cast<std::size_t>(t) * MaxStates];
     double* start = &w.start[static_cast<std::size_t>(t) * MaxStates];
     const double* end_prev = t > 0 ? &w.alpha_end[static_cast<std::size_t>(t - 1) * MaxStates] : nullptr;
     for (int j = 0; j < n; ++j) {
@@ -37,33 +36,44 @@ bool hsmm_forward(W& w, int length, const typename W::Params& p, double& log_lik
       }
       start[j] = s;
     }
-    double total = 0;
+    // The residual-duration rows before the emission: a segment starting now, or one running on.
+    bool reachable[MaxStates];
     for (int j = 0; j < n; ++j) {
       double* a = &w.alpha[j * MaxDuration];
       const double* pd = &w.duration[j * MaxDuration];
       const int last = w.support[j];
-      const double bj = b[j];
       const double sj = start[j];
-      if (bj == 0 || (!w.live[j] && sj == 0)) {
+      bool mass = false;
+      if (!w.live[j] && sj == 0) {
+        // nothing
+      } else if (!w.live[j]) {
+        for (int d = 0; d < last; ++d) mass |= (a[d] = sj * pd[d]) > 0;
+      } else {
+        for (int d = 0; d + 1 < last; ++d) mass |= (a[d] = sj * pd[d] + a[d + 1]) > 0;
+        mass |= (a[last - 1] = sj * pd[last - 1]) > 0;
+      }
+      reachable[j] = mass;
+    }
+    w.scale_emissions(t, n, reachable);
+    const double* b = &w.emission[static_cast<std::size_t>(t) * MaxStates];
+    double total = 0;
+    for (int j = 0; j < n; ++j) {
+      double* a = &w.alpha[j * MaxDuration];
+      const double bj = b[j];
+      if (bj == 0 || (!w.live[j] && start[j] == 0)) {
         w.live[j] = false;
         continue;
       }
-      if (!w.live[j]) {
-        for (int d = 0; d < last; ++d) {
-          a[d] = sj * pd[d] * bj;
-          total += a[d];
-        }
-        w.live[j] = true;
-        continue;
-      }
-      for (int d = 0; d + 1 < last; ++d) {
-        a[d] = (sj * pd[d] + a[d + 1]) * bj;
+      for (int d = 0; d < w.support[j]; ++d) {
+        a[d] *= bj;
         total += a[d];
       }
-      a[last - 1] = sj * pd[last - 1] * bj;
-      total += a[last - 1];
+      w.live[j] = true;
     }
-    if (!(total > 0) || !std::isfinite(total)) return false;
+    if (!(total > 0) || !std::isfinite(total)) {
+      w.failed_step = t;
+      return false;
+    }
     const double inv = 1 / total;
     double* end = &w.alpha_end[static_cast<std::size_t>(t) * MaxStates];
     for (int j = 0; j < n; ++j) {
@@ -80,7 +90,10 @@ bool hsmm_forward(W& w, int length, const typename W::Params& p, double& log_lik
   }
   double z = 0;
   for (int j = 0; j < n; ++j) z += w.alpha_end[static_cast<std::size_t>(length - 1) * MaxStates + j];
-  if (!(z > 0)) return false;
+  if (!(z > 0)) {
+    w.failed_step = length;  // no segment ends at the last sample
+    return false;
+  }
   w.final_mass = z;
   log_likelihood = log_sum + std::log(z);
   return true;
@@ -125,7 +138,7 @@ void hsmm_backward(W& w, const typename W::Obs* z, int length, const typename W:
           counts[d] += starts * term;
         }
       }
-      segment[j] = bj * sum;
+      segment[j] = std::fmin(bj * sum, W::kBetaMax);
       start_post[j] = start[j] * segment[j] * inv_z;
     }
     if (t == 0) {
@@ -143,8 +156,9 @@ void hsmm_backward(W& w, const typename W::Obs* z, int length, const typename W:
       double* bt = &w.beta[j * MaxDuration];
       double s = 0;
       for (int i = 0; i < n; ++i) s += p.transition(j, i) * segment[i];
+      s = std::fmin(s, W::kBetaMax);
       if (w.beta_live[j] && bj != 0) {
-        for (int d = w.support[j] - 1; d >= 1; --d) bt[d] = bt[d - 1] * bj;
+        for (int d = w.support[j] - 1; d >= 1; --d) bt[d] = std::fmin(bt[d - 1] * bj, W::kBetaMax);
       } else if (s != 0) {
         for (int d = w.support[j] - 1; d >= 1; --d) bt[d] = 0;
       }
@@ -189,6 +203,18 @@ void hsmm_mstep(W& w, const TrainOptions& o, typename W::Params& p, int demos) {
   }
 }
 
+// EM cannot lower the objective, nor make a demonstration impossible; rounding at the limits of
+// double precision can (backward variables at kBetaMax; duration tables whose Gaussian tails
+// underflow to exactly 0 where a long demonstration needs them): the step is not taken,
+// training ends at the parameters before it (objective_fell: the fall, infinite when a
+// demonstration became impossible).
+template <class W>
+TrainSummary keep_previous(W& w, TrainSummary s, typename W::Params& p, double lower) {
+  p = w.previous_params;
+  s.objective_fell = s.objective - lower;
+  return s;
+}
+
 template <class W>
 TrainSummary run_hsmm_em(W& w, const typename W::Sequences& seqs, const TrainOptions& o, typename W::Params& p) {
   TrainSummary s;
@@ -205,8 +231,10 @@ TrainSummary run_hsmm_em(W& w, const typename W::Sequences& seqs, const TrainOpt
       w.emissions(seqs.data[d], seqs.length[d], p.states);
       double ll_d = 0;
       if (!hsmm_forward(w, seqs.length[d], p, ll_d)) {
+        if (iteration > 0) return keep_previous(w, s, p, -kInfinity);  // the step made a demonstration impossible
         s.error = TrainError::zero_likelihood;
         s.demo = d;
+        s.step = w.failed_step;
         return s;
       }
       ll += ll_d;
@@ -215,15 +243,20 @@ TrainSummary run_hsmm_em(W& w, const typename W::Sequences& seqs, const TrainOpt
     const double objective = ll + w.log_prior;
     const double change = iteration == 0 ? 0.0 : (objective - previous) / std::fabs(previous);
     report_iteration(o, iteration, ll, objective, change);
-    s.log_likelihood = ll;
-    s.objective = objective;
-    s.iterations = iteration;
     if (iteration > 0 && std::fabs(change) < o.tolerance) {
+      s.log_likelihood = ll;
+      s.objective = objective;
+      s.iterations = iteration;
       s.converged = true;
       return s;
     }
+    if (iteration > 0 && change < 0) return keep_previous(w, s, p, objective);
+    s.log_likelihood = ll;
+    s.objective = objective;
+    s.iterations = iteration;
     if (iteration == o.max_iterations) return s;
     previous = objective;
+    w.previous_params = p;
     hsmm_mstep(w, o, p, seqs.count);
   }
   return s;

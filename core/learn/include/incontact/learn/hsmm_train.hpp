@@ -91,7 +91,7 @@ class Trainer {
     for (int d = 0; d < seqs.count; ++d) w_.series_start[d] = seqs.data[d][0].data();
     for (int k = 0; k < ForceDim; ++k) {
       const ScalarSeries series{w_.series_start.data(), seqs.length.data(), seqs.count, ObsDim, Layout::force + k};
-      out.contact_fit[k] = fit_contact_mixture(series, o.contact);
+      out.contact_fit[k] = fit_contact_mixture(series, k < 3 ? o.contact : o.contact_torque);
       out.contact[k] = out.contact_fit[k].mixture;
     }
   }

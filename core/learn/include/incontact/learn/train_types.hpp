@@ -86,7 +86,9 @@ struct TrainOptions {
   CovarianceFloor floor{};
   DurationLimits duration_limits{};
   double duration_initial_spread = 0.25;  // k-bins: initial duration stddev >= this * bin length
-  ContactFitOptions contact{};
+  ContactFitOptions contact{};  // force axes (N)
+  // Torque axes (Nm): the floors scaled by the ~0.1 m lever of a wrist-mounted tool.
+  ContactFitOptions contact_torque{0.1, 0.01, 1e-2, 1e4};
   void (*progress)(void* context, const IterationReport& report) = nullptr;
   void* progress_context = nullptr;
 };
@@ -125,8 +127,10 @@ void sequences_of(const Set& set, SequenceList<ObsDim, MaxDemos>& out) {
 struct TrainSummary {
   TrainError error = TrainError::none;
   int demo = -1;  // the demonstration concerned, -1 when none
+  int step = -1;  // its sample where the likelihood vanished (zero_likelihood), -1 when none
   int iterations = 0;   // EM iterations run (M-steps)
   bool converged = false;
+  double objective_fell = 0;  // > 0: the next step would have lowered the objective by this; not taken
   double log_likelihood = 0;  // of all demonstrations under the final HSMM
   double objective = 0;       // log likelihood + covariance log prior (what EM maximises)
   long samples = 0;

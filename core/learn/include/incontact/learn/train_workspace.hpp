@@ -30,6 +30,9 @@ struct TrainWorkspace {
   static_assert(MaxStates >= 1 && MaxStates <= 255, "states are decoded into bytes");
   static_assert(sizeof(Obs) == sizeof(double) * ObsDim, "observations are contiguous doubles");
   static constexpr double kLog2Pi = 1.8378770664093454836;
+  // The backward variables' ceiling: P(future | state) / P(future | past) beyond it (a path the
+  // forward pass gave less than 1e-280) is held there instead of overflowing to inf and NaN.
+  static constexpr double kBetaMax = 1e280;
 
   // Psi of the covariance prior from each dimension's variance over all samples.
   void prior_from_data(const Sequences& seqs, const TrainOptions& o) {
@@ -203,7 +206,8 @@ struct TrainWorkspace {
     return true;
   }
 
-  // b_hat(t, j) = exp(log b_j(z_t) - m_t), m_t = max_j log b_j(z_t).
+  // log b_j(z_t) into `emission`, m_t = max_j log b_j(z_t) into `emission_shift`. The forward
+  // pass turns each row into b_hat(t, j) = exp(log b_j - m_t) (scale_emissions).
   void emissions(const Obs* z, int length, int n) {
     for (int t = 0; t < length; ++t) {
       double* row = &emission[static_cast<std::size_t>(t) * MaxStates];
@@ -214,9 +218,27 @@ struct TrainWorkspace {
         row[j] = log_norm[j] - 0.5 * y.squaredNorm();
         max_log = row[j] > max_log ? row[j] : max_log;
       }
-      for (int j = 0; j < n; ++j) row[j] = std::exp(row[j] - max_log);
       emission_shift[t] = max_log;
     }
+  }
+
+  // Row t of `emission` from log b to b_hat = exp(log b - m_t). m_t is the best state's log b,
+  // unless the states that can hold mass at t (reachable[j]) all lie more than
+  // kRescaleGap nats below it: then m_t is the best reachable state's, and the unreachable
+  // states get b_hat = 0 (exact: no path reaches them, so they carry no mass either way).
+  // Without the rescale, a sample thousands of nats from every reachable state underflows the
+  // whole step to zero.
+  static constexpr double kRescaleGap = 100;
+  void scale_emissions(int t, int n, const bool* reachable) {
+    double* row = &emission[static_cast<std::size_t>(t) * MaxStates];
+    double best_reachable = -kInfinity;
+    for (int j = 0; j < n; ++j) {
+      if (reachable[j] && row[j] > best_reachable) best_reachable = row[j];
+    }
+    const bool rescale = best_reachable > -kInfinity && emission_shift[t] - best_reachable > kRescaleGap;
+    if (rescale) emission_shift[t] = best_reachable;
+    const double m = emission_shift[t];
+    for (int j = 0; j < n; ++j) row[j] = rescale && !reachable[j] ? 0.0 : std::exp(row[j] - m);
   }
 
   // ---- The storage ----
@@ -247,6 +269,8 @@ struct TrainWorkspace {
   std::array<bool, MaxStates> live{};
   std::array<bool, MaxStates> beta_live{};
   double final_mass = 1;
+  int failed_step = -1;  // where the forward pass found no mass (hsmm_forward's false)
+  Params previous_params{};  // the parameters before the last M-step (keep_previous)
   // The M-step's accumulators: shifted Gaussian sums about `reference`, expected durations,
   // transitions and initial states.
   std::array<Obs, MaxStates> reference{};
@@ -259,6 +283,8 @@ struct TrainWorkspace {
   // Counted mode: the HMM with self-transitions and the Viterbi path.
   Mat<double, MaxStates, MaxStates> hmm_transition = Mat<double, MaxStates, MaxStates>::Zero();
   Vec<double, MaxStates> hmm_initial = Vec<double, MaxStates>::Zero();
+  Mat<double, MaxStates, MaxStates> previous_hmm_transition = Mat<double, MaxStates, MaxStates>::Zero();
+  Vec<double, MaxStates> previous_hmm_initial = Vec<double, MaxStates>::Zero();
   std::array<std::uint8_t, static_cast<std::size_t>(MaxStates) * MaxSamples> back{};
   std::array<std::uint8_t, MaxSamples> path{};
   // The contact fit's view of the force columns.
