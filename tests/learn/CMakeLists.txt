@@ -26,3 +26,12 @@ if(TARGET incontact AND EXISTS ${CMAKE_SOURCE_DIR}/fixtures/demos/button)
                    ${CMAKE_CURRENT_BINARY_DIR}/train_cli)
   set_tests_properties(learn_train_cli PROPERTIES LABELS "learn;cli")
 endif()
+
+# Real demonstrations (fixtures/demos/rim): training at every count, data-quality warnings,
+# replay's time checks.
+if(TARGET incontact AND EXISTS ${CMAKE_SOURCE_DIR}/fixtures/demos/rim)
+  add_test(NAME learn_rim_cli
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rim_cli.sh $<TARGET_FILE:incontact> ${CMAKE_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/rim_cli)
+  set_tests_properties(learn_rim_cli PROPERTIES LABELS "learn;cli;real")
+endif()

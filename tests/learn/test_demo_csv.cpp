@@ -2,10 +2,12 @@
 // message (file, line, column, what).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "incontact/learn/demo_csv.hpp"
 
@@ -195,6 +197,65 @@ TEST(DemoCsv, PeriodsDifferBetweenDemonstrations) {
   EXPECT_EQ(r.error, DemoError::period_mismatch);
   EXPECT_EQ(r.message, "b.csv:3:1: column t: period 0.02 s differs from 0.01 s of the first demonstration");
   EXPECT_EQ(set->count, 1);
+}
+
+// 74 Hz with jitter onto 100 Hz: every output sample against a linear interpolation computed
+// here from the written rows (and the quaternion's normalised lerp).
+TEST(DemoCsv, ResampleBringsAnotherRateOntoThePeriod) {
+  std::string text = kHeader;
+  std::vector<std::array<double, 11>> rows;
+  double t = 0;
+  for (int k = 0; k < 40; ++k) {
+    const double a = 0.02 * k;
+    rows.push_back({t, 0.001 * k * k, 0.2, 0.3, std::cos(a / 2), 0, 0, std::sin(a / 2), 0.5, -0.25, -0.3 * k});
+    t += (1.0 / 74) * (1 + 0.05 * std::sin(1.7 * k));
+  }
+  char line[400];
+  for (const auto& r : rows) {
+    std::snprintf(line, sizeof line, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", r[0],
+                  r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8], r[9], r[10]);
+    text += line;
+  }
+  DemoReadOptions plain;
+  auto set = std::make_unique<Set3>();
+  DemoDiagnostic diag;
+  EXPECT_EQ(add_demo_csv(*set, "slow.csv", text.data(), text.size(), plain, diag), DemoError::time_gap);
+  DemoReadOptions o;
+  o.resample_period = 0.01;
+  ASSERT_EQ(add_demo_csv(*set, "slow.csv", text.data(), text.size(), o, diag), DemoError::none) << diag.message;
+  const int expected = static_cast<int>(std::floor(rows.back()[0] / 0.01 + 1e-9)) + 1;
+  ASSERT_EQ(set->length[0], expected);
+  EXPECT_DOUBLE_EQ(set->period[0], 0.01);
+  EXPECT_EQ(set->source_samples[0], 40);
+  EXPECT_NEAR(set->source_period[0], rows.back()[0] / 39, 1e-15);
+  const auto* z = set->sequence(0);
+  for (int k = 0; k < expected; ++k) {
+    const double tk = 0.01 * k;
+    std::size_t i = 0;
+    while (i + 2 < rows.size() && rows[i + 1][0] <= tk) ++i;
+    const double u = (tk - rows[i][0]) / (rows[i + 1][0] - rows[i][0]);
+    const auto lerp = [&](int c) { return rows[i][c] + u * (rows[i + 1][c] - rows[i][c]); };
+    EXPECT_NEAR(z[k](L3::position + 0), lerp(1), 1e-12) << k;
+    EXPECT_NEAR(z[k](L3::force + 2), lerp(10), 1e-12) << k;
+    Vec<double, 4> q(lerp(4), lerp(5), lerp(6), lerp(7));
+    q.normalize();
+    EXPECT_NEAR((z[k].segment<4>(L3::orientation) - q).norm(), 0, 1e-12) << k;
+  }
+}
+
+TEST(DemoCsv, ResampleStillRefusesAGap) {
+  std::string text = kHeader;
+  for (int k = 0; k < 10; ++k) {
+    char line[128];
+    std::snprintf(line, sizeof line, "%.4f,0,0,0,1,0,0,0,0,0,0\n", k < 5 ? 0.0135 * k : 0.0135 * k + 1.0);
+    text += line;
+  }
+  DemoReadOptions o;
+  o.resample_period = 0.01;
+  auto set = std::make_unique<Set3>();
+  DemoDiagnostic diag;
+  EXPECT_EQ(add_demo_csv(*set, "gap.csv", text.data(), text.size(), o, diag), DemoError::time_gap);
+  EXPECT_STREQ(diag.message, "gap.csv:7:1: column t: gap in time: interval 1.0135 s, more than 3 x 0.0135 s");
 }
 
 TEST(DemoCsv, EmptyFileEmptyLineAndCapacity) {

@@ -62,7 +62,6 @@ constexpr const char* kColumns[kMaxColumns] = {"t",  "x",  "y",  "z",  "qw", "qx
 constexpr int kFieldCapacity = 64;
 // Bounds that keep every derived velocity finite: |value| <= 1e12 and a period >= 1 us.
 constexpr double kMaxMagnitude = 1e12;
-constexpr double kMinPeriod = 1e-6;
 
 // A field of a line: [begin, end) in the buffer, and its 1-based character column.
 struct Field {
@@ -199,6 +198,50 @@ class Parser {
 
 }  // namespace
 
+DemoError TimeColumn::next(double t, char* message, std::size_t size) {
+  if (samples_ == 0) {
+    first_ = t;
+  } else {
+    const double dt = t - previous_;
+    if (!(dt > 0)) {
+      std::snprintf(message, size, "column t: time %.9g does not increase (previous %.9g)", t, previous_);
+      return DemoError::time_not_increasing;
+    }
+    if (samples_ == 1) {
+      first_interval_ = dt;
+      if (dt < kMinPeriod) {
+        std::snprintf(message, size, "column t: period %.9g s below %g s", dt, kMinPeriod);
+        return DemoError::period_irregular;
+      }
+    }
+    if (options_.resample_period > 0) {
+      // Resampled: intervals may vary; one longer than kResampleGapFactor x the larger of the
+      // target period and the mean interval so far is a gap.
+      const double mean = samples_ > 1 ? (previous_ - first_) / (samples_ - 1) : dt;
+      const double limit = kResampleGapFactor * (mean > options_.resample_period ? mean : options_.resample_period);
+      if (dt > limit) {
+        std::snprintf(message, size, "column t: gap in time: interval %.9g s, more than %g x %.9g s", dt,
+                      kResampleGapFactor, limit / kResampleGapFactor);
+        return DemoError::time_gap;
+      }
+    } else {
+      const double tolerance = options_.period_tolerance * first_interval_;
+      if (dt > first_interval_ + tolerance) {
+        std::snprintf(message, size, "column t: gap in time: interval %.9g s, period %.9g s", dt, first_interval_);
+        return DemoError::time_gap;
+      }
+      if (dt < first_interval_ - tolerance) {
+        std::snprintf(message, size, "column t: irregular period: interval %.9g s, period %.9g s", dt,
+                      first_interval_);
+        return DemoError::period_irregular;
+      }
+    }
+  }
+  previous_ = t;
+  ++samples_;
+  return DemoError::none;
+}
+
 DemoError parse_demo_csv(const char* file_name, const char* data, std::size_t size, int force_dim,
                          const DemoReadOptions& options, const RawSampleSink& sink, int& samples,
                          double& period, int& last_line, DemoDiagnostic& diagnostic) {
@@ -249,9 +292,7 @@ DemoError parse_demo_csv(const char* file_name, const char* data, std::size_t si
   // Data rows.
   std::size_t pos = next;
   int line = 1;
-  double first_time = 0;
-  double previous_time = 0;
-  double first_interval = 0;
+  TimeColumn time(options);
   int last_content_line = 1;
   int pending_empty_line = 0;  // an empty line is an error unless only empty lines follow
   for (; pos < size;) {
@@ -285,36 +326,8 @@ DemoError parse_demo_csv(const char* file_name, const char* data, std::size_t si
       return p.fail(DemoError::quaternion_not_unit, line, fields[4].column, message);
     }
     for (int k = 4; k < 8; ++k) values[k] /= norm;
-    const double t = values[0];
-    if (samples == 0) {
-      first_time = t;
-    } else {
-      const double dt = t - previous_time;
-      if (!(dt > 0)) {
-        std::snprintf(message, sizeof message, "column t: time %.9g does not increase (previous %.9g)", t,
-                      previous_time);
-        return p.fail(DemoError::time_not_increasing, line, fields[0].column, message);
-      }
-      if (samples == 1) {
-        first_interval = dt;
-        if (dt < kMinPeriod) {
-          std::snprintf(message, sizeof message, "column t: period %.9g s below %g s", dt, kMinPeriod);
-          return p.fail(DemoError::period_irregular, line, fields[0].column, message);
-        }
-      }
-      const double tolerance = options.period_tolerance * first_interval;
-      if (dt > first_interval + tolerance) {
-        std::snprintf(message, sizeof message, "column t: gap in time: interval %.9g s, period %.9g s", dt,
-                      first_interval);
-        return p.fail(DemoError::time_gap, line, fields[0].column, message);
-      }
-      if (dt < first_interval - tolerance) {
-        std::snprintf(message, sizeof message, "column t: irregular period: interval %.9g s, period %.9g s", dt,
-                      first_interval);
-        return p.fail(DemoError::period_irregular, line, fields[0].column, message);
-      }
-    }
-    previous_time = t;
+    const DemoError te = time.next(values[0], message, sizeof message);
+    if (te != DemoError::none) return p.fail(te, line, fields[0].column, message);
     sink.store(sink.context, samples, values);
     ++samples;
     last_content_line = line;
@@ -325,7 +338,7 @@ DemoError parse_demo_csv(const char* file_name, const char* data, std::size_t si
                   options.min_samples > 2 ? options.min_samples : 2);
     return p.fail(DemoError::too_few_samples, last_content_line, 1, message);
   }
-  period = (previous_time - first_time) / (samples - 1);
+  period = time.mean_interval();
   last_line = last_content_line;
   return DemoError::none;
 }

@@ -1,6 +1,7 @@
 // `incontact replay --model M --input poses.csv --out steps.csv`: runs the skill over recorded
 // poses and writes one row per step (belief, commanded pose, wrench, stiffness, damping, status).
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -9,6 +10,7 @@
 #include "incontact/app/args.hpp"
 #include "incontact/host/any_skill.hpp"
 #include "incontact/host/csv.hpp"
+#include "incontact/learn/demo_csv.hpp"
 
 namespace {
 
@@ -28,6 +30,29 @@ void put(std::string& line, double v) {
   line.append(buf, r.ptr);
 }
 
+// The time column as `train` checks it (incontact::learn::TimeColumn), and its period the
+// model's (within the same tolerance).
+bool check_time(const Request& rq, const incontact::host::CsvTable& poses, int t_column, double model_period) {
+  const incontact::learn::DemoReadOptions rules;
+  incontact::learn::TimeColumn time(rules);
+  char message[220];
+  for (std::size_t r = 0; r < poses.rows.size(); ++r) {
+    if (time.next(poses.rows[r][t_column], message, sizeof message) != incontact::learn::DemoError::none) {
+      std::fprintf(stderr, "incontact replay: %s:%zu: %s\n", rq.input_path.c_str(), r + 2, message);
+      return false;
+    }
+  }
+  const double period = time.mean_interval();
+  if (poses.rows.size() > 1 && !(std::fabs(period - model_period) <= rules.period_tolerance * model_period)) {
+    std::fprintf(stderr,
+                 "incontact replay: %s: column t: period %.9g s (%.4g Hz), the model's is %.9g s: resample the "
+                 "poses onto the model's period (train --resample does so for demonstrations)\n",
+                 rq.input_path.c_str(), period, 1 / period, model_period);
+    return false;
+  }
+  return true;
+}
+
 int replay(const Request& rq, const incontact::host::CsvTable& poses) {
   std::string error;
   auto skill = incontact::host::load_skill(rq.model_path, rq.options, error);
@@ -38,10 +63,19 @@ int replay(const Request& rq, const incontact::host::CsvTable& poses) {
   static const char* const kPoseColumns[] = {"t", "x", "y", "z", "qw", "qx", "qy", "qz"};
   int col[8];
   for (int k = 0; k < 8; ++k) col[k] = poses.column(kPoseColumns[k]);
+  if (!check_time(rq, poses, col[0], skill->period())) return 1;
   // The measured force, when the input has it (a demonstration): the contact options read it.
   const int fx = poses.column("fx"), fy = poses.column("fy"), fz = poses.column("fz");
   const bool has_force = fx >= 0 && fy >= 0 && fz >= 0;
   const int torque[3] = {poses.column("tx"), poses.column("ty"), poses.column("tz")};
+  if (!has_force && (rq.options.contact_clock || rq.options.measured_contact || rq.options.touch_evidence > 0)) {
+    std::fprintf(stderr,
+                 "incontact replay: warning: %s: no wrench columns (fx,fy,fz): the skill reads a zero wrench, so "
+                 "its contact options (contact clock %s, measured contact %s, touch evidence %g) never see the "
+                 "contact; for a pose-only replay pass --contact-clock off --touch-evidence 0\n",
+                 rq.input_path.c_str(), rq.options.contact_clock ? "on" : "off",
+                 rq.options.measured_contact ? "on" : "off", rq.options.touch_evidence);
+  }
 
   std::ofstream out(rq.out_path, std::ios::binary);
   if (!out) {

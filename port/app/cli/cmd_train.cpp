@@ -30,8 +30,9 @@ int finish(const host::TrainRequest& rq, const host::TrainResult& r, const std::
   }
   for (std::size_t k = 0; k < r.contact.size(); ++k) {
     const host::ContactAxis& c = r.contact[k];
-    std::printf("contact axis %zu: phi %.4g, lambda %.4g 1/N, mu %.4g N, sigma %.4g N%s\n", k, c.phi, c.rate, c.mean,
-                c.stddev, c.never_in_contact ? " (never in contact)" : "");
+    const char* unit = k < 3 ? "N" : "Nm";
+    std::printf("contact axis %zu: phi %.4g, lambda %.4g 1/%s, mu %.4g %s, sigma %.4g %s%s\n", k, c.phi, c.rate, unit,
+                c.mean, unit, c.stddev, unit, c.never_in_contact ? " (never in contact)" : "");
   }
   std::string error;
   if (!host::write_text_file(out, r.model, error)) {
@@ -47,7 +48,11 @@ int run(int argc, char** argv) {
   std::vector<incontact::app::OptionSpec> specs = {{"demos", true, true}, {"out", true}};
   for (const host::OptionInfo& o : host::train_options()) specs.push_back({o.name, o.takes_value, o.repeatable});
   if (!args.parse(self(), argc, argv, specs)) return incontact::app::kExitUsage;
-  if (args.help()) return 0;
+  if (args.help()) {
+    std::printf("this build writes models of %s (INCONTACT_SKILL_STATES, INCONTACT_SKILL_FORCE_DIMS)\n",
+                host::train_shapes());
+    return 0;
+  }
   if (!args.require(self(), "demos") || !args.require(self(), "states") || !args.require(self(), "out")) {
     return incontact::app::kExitUsage;
   }
@@ -105,6 +110,8 @@ extern const incontact::app::Command incontact_cmd_train = {
     "                           quaternion, its rate 1/s, force N, torque Nm (default\n"
     "                           0.003,0.01,0.005,0.02,0.5,0.02; none: off; docs/training.md, \"Floors\")\n"
     "  --duration-spread C      duration standard deviation <= C x its mean (default 0.2; 1e300: off)\n"
+    "  --resample TAU           resample every file onto the period TAU s (docs/demo-format.md)\n"
+    "  --strict                 refuse the demonstrations when a data-quality check warns\n"
     "  --quiet                  no per-iteration progress\n",
     run};
 

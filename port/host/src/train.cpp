@@ -1,6 +1,7 @@
 #include "incontact/host/train.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -10,8 +11,10 @@
 
 #include "incontact/host/format.hpp"
 #include "incontact/host/model_io.hpp"
+#include "demo_quality.hpp"
 #include "incontact/learn/demo_csv.hpp"
 #include "train_model_file.hpp"
+#include "train_shapes.inc"  // generated: kWritableStates, kSkillsReadWrench, kTrainShapes
 
 namespace incontact::host {
 
@@ -42,10 +45,17 @@ TrainResult train(TrainRequest& rq) {
     return result;
   }
   auto set = std::make_unique<Set>();
-  const auto add = [&set, &result](const std::string& name, const std::string& text) {
+  learn::DemoReadOptions read_options;
+  read_options.resample_period = rq.resample_period;
+  const auto add = [&](const std::string& name, const std::string& text) {
     learn::DemoDiagnostic diag;
-    if (learn::add_demo_csv(*set, name.c_str(), text.data(), text.size(), learn::DemoReadOptions{}, diag) ==
+    if (learn::add_demo_csv(*set, name.c_str(), text.data(), text.size(), read_options, diag) ==
         learn::DemoError::none) {
+      const int d = set->count - 1;
+      if (rq.resample_period > 0) {
+        log(format("%s: %.4g Hz, %d samples, resampled onto %.4g Hz: %d samples", name.c_str(),
+                   1 / set->source_period[d], set->source_samples[d], 1 / rq.resample_period, set->length[d]));
+      }
       return true;
     }
     result.error = diag.message;
@@ -72,6 +82,14 @@ TrainResult train(TrainRequest& rq) {
   log(format("%d demonstrations, %d to %d samples, period %.6g s", result.demos, result.min_samples,
              result.max_samples, period));
 
+  result.warnings = demo_quality_warnings(*set);
+  for (const std::string& w : result.warnings) log("warning: " + w);
+  if (rq.strict && !result.warnings.empty()) {
+    result.error = "--strict: " + std::to_string(result.warnings.size()) + " data-quality warning" +
+                   (result.warnings.size() > 1 ? "s" : "") + ", the first: " + result.warnings.front();
+    return result;
+  }
+
   learn::SequenceList<Set::ObsDim, kTrainMaxDemos> seqs;
   learn::sequences_of(*set, seqs);
   auto trainer = std::make_unique<TrainerT>();
@@ -79,10 +97,16 @@ TrainResult train(TrainRequest& rq) {
   auto best = std::make_unique<Skill>();
   rq.options.progress = rq.log && rq.iterations ? &log_iteration : nullptr;
   rq.options.progress_context = &rq;
-  const int lo = rq.states ? rq.states : rq.states_min;
-  const int hi = rq.states ? rq.states : rq.states_max;
+  std::vector<int> counts;
+  if (!trainable_state_counts(rq, counts, result.error)) return result;
+  if (!rq.states && static_cast<int>(counts.size()) < rq.states_max - rq.states_min + 1) {
+    std::string tried;
+    for (int n : counts) tried += (tried.empty() ? "" : " ") + std::to_string(n);
+    log(format("this build writes models of %s: --states auto tries %s of %d..%d", kTrainShapes, tried.c_str(),
+               rq.states_min, rq.states_max));
+  }
   double best_bic = learn::kInfinity;
-  for (int n = lo; n <= hi; ++n) {
+  for (int n : counts) {
     learn::DemoDiagnostic diag;
     if (learn::check_demo_lengths(*set, n, rq.options.min_samples_per_state, diag) != learn::DemoError::none) {
       result.error = diag.message;
@@ -94,11 +118,17 @@ TrainResult train(TrainRequest& rq) {
     const learn::TrainSummary r = trainer->train(seqs, rq.options, *skill);
     if (!r.ok()) {
       result.error = std::to_string(n) + " states: " + learn::to_string(r.error) +
-                     (r.demo >= 0 ? std::string(" in ") + set->name[r.demo].data() : std::string());
+                     (r.demo >= 0 ? std::string(" in ") + set->name[r.demo].data() : std::string()) +
+                     (r.step >= 0 ? format(" at t = %.2f s", r.step * set->period[r.demo]) : std::string());
       return result;
     }
     log(format("  %s after %d iterations: log-likelihood %.9g, BIC %.9g", r.converged ? "converged" : "stopped",
                r.iterations, r.log_likelihood, r.bic));
+    if (r.objective_fell > 0) {
+      log(format("  (the next EM step would have %s at the limits of double precision: not taken)",
+                 std::isinf(r.objective_fell) ? "made a demonstration impossible"
+                                              : format("lowered the objective by %.3g", r.objective_fell).c_str()));
+    }
     result.candidates.push_back({n, r});
     if (r.bic < best_bic) {
       best_bic = r.bic;
@@ -119,9 +149,34 @@ TrainResult train(TrainRequest& rq) {
 
 }  // namespace
 
+const char* train_shapes() { return kTrainShapes; }
+
+bool trainable_state_counts(const TrainRequest& rq, std::vector<int>& counts, std::string& error) {
+  counts.clear();
+  if (rq.wrench && !kSkillsReadWrench) {
+    error = std::string("this build's skills read 3 force axes only (") + kTrainShapes +
+            "; INCONTACT_SKILL_FORCE_DIMS): it cannot replay a 6-axis wrench model";
+    return false;
+  }
+  const int lo = rq.states ? rq.states : rq.states_min;
+  const int hi = rq.states ? rq.states : rq.states_max;
+  for (int n : kWritableStates) {
+    if (n >= lo && n <= hi) counts.push_back(n);
+  }
+  if (counts.empty()) {
+    error = "this build writes models of " + std::string(kTrainShapes) + " (INCONTACT_SKILL_STATES): " +
+            (rq.states ? std::to_string(rq.states) + " states cannot be written"
+                       : "none in " + std::to_string(lo) + ".." + std::to_string(hi));
+    return false;
+  }
+  return true;
+}
+
 TrainResult train_model(TrainRequest request) {
   TrainResult result;
   if (!check_train_request(request, "", result.error)) return result;
+  std::vector<int> counts;
+  if (!trainable_state_counts(request, counts, result.error)) return result;
   return request.wrench ? train<6>(request) : train<3>(request);
 }
 

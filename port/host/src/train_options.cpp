@@ -28,6 +28,9 @@ const std::vector<OptionInfo>& train_options() {
        "P,V,Q,R,F[,T]: covariance floors (standard deviations; m, m/s, 1, 1/s, N, Nm; default "
        "0.003,0.01,0.005,0.02,0.5,0.02; none: off)"},
       {"duration-spread", true, false, "C: duration standard deviation <= C x its mean (default 0.2)"},
+      {"resample", true, false,
+       "TAU: resample every demonstration onto the period TAU s (linear; the quaternion normalised linear)"},
+      {"strict", false, false, "refuse the demonstrations when a data-quality check warns"},
       {"quiet", false, false, "no per-iteration progress"},
   };
   return table;
@@ -83,7 +86,7 @@ bool one_number(const std::vector<std::string>& values, const std::string& shown
 bool set_train_option(TrainRequest& rq, const std::string& name, const std::vector<std::string>& values,
                       const std::string& shown, std::string& error) {
   learn::TrainOptions& o = rq.options;
-  const bool flag = name == "wrench" || name == "fully-connected" || name == "quiet";
+  const bool flag = name == "wrench" || name == "fully-connected" || name == "quiet" || name == "strict";
   if (flag && !values.empty()) {
     error = shown + " takes no value";
     return false;
@@ -94,6 +97,10 @@ bool set_train_option(TrainRequest& rq, const std::string& name, const std::vect
     o.left_to_right = false;
   } else if (name == "quiet") {
     rq.iterations = false;
+  } else if (name == "strict") {
+    rq.strict = true;
+  } else if (name == "resample") {
+    return one_number(values, shown, rq.resample_period, error);
   } else if (name == "states") {
     if (values.size() == 1 && values[0] == "auto") {
       rq.states = 0;
@@ -190,6 +197,8 @@ bool check_train_request(const TrainRequest& rq, const std::string& prefix, std:
     error = "the covariance prior weight must be > 0 and its relative scale >= 0";
   } else if (!(o.tolerance >= 0)) {
     error = prefix + "tolerance must not be negative";
+  } else if (!(rq.resample_period == 0 || (rq.resample_period >= 1e-4 && rq.resample_period <= 1))) {
+    error = prefix + "resample takes a period in [0.0001, 1] s";
   }
   for (int a = 0; a < 6 && error.empty(); ++a) {
     if (!(rq.ranges.stiffness_min(a) >= 0 && rq.ranges.stiffness_min(a) <= rq.ranges.stiffness_max(a))) {

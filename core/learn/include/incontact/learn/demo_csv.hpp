@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -56,6 +57,29 @@ struct DemoReadOptions {
   // Fewer samples than this in a file is an error (the per-state minimum is checked by
   // check_demo_lengths once N is known).
   int min_samples = 2;
+  // > 0: each file is resampled onto this period (s) (resample_demo): its intervals may vary,
+  // and only a gap (TimeColumn) is an error.
+  double resample_period = 0;
+};
+
+// The time column's rules, one sample at a time: time increases; the first interval is at least
+// kMinPeriod; every interval within period_tolerance of the first (a longer one is a gap, a
+// shorter one an irregular period), or, when resampling, no interval longer than
+// kResampleGapFactor x the larger of the target period and the mean interval so far.
+class TimeColumn {
+ public:
+  static constexpr double kMinPeriod = 1e-6;
+  static constexpr double kResampleGapFactor = 3;
+  explicit TimeColumn(const DemoReadOptions& options) : options_(options) {}
+  // On an error, `message` reads "column t: ...".
+  DemoError next(double t, char* message, std::size_t size);
+  int samples() const { return samples_; }
+  double mean_interval() const { return samples_ > 1 ? (previous_ - first_) / (samples_ - 1) : 0.0; }
+
+ private:
+  DemoReadOptions options_;
+  int samples_ = 0;
+  double first_ = 0, previous_ = 0, first_interval_ = 0;
 };
 
 // Receives each validated row: fields = t, x, y, z, qw, qx, qy, qz (normalised), forces
@@ -94,9 +118,13 @@ struct DemoSet {
   std::array<double, MaxDemos> period{};
   std::array<int, MaxDemos> last_line{};
   std::array<std::array<char, 160>, MaxDemos> name{};
+  std::array<double, MaxDemos> source_period{};  // the file's mean interval (differs when resampled)
+  std::array<int, MaxDemos> source_samples{};
   bool has_reference = false;
   Vec<double, 4> reference_orientation = Vec<double, 4>(1, 0, 0, 0);
   std::array<Observation, static_cast<std::size_t>(MaxDemos) * MaxSamples> z;
+  // One file's rows as read (t, x, y, z, q, wrench), when it is resampled.
+  std::array<std::array<double, 14>, MaxSamples> raw;
 
   const Observation* sequence(int d) const { return &z[static_cast<std::size_t>(d) * MaxSamples]; }
   Observation* sequence(int d) { return &z[static_cast<std::size_t>(d) * MaxSamples]; }
@@ -115,15 +143,66 @@ struct StoreContext {
   typename Set::Observation* out;
 };
 
+// fields = t, x, y, z, q (4), wrench: into an observation's pose and force.
 template <class Set>
-void store_raw(void* context, int index, const double* fields) {
-  auto* c = static_cast<StoreContext<Set>*>(context);
+void store_fields(typename Set::Observation& z, const double* fields) {
   using L = typename Set::Layout;
-  auto& z = c->out[index];
   z.setZero();
   for (int k = 0; k < 3; ++k) z(L::position + k) = fields[1 + k];
   for (int k = 0; k < 4; ++k) z(L::orientation + k) = fields[4 + k];
   for (int k = 0; k < Set::kForceDim; ++k) z(L::force + k) = fields[8 + k];
+}
+
+template <class Set>
+void store_raw(void* context, int index, const double* fields) {
+  auto* c = static_cast<StoreContext<Set>*>(context);
+  store_fields<Set>(c->out[index], fields);
+}
+
+template <class Set>
+void store_row(void* context, int index, const double* fields) {
+  auto* c = static_cast<StoreContext<Set>*>(context);
+  for (int k = 0; k < 8 + Set::kForceDim; ++k) c->set->raw[index][k] = fields[k];
+}
+
+// The raw rows of `set.raw` onto the period tau: t_k = t_0 + k tau for every t_k <= t_end;
+// position and wrench linear between the two rows around t_k, the quaternion normalised
+// linear (the later row's on the earlier's hemisphere). Returns the sample count, or -1 when
+// more than `capacity`.
+template <class Set>
+int resample_rows(const Set& set, int rows, double tau, typename Set::Observation* out, int capacity) {
+  const auto& raw = set.raw;
+  const double t0 = raw[0][0], span = raw[rows - 1][0] - t0;
+  const double last = std::floor(span / tau + 1e-9);
+  if (last + 1 > capacity) return -1;
+  const int count = static_cast<int>(last) + 1;
+  int i = 0;
+  double fields[14];
+  for (int k = 0; k < count; ++k) {
+    const double t = t0 + k * tau;
+    while (i + 2 < rows && raw[i + 1][0] <= t) ++i;
+    const auto& a = raw[i];
+    const auto& b = raw[i + 1 < rows ? i + 1 : i];
+    const double gap = b[0] - a[0];
+    double u = gap > 0 ? (t - a[0]) / gap : 0.0;
+    u = u < 0 ? 0.0 : (u > 1 ? 1.0 : u);
+    fields[0] = t;
+    for (int c = 1; c < 8 + Set::kForceDim; ++c) {
+      if (c < 4 || c >= 8) fields[c] = a[c] + u * (b[c] - a[c]);
+    }
+    double dot = 0;
+    for (int c = 4; c < 8; ++c) dot += a[c] * b[c];
+    const double sign = dot < 0 ? -1.0 : 1.0;
+    double norm = 0;
+    for (int c = 4; c < 8; ++c) {
+      fields[c] = a[c] + u * (sign * b[c] - a[c]);
+      norm += fields[c] * fields[c];
+    }
+    norm = std::sqrt(norm);
+    for (int c = 4; c < 8; ++c) fields[c] /= norm;
+    store_fields<Set>(out[k], fields);
+  }
+  return count;
 }
 
 void copy_name(char* out, std::size_t capacity, const char* name);
@@ -145,13 +224,28 @@ DemoError add_demo_csv(DemoSet<ForceDim, MaxDemos, MaxSamples>& set, const char*
   }
   const int d = set.count;
   detail::StoreContext<Set> context{&set, set.sequence(d)};
-  const RawSampleSink sink{&detail::store_raw<Set>, &context, MaxSamples};
+  const bool resample = options.resample_period > 0;
+  const RawSampleSink sink{resample ? &detail::store_row<Set> : &detail::store_raw<Set>, &context, MaxSamples};
   int samples = 0;
   double period = 0;
   int last_line = 0;
   const DemoError e =
       parse_demo_csv(file_name, data, size, ForceDim, options, sink, samples, period, last_line, diagnostic);
   if (e != DemoError::none) return e;
+  set.source_period[d] = period;
+  set.source_samples[d] = samples;
+  if (resample) {
+    samples = detail::resample_rows(set, samples, options.resample_period, set.sequence(d), MaxSamples);
+    if (samples < 2) {
+      char text[160];
+      std::snprintf(text, sizeof text, "resampled onto %.9g s: %s", options.resample_period,
+                    samples < 0 ? "more samples than the capacity of this build" : "fewer than 2 samples");
+      set_diagnostic(diagnostic, samples < 0 ? DemoError::too_many_samples : DemoError::too_few_samples, file_name,
+                     last_line, 1, text);
+      return diagnostic.error;
+    }
+    period = options.resample_period;
+  }
   if (set.count > 0) {
     const double reference = set.period[0];
     const double diff = period > reference ? period - reference : reference - period;

@@ -34,6 +34,8 @@ struct TrainRequest {
   int states_min = 2;
   int states_max = 10;
   bool wrench = false;  // 6-axis wrench demonstrations (columns tx, ty, tz)
+  double resample_period = 0;  // > 0: every demonstration resampled onto it (s), DemoReadOptions
+  bool strict = false;         // a data-quality warning is an error
   learn::TrainOptions options;  // its states and progress fields are set by train_model
   learn::ControllerRanges ranges;
   // Progress, one line at a time (no newline): the demonstrations read, each state count as it
@@ -60,11 +62,19 @@ struct TrainResult {
   int demos = 0;
   int min_samples = 0, max_samples = 0;
   double period = 0;  // s, the demonstrations' mean sample period
+  std::vector<std::string> warnings;       // data-quality findings ("FILE: column fz: t = ...: ...")
   std::vector<TrainCandidate> candidates;  // in the order tried
   int chosen = 0;                          // states of the model written
   std::vector<ContactAxis> contact;        // one per force axis
   std::string model;                       // the model file's text (docs/model-format.md)
 };
+
+// The model shapes this build writes and reads back ("states 10 15; force dimension 3").
+const char* train_shapes();
+// The state counts the request trains (its --states, or the writable ones of
+// --states-min..--states-max), in order; false with a message when the build cannot write the
+// request's shape (a state count or a 6-axis wrench this build's skills do not read).
+bool trainable_state_counts(const TrainRequest& rq, std::vector<int>& counts, std::string& error);
 
 // Checks the request (state counts, options' ranges, demonstration count), reads the
 // demonstrations and trains; every failure is a message in TrainResult::error.
