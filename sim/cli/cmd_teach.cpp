@@ -22,7 +22,9 @@ int run(int argc, char** argv) {
   Args args;
   std::vector<incontact::app::OptionSpec> specs = {{"scene", true},   {"count", true},       {"seed", true},
                                                    {"out", true},     {"wrench", false},     {"z-offset", true},
-                                                   {"noise", true},   {"variability", true}, {"push-force", true}};
+                                                   {"noise", true},   {"variability", true}, {"push-force", true},
+                                                   {"force-spread", true}, {"duration-spread", true},
+                                                   {"ft-offset", true}, {"ft-drift", true}, {"ft-drift-time", true}};
   incontact::sim_cli::add_scene_option_specs(specs);
   if (!args.parse(self(), argc, argv, specs)) return incontact::app::kExitUsage;
   if (args.help()) return 0;
@@ -53,8 +55,23 @@ int run(int argc, char** argv) {
     return incontact::app::kExitUsage;
   if (options.variability < 0 || options.variability > 3) return usage_error(self(), "--variability must be 0..3");
   if (options.push_force < 5 || options.push_force > 60) return usage_error(self(), "--push-force must be 5..60 N");
-  options.sensor.force_noise = noise;
-  options.sensor.torque_noise = noise * (options.sensor.torque_noise / sim::TeachOptions::default_sensor().force_noise);
+  sim::SensorSettings& sensor = options.sensor;
+  const sim::SensorSettings nominal = sim::TeachOptions::default_sensor();
+  if (!args.get_double(self(), "force-spread", options.force_spread, options.force_spread) ||
+      !args.get_double(self(), "duration-spread", options.duration_spread, options.duration_spread) ||
+      !args.get_double(self(), "ft-offset", options.ft_offset, options.ft_offset) ||
+      !args.get_double(self(), "ft-drift", nominal.force_drift, sensor.force_drift) ||
+      !args.get_double(self(), "ft-drift-time", nominal.drift_time, sensor.drift_time))
+    return incontact::app::kExitUsage;
+  if (options.force_spread < 0 || options.force_spread > 0.5) return usage_error(self(), "--force-spread must be 0..0.5");
+  if (options.duration_spread < 0 || options.duration_spread > 0.5)
+    return usage_error(self(), "--duration-spread must be 0..0.5");
+  if (options.ft_offset < 0 || options.ft_offset > 20) return usage_error(self(), "--ft-offset must be 0..20 N");
+  if (sensor.force_drift < 0 || sensor.force_drift > 10) return usage_error(self(), "--ft-drift must be 0..10 N");
+  if (sensor.drift_time < 0.5 || sensor.drift_time > 1000) return usage_error(self(), "--ft-drift-time must be 0.5..1000 s");
+  sensor.force_noise = noise;
+  sensor.torque_noise = noise * (nominal.torque_noise / nominal.force_noise);
+  if (args.has("ft-drift")) sensor.torque_drift = sensor.force_drift * (nominal.torque_drift / nominal.force_drift);
   const std::string out = args.get("out");
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
@@ -94,10 +111,19 @@ extern const incontact::app::Command incontact_cmd_teach = {
     "  --seed S        seed of the per-demonstration variations and sensor noise (default 1)\n"
     "  --wrench        also record torques tx,ty,tz (the 6-wrench extension)\n"
     "  --z-offset M    move the button along z by M metres (default 0)\n"
-    "  --noise N       F/T force noise standard deviation in N (default 0.15; drift 0.2 N, 5 s)\n"
+    "  --noise N       F/T force noise standard deviation in N (default 0.15)\n"
     "  --variability V scales every variation of the demonstrator's model (default 1: a person's;\n"
     "                  docs/simulator.md, \"The demonstrator's variability\")\n"
-    "  --push-force N  the button press the person builds up and holds (default 22.5 N, +-20 %)\n"
+    "  --push-force N  the button press the person builds up and holds (default 22.5 N)\n"
+    "  --force-spread H  the press force (button) / depth (handle) varies by 1 +- H (default 0.2;\n"
+    "                  --push-force 30 --force-spread 0.33: 20-40 N)\n"
+    "  --duration-spread H  each demonstration's whole length stretched by 1 +- H, on top of the\n"
+    "                  tempo and phase variations (default 0; 0.3: lengths varying +-30 % and more)\n"
+    "  --ft-offset N   each demonstration's F/T force reads a constant offset, +-N per sensor axis\n"
+    "                  (default 0: a tared sensor)\n"
+    "  --ft-drift N    the F/T force's slow drift, standard deviation per axis (default 0.2 N;\n"
+    "                  the torque's scaled alike)\n"
+    "  --ft-drift-time S  the drift's time constant (default 5 s)\n"
     INCONTACT_SCENE_OPTIONS_HELP
     "Prints per demonstration whether the task succeeded; exit code 1 if any failed.\n",
     run};

@@ -52,14 +52,19 @@ struct Variation {
   Vec3 via;                      // free-space detour at mid-approach: +-1.5 cm x, y; +-0.8 cm z
   double bulge;                  // lateral bulge of the handle's approach, +-4 mm
   Eigen::Quaterniond tilt;       // +-2 degrees about x and y
+  double stretch;                // the whole demonstration's length, 1 +- duration_spread
+  Vec3 ft_offset;                // the sensor's force offset (sensor frame), +-ft_offset per axis
 };
 
-Variation draw(std::uint64_t seed, int index, double scale) {
+// Draws in a fixed order; the optional variations come last, so that with their defaults every
+// earlier draw, and so every committed fixture, stays the same.
+Variation draw(std::uint64_t seed, int index, const TeachOptions& opt) {
+  const double scale = opt.variability;
   Random r(seed * 0x9e3779b97f4a7c15ULL + static_cast<std::uint64_t>(index) * 0xd1b54a32d192ed03ULL + 1);
   auto around = [&](double centre, double half) { return centre + scale * r.uniform(-half, half); };
   Variation v;
   for (int i = 0; i < 7; ++i) v.timing[i] = around(1.0, 0.15);
-  v.force = around(1.0, 0.2);
+  v.force = around(1.0, opt.force_spread);
   v.offset = Vec3(around(0, 0.002), around(0, 0.002), 0);
   v.bulge = around(0, 0.004);
   const double ax = around(0, 2.0) * kPi / 180, ay = around(0, 2.0) * kPi / 180;
@@ -67,6 +72,9 @@ Variation draw(std::uint64_t seed, int index, double scale) {
   for (int i = 7; i < 9; ++i) v.timing[i] = around(1.0, 0.15);
   v.tempo = around(1.0, 0.15);
   v.via = Vec3(around(0, 0.015), around(0, 0.015), around(0, 0.008));
+  v.stretch = around(1.0, opt.duration_spread);
+  for (double& f : v.timing) f *= v.stretch;  // every phase: the button's descent speed too
+  for (int i = 0; i < 3; ++i) v.ft_offset[i] = r.uniform(-opt.ft_offset, opt.ft_offset);
   return v;
 }
 
@@ -268,7 +276,8 @@ Demonstration demonstrate(const SceneConfig& scene, std::uint64_t seed, int inde
   cfg.physics = options.physics;
   cfg.sensor = options.sensor;
   cfg.seed = seed * 0xbf58476d1ce4e5b9ULL + static_cast<std::uint64_t>(index) + 7;
-  const Variation v = draw(seed, index, options.variability);
+  const Variation v = draw(seed, index, options);
+  if (options.ft_offset > 0) cfg.sensor.bias.head<3>() += v.ft_offset;
   Simulation sim(cfg);
   Demonstration demo;
   if (!sim.ok()) {

@@ -63,6 +63,20 @@ TEST(SimCli, BadArgumentsGiveUsageAndExitCode2) {
   EXPECT_EQ(run("simulate --help", a / "log"), 0);
 }
 
+TEST(SimCli, TeachRefusesRealSetOptionsOutOfRange) {
+  const fs::path a = scratch("bad_real_set_options");
+  const std::pair<const char*, const char*> cases[] = {
+      {"--duration-spread 0.6", "--duration-spread must be 0..0.5"},
+      {"--force-spread -0.1", "--force-spread must be 0..0.5"},
+      {"--ft-offset 25", "--ft-offset must be 0..20 N"},
+      {"--ft-drift 11", "--ft-drift must be 0..10 N"},
+      {"--ft-drift-time 0.1", "--ft-drift-time must be 0.5..1000 s"}};
+  for (const auto& [option, message] : cases) {
+    EXPECT_EQ(run(std::string("teach --scene button ") + option + " --out " + a.string(), a / "log"), 2) << option;
+    EXPECT_NE(read_file(a / "log").find(message), std::string::npos) << read_file(a / "log");
+  }
+}
+
 std::string command_file(double kz, bool extra_columns) {
   std::string s = "t,x,y,z,qw,qx,qy,qz,fx,fy,fz,tx,ty,tz,kx,ky,kz,krx,kry,krz,dx,dy,dz,drx,dry,drz";
   if (extra_columns) s += ",h_1,status";

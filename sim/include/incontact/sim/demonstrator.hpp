@@ -6,7 +6,8 @@
 // Button: approach from start_tcp, press down until the click, hold, retreat.
 // Handle: approach the lever's grip from above, turn it down to the stop, hold, let it return,
 // retreat. Each demonstration draws (seeded) variations: timing per phase +-20%, path (contact
-// point and a lateral bulge of a few mm, a small tilt) and force (press speed / depth +-20%).
+// point and a lateral bulge of a few mm, a small tilt) and force (press speed / depth +-20%);
+// optionally a stretch of its whole length and an offset of the F/T sensor (docs/simulator.md).
 #pragma once
 
 #include <cstdint>
@@ -24,6 +25,9 @@ struct TeachOptions {
   PhysicsSettings physics;
   double variability = 1.0;    // scales every variation of the documented model
   double push_force = 22.5;    // N, the button press held on the stopped cap (paper: 20-25 N)
+  double force_spread = 0.2;   // half-range of the press force (button) / depth (handle) factor
+  double duration_spread = 0;  // half-range of a stretch of the whole demonstration, on top of tempo
+  double ft_offset = 0;        // N: half-range of a constant offset per force axis of the sensor
   static SensorSettings default_sensor() {
     SensorSettings s;
     s.force_noise = 0.15;   // N
