@@ -26,7 +26,9 @@ The rules (each recording stores its samples and one mean interval dt, no timest
 - recording 6 holds several wipes: it is cut at the maintainers' phase labels
   (load_wiping_dataset.m, True_states{6}): cycle 1 = source samples 0..1230, cycle 2 =
   1231..2383, cycle 3 = 2384..4220; samples 4221..5045 (a further wipe, unlabelled, cut off
-  in contact) are not used. Each cycle's time starts at 0.
+  in contact) are not used. Each cycle's time starts at 0;
+- numbers: time to 0.01 s, position to 1e-6 m, quaternion to 1e-9, force to 1e-3 N (torque
+  1e-3 N m), fixed-point, no negative zero.
 """
 import argparse
 import hashlib
