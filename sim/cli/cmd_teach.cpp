@@ -68,7 +68,8 @@ int run(int argc, char** argv) {
     return usage_error(self(), "--duration-spread must be 0..0.5");
   if (options.ft_offset < 0 || options.ft_offset > 20) return usage_error(self(), "--ft-offset must be 0..20 N");
   if (sensor.force_drift < 0 || sensor.force_drift > 10) return usage_error(self(), "--ft-drift must be 0..10 N");
-  if (sensor.drift_time < 0.5 || sensor.drift_time > 1000) return usage_error(self(), "--ft-drift-time must be 0.5..1000 s");
+  if (sensor.drift_time < 0.5 || sensor.drift_time > 1000)
+    return usage_error(self(), "--ft-drift-time must be 0.5..1000 s");
   sensor.force_noise = noise;
   sensor.torque_noise = noise * (nominal.torque_noise / nominal.force_noise);
   if (args.has("ft-drift")) sensor.torque_drift = sensor.force_drift * (nominal.torque_drift / nominal.force_drift);
