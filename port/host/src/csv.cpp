@@ -34,11 +34,18 @@ std::vector<std::string> split(const std::string& line) {
 }  // namespace
 
 bool read_numeric_csv(const std::string& path, CsvTable& table, std::string& error) {
-  std::ifstream in(path);
-  if (!in) {
+  std::ifstream file(path);
+  if (!file) {
     error = path + ": cannot open";
     return false;
   }
+  std::ostringstream text;
+  text << file.rdbuf();
+  return parse_numeric_csv(path, text.str(), table, error);
+}
+
+bool parse_numeric_csv(const std::string& path, const std::string& text, CsvTable& table, std::string& error) {
+  std::istringstream in(text);
   table = CsvTable{};
   std::string line;
   int line_no = 0;

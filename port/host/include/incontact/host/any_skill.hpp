@@ -41,6 +41,7 @@ struct ModelParameters {
   std::vector<double> duration_variance;    // N, steps^2
   std::vector<double> contact;              // F x 4: phi, lambda, mu_F, sigma_F (eq. 15-17)
   std::vector<double> contact_probability;  // eta, F x N (eq. 19)
+  std::vector<double> touch_expectation;    // tau, F x N (docs/method.md, "Measured contact")
   std::vector<double> stiffness_min, stiffness_max, damping;  // 6 each
 };
 

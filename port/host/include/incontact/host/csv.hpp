@@ -17,6 +17,8 @@ struct CsvTable {
 // must be a finite number. On failure returns false and sets error to "FILE:LINE: column
 // NAME: MESSAGE".
 bool read_numeric_csv(const std::string& path, CsvTable& table, std::string& error);
+// The same from the file's text in memory; `path` names it in the messages.
+bool parse_numeric_csv(const std::string& path, const std::string& text, CsvTable& table, std::string& error);
 
 // Checks that the header is exactly `expected` (in order).
 bool expect_columns(const std::string& path, const CsvTable& table,
