@@ -1,7 +1,7 @@
 # The board application and the frame of the `incontact` executable, without the simulator:
 #   incontact_app   the controller loop (controller.hpp) and the command-line parsing (args.hpp)
 #   cli/            main.cpp and the subcommands that need no simulator: controller, export,
-#                   train, replay
+#                   train, replay, evaluate
 # Every file cmd_<name>.cpp defines one subcommand:
 #   extern const incontact::app::Command incontact_cmd_<name>;
 # Folders hand theirs to incontact_add_subcommands() (sim/cli adds the simulator's), and
@@ -60,4 +60,5 @@ endfunction()
 
 file(GLOB app_commands CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/cmd_*.cpp)
 incontact_add_subcommands(SOURCES ${app_commands}
-                          LIBS incontact_app incontact_any_skill incontact_model_export incontact_train incontact_host)
+                          LIBS incontact_app incontact_any_skill incontact_model_export incontact_train incontact_evaluate
+                               incontact_host)

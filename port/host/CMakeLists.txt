@@ -5,6 +5,7 @@
 #   incontact_any_skill     AnySkill: every model shape behind one interface
 #   incontact_model_export  the flash-header writer (`incontact export`)
 #   incontact_train         the train driver (`incontact train`)
+#   incontact_evaluate      leave-one-out over a demonstration set (`incontact evaluate`)
 # The three generated families compile as libraries of their own, side by side.
 add_library(incontact_host STATIC src/csv.cpp src/options.cpp src/process.cpp)
 target_include_directories(incontact_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -109,3 +110,7 @@ endforeach()
 add_library(incontact_train STATIC ${train_sources})
 target_include_directories(incontact_train PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(incontact_train PUBLIC incontact_host incontact::learn PRIVATE incontact_warnings)
+
+# Leave-one-out evaluation (`incontact evaluate`, evaluate.hpp): the train driver and AnySkill per fold.
+add_library(incontact_evaluate STATIC src/evaluate.cpp src/evaluate_report.cpp)
+target_link_libraries(incontact_evaluate PUBLIC incontact_train incontact_any_skill PRIVATE incontact_warnings)

@@ -22,6 +22,8 @@ expect "replay bad settle speed" 2 "--settle-speed: 0 is out of range .*settle-s
 expect "controller bad law" 2 "--stiffness-law takes compliant or printed or constant" "$cli" controller --model "$model" --stiffness-law soft
 expect "train bad gamma" 2 "--gamma must be in \\(0, 2\\]" "$cli" train --demos "$src/fixtures/demos/button" --states 2 --gamma 3 --out "$work/m.model"
 expect "train bad kmin" 2 "--kmin: 'soft' is not a number" "$cli" train --demos "$src/fixtures/demos/button" --states 2 --kmin soft --out "$work/m.model"
+expect "evaluate bad contact force" 2 "--contact-force must be > 0 N" "$cli" evaluate --demos "$src/fixtures/demos/button" --states 2 --out "$work/e" --contact-force 0
+expect "evaluate one demonstration" 1 "leave-one-out needs at least 2 demonstrations, got 1" "$cli" evaluate --demos "$src/fixtures/demos/button/demo_01.csv" --states 2 --out "$work/e"
 expect "replay missing model" 1 "cannot open" "$cli" replay --model "$work/none.model" --input "$poses" --out "$work/o.csv"
 sed 's/^period .*/period -1/' "$model" >"$work/bad.model"
 expect "replay invalid model" 1 "bad.model: line 6: field 'period': invalid model: period is not positive" \
@@ -42,8 +44,8 @@ expect "export 6-axis float" 0 "\\(float, 8 states, t_max 100, capacity 100, for
 expect "export bad capacity" 2 "--capacity must be 192..1638 for this model" \
   "$cli" export --model "$src/fixtures/models/button.model" --capacity 5 --out "$work/b.hpp"
 listed=$("$cli" --help | awk '/^  [a-z]/ { print $1 }' | sort | tr '\n' ' ')
-if [ "$sim" = ON ]; then want="campaign controller experiment export replay robot simulate teach train "
-else want="controller export replay train "; fi
+if [ "$sim" = ON ]; then want="campaign controller evaluate experiment export replay robot simulate teach train "
+else want="controller evaluate export replay train "; fi
 if [ "$listed" = "$want" ]; then echo "ok   subcommands: $listed"
 else echo "FAIL subcommands: listed '$listed', want '$want'"; failures=$((failures + 1)); fi
 if [ "$sim" = ON ]; then  # the robot takes the scene options of teach and experiment (scene_options.hpp)

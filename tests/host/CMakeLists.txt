@@ -16,3 +16,6 @@ target_compile_definitions(test_host_skill_client PRIVATE
 incontact_add_test(test_host_train SOURCES test_train.cpp LIBS incontact_train LABELS "host;golden")
 target_compile_definitions(test_host_train PRIVATE SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/scratch")
+# host::evaluate (`incontact evaluate`): leave-one-out on the button fixtures, every figure recomputed.
+incontact_add_test(test_host_evaluate SOURCES test_evaluate.cpp LIBS incontact_evaluate LABELS "host;golden")
+target_compile_definitions(test_host_evaluate PRIVATE SOURCE_DIR="${PROJECT_SOURCE_DIR}")
