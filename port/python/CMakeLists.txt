@@ -28,14 +28,14 @@ message(STATUS "Python module: ${Python3_EXECUTABLE} (${Python3_VERSION}), insta
 # The static libraries it wraps go into a shared object: position-independent code (the same
 # instructions otherwise, so the executable's results do not move).
 set_target_properties(incontact_core incontact_learn incontact_port incontact_host incontact_any_skill
-                      incontact_model_export incontact_train PROPERTIES POSITION_INDEPENDENT_CODE ON)
+                      incontact_model_export incontact_train incontact_evaluate PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # No link-time optimisation: the module runs the libraries' objects exactly as the executable does.
 pybind11_add_module(incontact_python MODULE NO_EXTRAS module.cpp arrays.cpp)
 set_target_properties(incontact_python PROPERTIES OUTPUT_NAME incontact
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
-target_link_libraries(incontact_python PRIVATE incontact_any_skill incontact_model_export incontact_train
-                      incontact_host incontact_warnings)
+target_link_libraries(incontact_python PRIVATE incontact_evaluate incontact_any_skill incontact_model_export
+                      incontact_train incontact_host incontact_warnings)
 target_include_directories(incontact_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_custom_command(TARGET incontact_python POST_BUILD
   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/incontact.pyi ${CMAKE_BINARY_DIR}/python/incontact.pyi)

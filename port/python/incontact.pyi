@@ -113,6 +113,12 @@ def train(
     progress: Optional[Callable[[str], object]] = None,
     **options: OptionValue,
 ) -> Model: ...
+def evaluate(
+    demos: Union[str, Sequence[str], Sequence[Demonstration]],
+    states: Union[int, str] = 10,
+    contact_force: float = 5.0,
+    **options: OptionValue,
+) -> dict[str, Any]: ...  # folds (list of dict), mean (dict), table, csv (str)
 def export_header(
     model: Model, path: str, name: Optional[str] = None, scalar: str = "float", capacity: int = 0
 ) -> ExportResult: ...

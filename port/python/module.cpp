@@ -14,6 +14,7 @@
 
 #include "arrays.hpp"
 #include "incontact/host/any_skill.hpp"
+#include "incontact/host/evaluate.hpp"
 #include "incontact/host/model_export.hpp"
 #include "incontact/host/model_io.hpp"
 #include "incontact/host/options.hpp"
@@ -113,19 +114,25 @@ py::dict options_help(const std::vector<host::OptionInfo>& table) {
   return d;
 }
 
+// One skill option from its keyword; false if the keyword is not a skill option.
+bool set_skill_keyword(SkillOptions& options, const std::string& keyword, const py::handle& value) {
+  const std::string name = option_name(keyword, host::skill_options());
+  if (name.empty()) return false;
+  const auto values = option_values(value, keyword);
+  if (!values) return true;
+  if (values->size() != 1) throw py::value_error(keyword + " takes one value");
+  std::string error;
+  if (!host::set_skill_option(options, name, values->front(), keyword, error)) throw py::value_error(error);
+  return true;
+}
+
 SkillOptions skill_options_of(const py::kwargs& kwargs) {
   SkillOptions options;
-  std::string error;
   for (const auto& item : kwargs) {
     const std::string keyword = py::str(item.first);
-    const std::string name = option_name(keyword, host::skill_options());
-    if (name.empty()) {
+    if (!set_skill_keyword(options, keyword, item.second)) {
       throw py::type_error("unknown skill option '" + keyword + "' (" + known_options(host::skill_options()) + ")");
     }
-    const auto values = option_values(item.second, keyword);
-    if (!values) continue;
-    if (values->size() != 1) throw py::value_error(keyword + " takes one value");
-    if (!host::set_skill_option(options, name, values->front(), keyword, error)) throw py::value_error(error);
   }
   return options;
 }
@@ -196,21 +203,30 @@ py::dict replay(const std::shared_ptr<PyModel>& model, const py::object& poses_i
 
 // train(): the demonstrations as CSV text for the one reader, options through the one table,
 // the GIL released while host::train_model runs (the progress callback takes it back).
+void set_train_keyword(host::TrainRequest& rq, const std::string& name, const std::vector<std::string>& values,
+                       const std::string& shown) {
+  std::string error;
+  if (!host::set_train_option(rq, name, values, shown, error)) throw py::value_error(error);
+}
+
+void set_states(host::TrainRequest& rq, const py::object& states) {
+  if (py::isinstance<py::str>(states)) {
+    set_train_keyword(rq, "states", {states.cast<std::string>()}, "states");
+  } else if (py::isinstance<py::int_>(states) && !py::isinstance<py::bool_>(states)) {
+    set_train_keyword(rq, "states", {std::string(py::str(states))}, "states");
+  } else {
+    throw py::type_error("states: expected an int 1.." + std::to_string(host::kTrainMaxStates) + " or \"auto\"");
+  }
+}
+
 std::shared_ptr<PyModel> train(const py::sequence& demos, const py::object& states, const py::object& progress,
                                const py::kwargs& kwargs) {
   host::TrainRequest rq;
   std::string error;
-  const auto set = [&rq, &error](const std::string& name, const std::vector<std::string>& values,
-                                 const std::string& shown) {
-    if (!host::set_train_option(rq, name, values, shown, error)) throw py::value_error(error);
+  const auto set = [&rq](const std::string& name, const std::vector<std::string>& values, const std::string& shown) {
+    set_train_keyword(rq, name, values, shown);
   };
-  if (py::isinstance<py::str>(states)) {
-    set("states", {states.cast<std::string>()}, "states");
-  } else if (py::isinstance<py::int_>(states) && !py::isinstance<py::bool_>(states)) {
-    set("states", {std::string(py::str(states))}, "states");
-  } else {
-    throw py::type_error("states: expected an int 1.." + std::to_string(host::kTrainMaxStates) + " or \"auto\"");
-  }
+  set_states(rq, states);
   bool wrench_option = false;
   for (const auto& item : kwargs) {
     const std::string keyword = py::str(item.first);
@@ -259,6 +275,96 @@ std::shared_ptr<PyModel> train(const py::sequence& demos, const py::object& stat
   model->training = std::move(result);
   model->training->model.clear();  // the text is the model's
   return model;
+}
+
+// The demonstrations evaluate() takes: a path (a CSV file or a directory of them), a list of
+// paths, or a list of arrays and dicts as train() takes them.
+std::vector<host::DemoText> demo_texts(const py::object& demos, bool& wrench) {
+  std::vector<std::string> paths;
+  std::vector<host::DemoText> texts;
+  if (py::isinstance<py::str>(demos)) {
+    paths.push_back(demos.cast<std::string>());
+  } else if (py::isinstance<py::dict>(demos) || py::isinstance<py::array>(demos)) {
+    throw py::type_error("demos: expected a path, a list of paths or a list of arrays or dicts");
+  } else {
+    for (const auto& d : demos) {
+      if (py::isinstance<py::str>(d)) {
+        paths.push_back(d.cast<std::string>());
+      } else {
+        const int index = static_cast<int>(texts.size());
+        texts.push_back({"demonstration " + std::to_string(index), demo_csv_text(d, index, wrench)});
+      }
+    }
+  }
+  if (!paths.empty() && !texts.empty()) throw py::type_error("demos: paths or arrays, not both");
+  std::vector<std::string> files;
+  std::string error;
+  if (!host::collect_demo_files(paths, files, error) || !host::read_demo_texts(files, texts, error)) {
+    throw py::value_error(error);
+  }
+  return texts;
+}
+
+template <class V>
+py::array_t<double> rows_of(const V& v, py::ssize_t columns) {
+  py::array_t<double> a({static_cast<py::ssize_t>(v.size()) / columns, columns});
+  std::copy(v.begin(), v.end(), a.mutable_data());
+  return a;
+}
+
+// evaluate(): leave-one-out (host::evaluate), train's and the skill's options as keywords.
+py::dict evaluate(const py::object& demos, const py::object& states, double contact_force, const py::kwargs& kwargs) {
+  host::EvaluateRequest rq;
+  rq.contact_force = contact_force;
+  rq.train.iterations = false;
+  set_states(rq.train, states);
+  bool wrench = false;
+  for (const auto& item : kwargs) {
+    const std::string keyword = py::str(item.first);
+    const std::string name = option_name(keyword, host::train_options());
+    if (!name.empty() && name != "states") {
+      if (const auto values = option_values(item.second, keyword)) set_train_keyword(rq.train, name, *values, keyword);
+    } else if (name.empty() && !set_skill_keyword(rq.skill, keyword, item.second)) {
+      throw py::type_error("unknown option '" + keyword + "' (training: " + known_options(host::train_options()) +
+                           "; skill: " + known_options(host::skill_options()) + ")");
+    } else if (!name.empty()) {
+      throw py::type_error("states is an argument of its own");
+    }
+  }
+  rq.demos = demo_texts(demos, wrench);
+  rq.train.wrench = rq.train.wrench || wrench;
+  host::EvaluateResult r;
+  {
+    py::gil_scoped_release release;
+    r = host::evaluate(rq);
+  }
+  if (!r.ok()) throw py::value_error(rows_of_message(r.error));
+  py::list folds;
+  for (std::size_t k = 0; k < r.folds.size(); ++k) {
+    const host::Fold& f = r.folds[k];
+    py::dict d("demo"_a = f.held_out, "contact_states"_a = f.metrics.contact_states,
+               "model"_a = model_from_text("<fold " + std::to_string(k + 1) + ">", f.model));
+    for (const auto& [name, value] : host::figures(f.metrics)) d[name] = value;
+    for (const char* name : {"states", "steps", "order_regression", "lost_track"}) {
+      d[name] = py::int_(static_cast<long>(d[name].cast<double>()));  // counts, exact in a double
+    }
+    const host::FoldTrace& t = f.trace;
+    d["time"] = rows_of(t.time, 1).attr("ravel")();
+    d["measured"] = rows_of(t.measured, 3);
+    d["command"] = rows_of(t.command, 3);
+    d["elapsed"] = rows_of(t.elapsed, 3);
+    d["normalised"] = rows_of(t.normalised, 3);
+    d["state_mean"] = rows_of(t.state_mean, 3);
+    d["belief"] = rows_of(t.belief, f.metrics.states);
+    d["contact_belief"] = rows_of(t.contact_belief, 1).attr("ravel")();
+    folds.append(d);
+  }
+  py::dict mean;
+  const std::vector<double> means = host::mean_figures(r);
+  const auto names = host::figures(host::FoldMetrics{});
+  for (std::size_t k = 0; k < names.size(); ++k) mean[names[k].first] = means[k];
+  return py::dict("folds"_a = folds, "mean"_a = mean, "table"_a = host::evaluation_table(r),
+                  "csv"_a = host::evaluation_csv(r));
 }
 
 py::dict export_header(const std::shared_ptr<PyModel>& model, const std::string& path, const py::object& name,
@@ -405,6 +511,8 @@ PYBIND11_MODULE(incontact, m) {
         py::arg("path"), doc::load_model);
   m.def("replay", &replay, py::arg("model"), py::arg("poses"), doc::replay);
   m.def("train", &train, py::arg("demos"), py::arg("states") = 10, py::arg("progress") = py::none(), doc::train);
+  m.def("evaluate", &evaluate, py::arg("demos"), py::arg("states") = 10,
+        py::arg("contact_force") = host::kDefaultContactForce, doc::evaluate);
   m.def("export_header", &export_header, py::arg("model"), py::arg("path"), py::arg("name") = py::none(),
         py::arg("scalar") = "float", py::arg("capacity") = 0, doc::export_header);
   m.def("skill_options", [] { return options_help(host::skill_options()); }, doc::skill_options);

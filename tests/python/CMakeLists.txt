@@ -1,5 +1,6 @@
 # The Python module's tests (pytest, Debian python3-pytest): bit identity with the `incontact`
-# executable, bad input, the GIL, reference counts. Only where the module is built.
+# executable, bad input, the GIL, reference counts, `incontact evaluate` and its plot. Only where
+# the module is built.
 if(NOT TARGET incontact_python OR NOT TARGET incontact)
   return()
 endif()
@@ -12,7 +13,7 @@ endif()
 set(env "PYTHONPATH=${python_dir}" "INCONTACT_CLI=$<TARGET_FILE:incontact>" "INCONTACT_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
         "MPLBACKEND=Agg")
 # One ctest entry per file, so that ctest -j runs them side by side.
-foreach(file test_bit_identity test_bad_input test_gil_and_references test_model)
+foreach(file test_bit_identity test_bad_input test_gil_and_references test_model test_evaluate)
   add_test(NAME python_${file}
            COMMAND ${python} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/${file}.py
                    --basetemp=${CMAKE_CURRENT_BINARY_DIR}/${file})
