@@ -107,14 +107,14 @@ states_min..states_max). options: those of `incontact train` with '_' for '-'
 (train_options()); flags take True. progress: called with each progress line.)";
 constexpr const char* evaluate = R"(evaluate(demos, states=10, contact_force=5.0, **options) -> dict.
 
-Leave-one-out, as `incontact evaluate` (docs/training.md, "Evaluation"): fold k trains on
-every demonstration but the k-th and replays the k-th's poses and wrench through the skill,
-with the GIL released. demos: a path (a CSV file or a directory of them), a list of paths, or a
-list of arrays and dicts as train() takes them (at least 2). options: those of train() and of
-Skill(), by keyword. contact_force: measured contact is |f| above it (N). Returns folds (a list:
-per fold demo, model, contact_states (1-based), the figures of the CSV, and the series time
-(T,), measured, command, elapsed, normalised, state_mean (T, 3), belief (T, N),
-contact_belief (T,)), mean (each figure's mean over the folds), table and csv (the text the
+Leave-one-out, as `incontact evaluate` (docs/training.md, "Evaluation"): fold k trains on every
+demonstration but the k-th and replays the k-th's poses and wrench through the skill, with the
+GIL released. demos: a path (str or os.PathLike: a CSV file or a directory of them), a list of
+paths, or a list of arrays and dicts as train() takes them (at least 2). options: those of
+train() and of Skill(), by keyword. contact_force: measured contact is |f| above it (N).
+Returns folds (a list: per fold demo, model, contact_states (1-based), the figures of the CSV,
+and the series time (T,), measured, command, elapsed, normalised, state_mean (T, 3), belief (T,
+N), contact_belief (T,)), mean (each figure's mean over the folds), table and csv (the text the
 command prints and writes).)";
 constexpr const char* export_header = R"(export_header(model, path, name=None, scalar="float", capacity=0) -> dict.
 

@@ -280,16 +280,21 @@ std::shared_ptr<PyModel> train(const py::sequence& demos, const py::object& stat
 // The demonstrations evaluate() takes: a path (a CSV file or a directory of them), a list of
 // paths, or a list of arrays and dicts as train() takes them.
 std::vector<host::DemoText> demo_texts(const py::object& demos, bool& wrench) {
+  const py::object os = py::module_::import("os");
+  const auto is_path = [&os](const py::handle& p) {
+    return py::isinstance<py::str>(p) || py::isinstance(p, os.attr("PathLike"));
+  };
+  const auto path_of = [&os](const py::handle& p) { return os.attr("fspath")(p).cast<std::string>(); };
   std::vector<std::string> paths;
   std::vector<host::DemoText> texts;
-  if (py::isinstance<py::str>(demos)) {
-    paths.push_back(demos.cast<std::string>());
+  if (is_path(demos)) {
+    paths.push_back(path_of(demos));
   } else if (py::isinstance<py::dict>(demos) || py::isinstance<py::array>(demos)) {
     throw py::type_error("demos: expected a path, a list of paths or a list of arrays or dicts");
   } else {
     for (const auto& d : demos) {
-      if (py::isinstance<py::str>(d)) {
-        paths.push_back(d.cast<std::string>());
+      if (is_path(d)) {
+        paths.push_back(path_of(d));
       } else {
         const int index = static_cast<int>(texts.size());
         texts.push_back({"demonstration " + std::to_string(index), demo_csv_text(d, index, wrench)});

@@ -226,6 +226,16 @@ TEST(HostEvaluate, BadInputIsAMessage) {
   rq.demos[1] = evaluated().request.demos[1];
   rq.contact_force = 0;
   EXPECT_EQ(host::evaluate(rq).error, "the contact force must be > 0 N");
+  // The second demonstration at 50 Hz: the first fold's model (trained on it) refuses the first.
+  rq.contact_force = host::kDefaultContactForce;
+  std::istringstream in(rq.demos[1].text);
+  std::string slow, line;
+  for (int k = 0; std::getline(in, line); ++k) {
+    if (k == 0 || k % 2 == 1) slow += line + '\n';  // the header, then every other sample
+  }
+  rq.demos[1] = {"slow.csv", slow};
+  EXPECT_EQ(host::evaluate(rq).error, "fold 1 (" + rq.demos[0].name + "): " + rq.demos[0].name +
+                                          ": period 0.01 s differs from the model's 0.02 s");
 }
 
 }  // namespace

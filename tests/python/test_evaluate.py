@@ -62,4 +62,6 @@ def test_evaluate_names_bad_options_and_input(button_files):
     with pytest.raises(ValueError, match="belief takes ends or occupancy"):
         incontact.evaluate(files, states=2, belief="maybe")
     with pytest.raises(ValueError, match="at least 2 demonstrations, got 1"):
-        incontact.evaluate(files[:1], states=2)
+        incontact.evaluate(button_files[:1], states=2)  # a pathlib.Path is a path too
+    with pytest.raises(TypeError, match="paths or arrays, not both"):
+        incontact.evaluate([files[0], np.zeros((3, 11))], states=2)

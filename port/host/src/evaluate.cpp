@@ -132,6 +132,14 @@ bool run_fold(const EvaluateRequest& rq, const std::vector<Demo>& demos, std::si
 
   const Demo& demo = demos[held];
   const std::size_t steps = demo.size();
+  // The demonstration reader's rule (docs/demo-format.md): its mean interval within 1 % of the
+  // model's period; with two demonstrations no training set holds both to check it.
+  const double period = steps > 1 ? demo.time.back() / static_cast<double>(steps - 1) : skill->period();
+  if (!(std::fabs(period - skill->period()) <= 0.01 * skill->period())) {
+    error = format("%s: period %g s differs from the model's %g s", rq.demos[held].name.c_str(), period,
+                   skill->period());
+    return false;
+  }
   m.steps = static_cast<int>(steps);
   FoldTrace& tr = fold.trace;
   tr.time = demo.time;
