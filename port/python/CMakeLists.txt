@@ -31,7 +31,7 @@ set_target_properties(incontact_core incontact_learn incontact_port incontact_ho
                       incontact_model_export incontact_train incontact_evaluate PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # No link-time optimisation: the module runs the libraries' objects exactly as the executable does.
-pybind11_add_module(incontact_python MODULE NO_EXTRAS module.cpp arrays.cpp)
+pybind11_add_module(incontact_python MODULE NO_EXTRAS module.cpp arrays.cpp options.cpp)
 set_target_properties(incontact_python PROPERTIES OUTPUT_NAME incontact
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
 target_link_libraries(incontact_python PRIVATE incontact_evaluate incontact_any_skill incontact_model_export
