@@ -86,7 +86,8 @@ TEST(HostEvaluate, TheBaselinesAndContactTimesAreThoseOfTheDemonstrations) {
           const auto& other = e.demos[d];
           by_step += other[std::min(k, other.size() - 1)][8 + a] / 3;
           // the same fraction of the demonstration: sample k of steps, interpolated in `other`
-          const double at = static_cast<double>(k) * static_cast<double>(other.size() - 1) / static_cast<double>(steps - 1);
+          const double at =
+              static_cast<double>(k) * static_cast<double>(other.size() - 1) / static_cast<double>(steps - 1);
           const double below = std::floor(at);
           const std::size_t low = static_cast<std::size_t>(below), high = std::min(low + 1, other.size() - 1);
           by_fraction += (other[low][8 + a] + (at - below) * (other[high][8 + a] - other[low][8 + a])) / 3;
@@ -135,7 +136,8 @@ TEST(HostEvaluate, TheSkillsFiguresAreAReplayOfTheFoldsModel) {
     skill->parameters(p);
     std::vector<int> contact;
     for (int i = 0; i < p.states; ++i) {
-      if (std::max({p.touch_expectation[3 * i], p.touch_expectation[3 * i + 1], p.touch_expectation[3 * i + 2]}) > 0.5) {
+      const double* tau = &p.touch_expectation[3 * i];
+      if (std::max({tau[0], tau[1], tau[2]}) > 0.5) {
         contact.push_back(i + 1);
       }
     }
@@ -158,7 +160,8 @@ TEST(HostEvaluate, TheSkillsFiguresAreAReplayOfTheFoldsModel) {
       wrench << r[8], r[9], r[10], 0, 0, 0;
       skill->step(pose, wrench, step);
       lost += (step.status & incontact::step_status::lost_track) != 0;
-      const int likely = static_cast<int>(std::max_element(step.belief.begin(), step.belief.end()) - step.belief.begin());
+      const auto& h = step.belief;
+      const int likely = static_cast<int>(std::max_element(h.begin(), h.end()) - h.begin());
       highest = std::max(highest, likely);
       regression = std::max(regression, highest - likely);
       double in_contact = 0;

@@ -1,6 +1,7 @@
 // `incontact evaluate --demos DIR_OR_FILES --states N|auto --out DIR`: leave-one-out over a
 // demonstration set with train's and replay's options (host::evaluate, evaluate.hpp); the
 // table on stdout, DIR/evaluation.csv, DIR/folds/, DIR/models/ and DIR/evaluation.png.
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -127,7 +128,11 @@ std::string usage() {
       "  states = sum_i h_i mu_f,i; peak = max |f*| / the training demonstrations' max |f|\n";
   const auto list = [&u](const char* title, const std::vector<host::OptionInfo>& table) {
     u += title;
-    for (const host::OptionInfo& o : table) u += std::string("  --") + o.name + (o.takes_value ? " V" : "") + "  " + o.help + "\n";
+    for (const host::OptionInfo& o : table) {
+      std::string name = std::string("--") + o.name + (o.takes_value ? " V" : "");
+      name.resize(std::max<std::size_t>(name.size() + 1, 30), ' ');
+      u += "  " + name + o.help + "\n";
+    }
   };
   list("  training options (as incontact train):\n", host::train_options());
   list("  skill options (as incontact replay):\n", host::skill_options());

@@ -10,6 +10,7 @@
 #include "incontact/host/csv.hpp"
 #include "incontact/host/format.hpp"
 #include "incontact/host/model_io.hpp"
+#include "incontact/prepared_model.hpp"
 #include "incontact/quaternion.hpp"
 #include "incontact/types.hpp"
 
@@ -122,11 +123,11 @@ bool run_fold(const EvaluateRequest& rq, const std::vector<Demo>& demos, std::si
   const int n = params.states, fd = params.force_dim, dim = params.obs_dim;
   FoldMetrics& m = fold.metrics;
   m.states = n;
-  std::vector<bool> contact_state(static_cast<std::size_t>(n), false);
+  std::vector<bool> contact_state(static_cast<std::size_t>(n), false);  // the states that push (pushes_along)
   for (int i = 0; i < n; ++i) {
-    for (int a = 0; a < 3; ++a) {
-      if (params.touch_expectation[static_cast<std::size_t>(i * fd + a)] > 0.5) contact_state[i] = true;
-    }
+    const double* column = &params.touch_expectation[static_cast<std::size_t>(i * fd)];
+    const Vec<double, 3> tau = Eigen::Map<const Vec<double, 3>>(column);
+    for (int k = 0; k < 3; ++k) contact_state[i] = contact_state[i] || pushes_along<double, 3>(tau, k);
     if (contact_state[i]) m.contact_states.push_back(i + 1);
   }
 
@@ -184,7 +185,9 @@ bool run_fold(const EvaluateRequest& rq, const std::vector<Demo>& demos, std::si
     state_mean += (by_states - f).squaredNorm();
     m.peak_command = std::max(m.peak_command, command.norm());
 
-    const auto append = [](std::vector<double>& to, const Vec<double, 3>& v) { to.insert(to.end(), v.data(), v.data() + 3); };
+    const auto append = [](std::vector<double>& to, const Vec<double, 3>& v) {
+      to.insert(to.end(), v.data(), v.data() + 3);
+    };
     append(tr.measured, f);
     append(tr.command, command);
     append(tr.elapsed, by_step);
