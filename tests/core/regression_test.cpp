@@ -95,6 +95,42 @@ TEST(Gmr, MatchesTheConditionalGaussianFormula) {
   check_gmr_against_conditionals<W3>(9);
 }
 
+// SkillOptions::force_gain: f* = sum_i h_i (mu_f,i + L (E[f | q] - mu_f,i + E[f | x] - mu_f,i)), each
+// conditional from the raw covariances; L = 0 gives the belief-weighted state means. Velocity
+// and rotation rate do not depend on it.
+TEST(Gmr, ForceGainScalesOnlyTheForcesConditioningTerms) {
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    Random rng(seed);
+    const Model<D4> m = test::random_model<D4>(rng, 30);
+    PreparedModel<D4> p;
+    ASSERT_TRUE(prepare(m, p).ok());
+    const Vec<double, D4::N> h = spread_belief<D4::N>(rng);
+    Vec<double, kPoseDim> pose = p.pose_mean.col(1);
+    pose.head<3>() += Vec<double, 3>(0.004, -0.003, 0.002);
+    pose.tail<4>() = (pose.tail<4>() + Vec<double, 4>(0.01, -0.02, 0.015, 0.005)).normalized();
+    const Eigen::VectorXd x = pose.head<3>(), q = pose.tail<4>();
+    for (double gain : {0.0, 0.3, 1.0}) {
+      Eigen::VectorXd f = Eigen::VectorXd::Zero(3);
+      for (int i = 0; i < D4::N; ++i) {
+        const Eigen::VectorXd mu = m.mean.col(i);
+        const Eigen::MatrixXd sigma = m.covariance[i];
+        const Eigen::VectorXd mu_f = mu.segment(L::force, 3);
+        const Eigen::VectorXd terms = conditional_mean(mu, sigma, range(L::force, 3), range(L::orientation, 4), q) -
+                                      mu_f + conditional_mean(mu, sigma, range(L::force, 3), range(L::position, 3), x) -
+                                      mu_f;
+        f += h(i) * (mu_f + gain * terms);
+      }
+      const Vec<double, D4::N> none = Vec<double, D4::N>::Zero();
+      const GmrOutput<D4> out = regress(p, h, pose, Conditioning::separate, 0.0, none, nullptr, gain);
+      const GmrOutput<D4> printed = regress(p, h, pose, Conditioning::separate);
+      EXPECT_LE((out.force - f).norm(), 1e-10 * (1 + f.norm())) << "gain " << gain;
+      EXPECT_EQ(out.velocity, printed.velocity);
+      EXPECT_EQ(out.orientation_rate, printed.orientation_rate);
+      if (gain == 1.0) EXPECT_EQ(out.force, printed.force);  // bit for bit: the default changes nothing
+    }
+  }
+}
+
 // The bounded offsets (gmr.hpp, SkillOptions::conditioning_radius): inside the radius of every
 // state nothing changes; far outside, each state's term is the one at its radius along the same
 // ray, so the output no longer grows with the distance.

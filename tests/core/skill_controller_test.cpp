@@ -508,6 +508,62 @@ TEST(SkillController, TemperedEvidenceIsEachStepsLogLikelihoodTimesTheWeight) {
   for (std::size_t k = 0; k < poses.size(); ++k) EXPECT_LT((a[k] - b[k]).norm(), 1e-12) << "step " << k;
 }
 
+// release_clock: a state's segment advances at the rate prod_a (1 - tau_a,i (1 - tau_a,to(i)) g_a),
+// to(i) the state it mostly leaves to, times the contact clock's prod_a (1 - onset_a,i (1 - g_a));
+// the beliefs equal a forward filter fed that clock, computed here from the prepared model.
+TEST(SkillController, ReleaseClockHoldsAStateEndingAContactWhileTouchIsMeasured) {
+  Random rng(41);
+  const Model<D4> m = test::random_model<D4>(rng, 30);
+  const auto poses = test::random_poses<D4>(rng, m, 80);
+  SkillOptions o;
+  o.touch_evidence = 0;
+  o.evidence_weight = 1;
+  o.release_clock = true;
+  SkillController<D4> c;
+  ASSERT_TRUE(c.load(m, o).ok());
+  const PreparedModel<D4>& p = c.model();
+  ASSERT_TRUE(c.reset(pose_of<D4>(poses[0])));
+  SkillOptions without = o;
+  without.release_clock = false;
+  SkillController<D4> plain;
+  ASSERT_TRUE(plain.load(m, without).ok());
+  ASSERT_TRUE(plain.reset(pose_of<D4>(poses[0])));
+  ForwardFilter<D4> reference;
+  reference.reset();
+  double gap = 0, released = 0;
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    Vec<double, 6> wrench = Vec<double, 6>::Zero();
+    for (int a = 0; a < 3; ++a) wrench(a) = (k / 20) % 2 ? 8.0 * p.touch_scale(a) * rng.uniform(0.5, 1.5) : 0.0;
+    const SkillStep<D4> got = c.step(pose_of<D4>(poses[k]), wrench);
+    const SkillStep<D4> base = plain.step(pose_of<D4>(poses[k]), wrench);
+    ASSERT_EQ(got.status & (step_status::lost_track | step_status::bad_measurement), 0);
+    Vec<double, 4> clock = Vec<double, 4>::Ones();
+    for (int i = 0; i < 4; ++i) {
+      int to = -1;
+      for (int j = 0; j < 4; ++j) {
+        if (j != i && p.transition(i, j) > (to < 0 ? 0.0 : p.transition(i, to))) to = j;
+      }
+      for (int a = 0; a < 3; ++a) {
+        const double g = touch_function(p.touch_scale(a), std::fabs(wrench(a)));
+        clock(i) *= 1 - p.touch_onset(a, i) * (1 - g);
+        if (to >= 0) clock(i) *= 1 - p.touch_expectation(a, i) * (1 - p.touch_expectation(a, to)) * g;
+        if (to >= 0) released = std::max(released, p.touch_expectation(a, i) * (1 - p.touch_expectation(a, to)) * g);
+      }
+    }
+    Vec<double, kPoseDim> z;
+    const Pose<double> pose = pose_of<D4>(poses[k]);
+    z << pose.position, on_hemisphere<double>(pose.orientation, p.hemisphere);
+    ASSERT_TRUE(reference.update(p, pose_likelihood(p, z).log_q, o.initial_segment, &clock,
+                                 static_cast<double>(o.touch_wait_fraction)));
+    Vec<double, 4> h;
+    reference.belief(o.belief, h);
+    EXPECT_LT((got.belief - h).norm(), 1e-12) << "step " << k;
+    gap = std::max(gap, (got.belief - base.belief).norm());
+  }
+  EXPECT_GT(released, 0.5);  // some state ends a contact under measured touch here
+  EXPECT_GT(gap, 1e-3);      // and the clock changes the belief
+}
+
 // damp_relative_to_regression: where the stiffness is released, the injected damping resists
 // v - g xdot* (on) or all of v (off); nothing else of the step depends on it, so the two
 // controllers' wrenches differ by exactly lost * g * xdot*, lost = 2 zeta sqrt(m)(sqrt(k_max) -

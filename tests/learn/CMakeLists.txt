@@ -33,5 +33,11 @@ if(TARGET incontact AND EXISTS ${CMAKE_SOURCE_DIR}/fixtures/demos/rim)
   add_test(NAME learn_rim_cli
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rim_cli.sh $<TARGET_FILE:incontact> ${CMAKE_SOURCE_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/rim_cli)
-  set_tests_properties(learn_rim_cli PROPERTIES LABELS "learn;cli;real")
+  set_tests_properties(learn_rim_cli PROPERTIES LABELS "learn;cli;real;slow")
+endif()
+if(TARGET incontact AND EXISTS ${CMAKE_SOURCE_DIR}/fixtures/golden/evaluate/rim_defaults.csv)
+  add_test(NAME learn_rim_evaluate
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rim_evaluate.sh $<TARGET_FILE:incontact> ${CMAKE_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/rim_evaluate)
+  set_tests_properties(learn_rim_evaluate PROPERTIES LABELS "learn;golden;real")
 endif()

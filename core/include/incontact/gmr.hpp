@@ -21,7 +21,8 @@ struct GmrOutput {
   Vec<typename Spec::Scalar, Spec::ForceDim> force;         // f*      (eq. 11)
 };
 
-// offset_radius > 0 bounds each state's conditioning offset [x - mu_x; q - mu_q] to that many
+// force_gain scales eq. 11's conditioning terms (1: as printed; 0: the belief-weighted state
+// means; an extension, docs/method.md "Force shrinkage"). offset_radius > 0 bounds each state's conditioning offset [x - mu_x; q - mu_q] to that many
 // standard deviations of its pose marginal (Mahalanobis distance, the same as eq. 7's), keeping
 // its direction: a linear regression fitted to millimetres of data is not extrapolated
 // centimetres beyond it (an extension, docs/method.md). 0: eq. 9-11 as printed. The distances
@@ -31,7 +32,8 @@ GmrOutput<Spec> regress(const PreparedModel<Spec>& p, const Vec<typename Spec::S
                         const Vec<typename Spec::Scalar, kPoseDim>& pose, Conditioning conditioning,
                         typename Spec::Scalar offset_radius,
                         const Vec<typename Spec::Scalar, Spec::N>& mahalanobis_squared,
-                        const Mat<typename Spec::Scalar, Spec::ForceDim, Spec::N>* pushed = nullptr) {
+                        const Mat<typename Spec::Scalar, Spec::ForceDim, Spec::N>* pushed = nullptr,
+                        typename Spec::Scalar force_gain = typename Spec::Scalar(1)) {
   using Scalar = typename Spec::Scalar;
   GmrOutput<Spec> out;
   out.velocity.setZero();
@@ -51,12 +53,12 @@ GmrOutput<Spec> regress(const PreparedModel<Spec>& p, const Vec<typename Spec::S
     if (conditioning == Conditioning::separate) {
       out.velocity += h(i) * (p.velocity_mean.col(i) + p.gain_velocity_position[i] * dx);          // (9)
       out.orientation_rate += h(i) * (p.orientation_rate_mean.col(i) + p.gain_rate_orientation[i] * dq);  // (10)
-      out.force += h(i) * (p.force_mean.col(i) + p.gain_force_orientation[i] * dq +
-                           p.gain_force_position[i] * dx);                                         // (11)
+      out.force += h(i) * (p.force_mean.col(i) + force_gain * (p.gain_force_orientation[i] * dq) +
+                           force_gain * (p.gain_force_position[i] * dx));                          // (11)
     } else {
       out.velocity += h(i) * (p.velocity_mean.col(i) + p.joint_gain_velocity[i] * dz);
       out.orientation_rate += h(i) * (p.orientation_rate_mean.col(i) + p.joint_gain_rate[i] * dz);
-      out.force += h(i) * (p.force_mean.col(i) + p.joint_gain_force[i] * dz);
+      out.force += h(i) * (p.force_mean.col(i) + force_gain * (p.joint_gain_force[i] * dz));
     }
   }
   return out;

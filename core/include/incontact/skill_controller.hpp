@@ -50,6 +50,10 @@ struct SkillOptions {
   // > 0: GMR's conditioning offsets bounded to this many standard deviations of each state's
   // pose marginal (gmr.hpp, an extension); 0: eq. 9-11 as printed.
   double conditioning_radius = 3;
+  // Eq. 11's conditioning terms scaled by this, in [0, 1] (1: as printed; 0: f* is the
+  // belief-weighted state means). A regression fitted to a few demonstrations extrapolates to
+  // poses a new one visits (docs/method.md, "Force shrinkage").
+  double force_gain = 1;
   // Measured contact g_a = touch_function(|f_a|) from the measured wrench (docs/method.md,
   // "Measured contact"). touch_evidence > 0: the belief sees touch with this error rate and
   // discounts the position along the axes a touching state pushes (0: the pose-only belief).
@@ -65,6 +69,10 @@ struct SkillOptions {
   // A state that expects touch (its onset) waits, its duration not counting down, until touch
   // is measured.
   bool contact_clock = true;
+  // The mirror for the end of a contact: a state that expects touch where the state it leaves to
+  // does not (its release) waits the same way while touch is measured. Off: as before (the
+  // contact states end by their durations, however long the contact lasts).
+  bool release_clock = false;
   // What of such a state waits: a segment with less than this fraction of the state's expected
   // duration left; one with more counts down (1: the whole segment waits).
   double touch_wait_fraction = 0.25;
@@ -120,7 +128,7 @@ inline SkillOptions paper_options() {
 
 // Whether any option reads the measured wrench.
 inline bool reads_wrench(const SkillOptions& o) {
-  return o.touch_evidence > 0 || o.measured_contact || o.contact_clock || o.hold_contact_axes ||
+  return o.touch_evidence > 0 || o.measured_contact || o.contact_clock || o.release_clock || o.hold_contact_axes ||
          o.follow_released_axes || o.mask_pushed_axes ||
          o.contact_damping_mass > 0;
 }
@@ -211,8 +219,19 @@ class SkillController {
         for (int a = 0; a < F; ++a) clock(i) *= Scalar(1) - model_.touch_onset(a, i) * (Scalar(1) - g(a));
       }
     }
+    if (options_.release_clock) {
+      for (int i = 0; i < N; ++i) {
+        const int to = leaves_to(i);
+        if (to < 0) continue;
+        for (int a = 0; a < F; ++a) {
+          const Scalar release = model_.touch_expectation(a, i) * (Scalar(1) - model_.touch_expectation(a, to));
+          clock(i) *= Scalar(1) - release * g(a);
+        }
+      }
+    }
+    const bool clocked = options_.contact_clock || options_.release_clock;
     if (lik.min_mahalanobis_squared > lost_track_threshold_ ||
-        !filter_.update(model_, log_q, options_.initial_segment, options_.contact_clock ? &clock : nullptr,
+        !filter_.update(model_, log_q, options_.initial_segment, clocked ? &clock : nullptr,
                         static_cast<Scalar>(options_.touch_wait_fraction))) {
       return hold(out, x, step_status::lost_track);
     }
@@ -230,7 +249,7 @@ class SkillController {
     }
     const GmrOutput<Spec> regression =
         regress(model_, belief_, input, options_.conditioning, static_cast<Scalar>(options_.conditioning_radius),
-                input_distances, options_.mask_pushed_axes ? &pushed : nullptr);
+                input_distances, options_.mask_pushed_axes ? &pushed : nullptr, static_cast<Scalar>(options_.force_gain));
 
     ImpedanceCommand<Scalar>& cmd = out.command;
     cmd.stiffness = modulated_stiffness(model_, belief_, options_.stiffness_law,
@@ -302,6 +321,16 @@ class SkillController {
   bool ready() const { return ready_; }
 
  private:
+  // The state i mostly leaves to (the largest a_ij, j != i), -1 for a final state.
+  int leaves_to(int i) const {
+    int to = -1;
+    Scalar best = Scalar(0);
+    for (int j = 0; j < N; ++j) {
+      if (j != i && model_.transition(i, j) > best) best = model_.transition(i, j), to = j;
+    }
+    return to;
+  }
+
   void configure(const SkillOptions& options) {
     options_ = options;
     lost_track_threshold_ = static_cast<Scalar>(options.lost_track_mahalanobis_squared);

@@ -24,6 +24,9 @@ const std::vector<OptionInfo>& skill_options() {
       {"evidence-weight", true, false, "W: log Q of each step scaled by W (default 0.002; 1: eq. 7 as printed)"},
       {"measured-contact", true, false, "on|off: stiffness drop and feed-forward wait for measured contact (default off)"},
       {"contact-clock", true, false, "on|off: a state expecting touch waits until touch is measured (default on)"},
+      {"force-gain", true, false, "L in [0, 1]: eq. 11's conditioning terms scaled by L (default 1: as printed)"},
+      {"release-clock", true, false,
+       "on|off: a state ending a contact waits while touch is measured (default off)"},
       {"touch-wait-fraction", true, false,
        "F: of a state expecting touch, the last F of its expected duration waits for touch (default 0.25; 1: all)"},
       {"hold-contact-axes", true, false, "on|off: x* does not advance into a measured push (default on)"},
@@ -67,6 +70,7 @@ bool set_skill_option(SkillOptions& o, const std::string& name, const std::strin
   }
   bool* flag = name == "measured-contact" ? &o.measured_contact
                : name == "contact-clock"  ? &o.contact_clock
+               : name == "release-clock"  ? &o.release_clock
                : name == "hold-contact-axes" ? &o.hold_contact_axes
                : name == "follow-released-axes" ? &o.follow_released_axes
                : name == "mask-pushed-axes"  ? &o.mask_pushed_axes
@@ -130,6 +134,14 @@ bool set_skill_option(SkillOptions& o, const std::string& name, const std::strin
     if (!parse_number(value, shown, o.conditioning_radius, error)) return false;
     if (!(o.conditioning_radius >= 0)) {
       error = shown + " must not be negative";
+      return false;
+    }
+    return true;
+  }
+  if (name == "force-gain") {
+    if (!parse_number(value, shown, o.force_gain, error)) return false;
+    if (!(o.force_gain >= 0 && o.force_gain <= 1)) {
+      error = shown + ": " + value + " is outside [0, 1]";
       return false;
     }
     return true;
