@@ -39,7 +39,8 @@ std::string joined(const std::vector<std::string>& words) {
 }
 
 // The options passed through to teach and to experiment.
-const char* const kTeachOptions[] = {"count", "noise", "variability", "push-force"};
+const char* const kTeachOptions[] = {"count",     "noise",     "variability", "push-force",   "tempo-spread",
+                                     "ft-offset", "ft-drift",  "ft-drift-time", "force-spread"};
 const char* const kExperimentOptions[] = {"variants",         "conditioning-radius",       "covariance-prior",
                                           "covariance-prior-relative", "floors", "duration-spread", "period-ms"};
 
@@ -225,7 +226,8 @@ extern const incontact::app::Command incontact_cmd_campaign = {
     "                    a Slurm array); then --collect DIR\n"
     "  --collect DIR     aggregate the finished runs under DIR: campaign.csv, CAMPAIGN.md, plots\n"
     "  --plots PATH      plotting script (default toolchain/report/campaign_plots.py); --no-plots\n"
-    "  teach options:      --count D (default 4 button, 10 handle), --noise, --variability, --push-force\n"
+    "  teach options:      --count D (default 4 button, 10 handle), --noise, --variability, --push-force,\n"
+    "                      --tempo-spread, --ft-offset, --ft-drift, --ft-drift-time, --force-spread\n"
     "  experiment options: --variants, --conditioning-radius, --covariance-prior,\n"
     "                      --covariance-prior-relative, --floors, --duration-spread, --fri, --period-ms\n"
     INCONTACT_SCENE_OPTIONS_HELP

@@ -23,7 +23,7 @@ int run(int argc, char** argv) {
   std::vector<incontact::app::OptionSpec> specs = {{"scene", true},   {"count", true},       {"seed", true},
                                                    {"out", true},     {"wrench", false},     {"z-offset", true},
                                                    {"noise", true},   {"variability", true}, {"push-force", true},
-                                                   {"force-spread", true}, {"duration-spread", true},
+                                                   {"force-spread", true}, {"tempo-spread", true},
                                                    {"ft-offset", true}, {"ft-drift", true}, {"ft-drift-time", true}};
   incontact::sim_cli::add_scene_option_specs(specs);
   if (!args.parse(self(), argc, argv, specs)) return incontact::app::kExitUsage;
@@ -58,14 +58,14 @@ int run(int argc, char** argv) {
   sim::SensorSettings& sensor = options.sensor;
   const sim::SensorSettings nominal = sim::TeachOptions::default_sensor();
   if (!args.get_double(self(), "force-spread", options.force_spread, options.force_spread) ||
-      !args.get_double(self(), "duration-spread", options.duration_spread, options.duration_spread) ||
+      !args.get_double(self(), "tempo-spread", options.tempo_spread, options.tempo_spread) ||
       !args.get_double(self(), "ft-offset", options.ft_offset, options.ft_offset) ||
       !args.get_double(self(), "ft-drift", nominal.force_drift, sensor.force_drift) ||
       !args.get_double(self(), "ft-drift-time", nominal.drift_time, sensor.drift_time))
     return incontact::app::kExitUsage;
   if (options.force_spread < 0 || options.force_spread > 0.5) return usage_error(self(), "--force-spread must be 0..0.5");
-  if (options.duration_spread < 0 || options.duration_spread > 0.5)
-    return usage_error(self(), "--duration-spread must be 0..0.5");
+  if (options.tempo_spread < 0 || options.tempo_spread > 0.5)
+    return usage_error(self(), "--tempo-spread must be 0..0.5");
   if (options.ft_offset < 0 || options.ft_offset > 20) return usage_error(self(), "--ft-offset must be 0..20 N");
   if (sensor.force_drift < 0 || sensor.force_drift > 10) return usage_error(self(), "--ft-drift must be 0..10 N");
   if (sensor.drift_time < 0.5 || sensor.drift_time > 1000)
@@ -118,7 +118,7 @@ extern const incontact::app::Command incontact_cmd_teach = {
     "  --push-force N  the button press the person builds up and holds (default 22.5 N)\n"
     "  --force-spread H  the press force (button) / depth (handle) varies by 1 +- H (default 0.2;\n"
     "                  --push-force 30 --force-spread 0.33: 20-40 N)\n"
-    "  --duration-spread H  each demonstration's whole length stretched by 1 +- H, on top of the\n"
+    "  --tempo-spread H  each demonstration's whole length stretched by 1 +- H, on top of the\n"
     "                  tempo and phase variations (default 0; 0.3: lengths varying +-30 % and more)\n"
     "  --ft-offset N   each demonstration's F/T force reads a constant offset, +-N per sensor axis\n"
     "                  (default 0: a tared sensor)\n"

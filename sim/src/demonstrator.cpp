@@ -52,7 +52,7 @@ struct Variation {
   Vec3 via;                      // free-space detour at mid-approach: +-1.5 cm x, y; +-0.8 cm z
   double bulge;                  // lateral bulge of the handle's approach, +-4 mm
   Eigen::Quaterniond tilt;       // +-2 degrees about x and y
-  double stretch;                // the whole demonstration's length, 1 +- duration_spread
+  double stretch;                // the whole demonstration's length, 1 +- tempo_spread
   Vec3 ft_offset;                // the sensor's force offset (sensor frame), +-ft_offset per axis
 };
 
@@ -72,7 +72,7 @@ Variation draw(std::uint64_t seed, int index, const TeachOptions& opt) {
   for (int i = 7; i < 9; ++i) v.timing[i] = around(1.0, 0.15);
   v.tempo = around(1.0, 0.15);
   v.via = Vec3(around(0, 0.015), around(0, 0.015), around(0, 0.008));
-  v.stretch = around(1.0, opt.duration_spread);
+  v.stretch = around(1.0, opt.tempo_spread);
   for (double& f : v.timing) f *= v.stretch;  // every phase: the button's descent speed too
   for (int i = 0; i < 3; ++i) v.ft_offset[i] = r.uniform(-opt.ft_offset, opt.ft_offset);
   return v;

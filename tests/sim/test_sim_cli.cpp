@@ -66,7 +66,7 @@ TEST(SimCli, BadArgumentsGiveUsageAndExitCode2) {
 TEST(SimCli, TeachRefusesRealSetOptionsOutOfRange) {
   const fs::path a = scratch("bad_real_set_options");
   const std::pair<const char*, const char*> cases[] = {
-      {"--duration-spread 0.6", "--duration-spread must be 0..0.5"},
+      {"--tempo-spread 0.6", "--tempo-spread must be 0..0.5"},
       {"--force-spread -0.1", "--force-spread must be 0..0.5"},
       {"--ft-offset 25", "--ft-offset must be 0..20 N"},
       {"--ft-drift 11", "--ft-drift must be 0..10 N"},

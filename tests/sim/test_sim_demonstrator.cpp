@@ -71,10 +71,10 @@ TEST(Demonstrator, VariabilityZeroRepeatsTheSameDemonstration) {
 // The options that give the demonstrations a real set's properties (docs/simulator.md): each
 // changes only what it names; the same seed and index otherwise give the same demonstration.
 
-TEST(Demonstrator, DurationSpreadStretchesTheWholeDemonstration) {
+TEST(Demonstrator, TempoSpreadStretchesTheWholeDemonstration) {
   const SceneConfig scene = SceneConfig::button_scene();
   TeachOptions plain, stretched;
-  stretched.duration_spread = 0.3;
+  stretched.tempo_spread = 0.3;
   double least = 1e9, most = 0;
   for (int i = 0; i < 5; ++i) {
     const Demonstration a = demonstrate(scene, 3, i, plain), b = demonstrate(scene, 3, i, stretched);

@@ -26,7 +26,7 @@ struct TeachOptions {
   double variability = 1.0;    // scales every variation of the documented model
   double push_force = 22.5;    // N, the button press held on the stopped cap (paper: 20-25 N)
   double force_spread = 0.2;   // half-range of the press force (button) / depth (handle) factor
-  double duration_spread = 0;  // half-range of a stretch of the whole demonstration, on top of tempo
+  double tempo_spread = 0;  // half-range of a stretch of the whole demonstration, on top of tempo
   double ft_offset = 0;        // N: half-range of a constant offset per force axis of the sensor
   static SensorSettings default_sensor() {
     SensorSettings s;
