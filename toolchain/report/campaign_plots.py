@@ -19,7 +19,8 @@ def wilson(k, n, z=1.959963984540054):
     d = 1 + z * z / n
     c = (p + z * z / (2 * n)) / d
     h = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / d
-    return max(0.0, c - h), min(1.0, c + h)
+    # At k = 0 and k = n the bound is exactly the rate; rounding may put it a bit past.
+    return min(p, max(0.0, c - h)), max(p, min(1.0, c + h))
 
 
 def main(path, out):

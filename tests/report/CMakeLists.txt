@@ -1,0 +1,11 @@
+# The report scripts (toolchain/report) with Debian's python3 and matplotlib, as `incontact
+# campaign` runs them.
+find_program(INCONTACT_REPORT_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT INCONTACT_REPORT_PYTHON)
+  return()
+endif()
+add_test(NAME report_campaign_plots
+         COMMAND ${INCONTACT_REPORT_PYTHON} -m pytest -q -p no:cacheprovider
+                 ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign_plots.py --basetemp=${CMAKE_CURRENT_BINARY_DIR}/tmp)
+set_tests_properties(report_campaign_plots PROPERTIES LABELS report
+                     ENVIRONMENT "INCONTACT_SOURCE_DIR=${PROJECT_SOURCE_DIR};MPLBACKEND=Agg")
