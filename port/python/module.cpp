@@ -109,7 +109,7 @@ std::string known_options(const std::vector<host::OptionInfo>& table) {
 // The table as Python sees it: keyword -> help text.
 py::dict options_help(const std::vector<host::OptionInfo>& table) {
   py::dict d;
-  for (const auto& o : table) d[py::str(keyword_of(o.name))] = o.help;
+  for (const auto& o : table) d[py::str(keyword_of(o.name))] = host::option_summary(o);
   return d;
 }
 

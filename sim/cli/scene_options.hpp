@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "incontact/app/args.hpp"
+#include "incontact/quaternion.hpp"
 #include "incontact/sim/scene.hpp"
 
 // The options' lines of a command's usage text.
@@ -43,7 +44,7 @@ inline bool parse_scene_options(const app::Command& cmd, const app::Args& args, 
     app::usage_error(cmd, "--button-offset must be within +-0.05 m");
     return false;
   }
-  if (!std::isnan(stop_deg)) changes.lever_stop = stop_deg * 3.14159265358979323846 / 180.0;
+  if (!std::isnan(stop_deg)) changes.lever_stop = stop_deg * kRadiansPerDegree;
   return true;
 }
 

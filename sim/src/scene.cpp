@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "incontact/quaternion.hpp"
+
 
 namespace incontact::sim {
 
@@ -49,7 +51,10 @@ bool SceneChanges::apply(SceneConfig& scene, std::string& error) const {
     h.preload = lever_torque;
   }
   if (!std::isnan(lever_stop)) {
-    if (!(lever_stop > 0.05 && lever_stop < 1.4)) return error = "the lever's stop must be 0.05..1.4 rad", false;
+    constexpr double lowest_deg = 3, highest_deg = 80;  // the stop angle is given in degrees (--lever-stop)
+    if (!(lever_stop >= lowest_deg * kRadiansPerDegree && lever_stop <= highest_deg * kRadiansPerDegree)) {
+      return error = "the lever's stop must be 3..80 deg", false;
+    }
     h.stop_angle = lever_stop;
   }
   return true;

@@ -18,10 +18,43 @@ expect "replay missing option" 2 "missing required option '--out'" "$cli" replay
 expect "replay bad belief" 2 "--belief takes ends or occupancy" "$cli" replay --model "$model" --input "$poses" --out "$work/o.csv" --belief maybe
 # Skill and training options come from one table (incontact/host/options.hpp, train.hpp).
 expect "replay bad integrate" 2 "--integrate takes measured or commanded" "$cli" replay --model "$model" --input "$poses" --out "$work/o.csv" --integrate sideways
-expect "replay bad settle speed" 2 "--settle-speed: 0 is out of range .*settle-speed \\(0, 360\\] deg/s" "$cli" replay --model "$model" --input "$poses" --out "$work/o.csv" --settle-speed 0
+expect "replay bad settle speed" 2 "--settle-speed: 0 is out of range \\(0, 360\\] deg/s" "$cli" replay --model "$model" --input "$poses" --out "$work/o.csv" --settle-speed 0
 expect "controller bad law" 2 "--stiffness-law takes compliant or printed or constant" "$cli" controller --model "$model" --stiffness-law soft
 expect "train bad gamma" 2 "--gamma must be in \\(0, 2\\]" "$cli" train --demos "$src/fixtures/demos/button" --states 2 --gamma 3 --out "$work/m.model"
 expect "train bad kmin" 2 "--kmin: 'soft' is not a number" "$cli" train --demos "$src/fixtures/demos/button" --states 2 --kmin soft --out "$work/m.model"
+# Every skill option's default as --help states it is the code's: the replay with
+# `--NAME DEFAULT` is byte for byte the replay without it (a demonstration with its wrench, so
+# that the contact options act). The skill options' part of the help is the same in controller.
+demo=$src/fixtures/demos/button/demo_02.csv
+"$cli" replay --model "$src/fixtures/models/button.model" --input "$demo" --out "$work/default.csv" >/dev/null
+checked=0
+while read -r name value; do
+  "$cli" replay --model "$src/fixtures/models/button.model" --input "$demo" --out "$work/given.csv" "--$name" "$value" >/dev/null
+  if cmp -s "$work/default.csv" "$work/given.csv"; then checked=$((checked + 1))
+  else echo "FAIL --help says --$name defaults to $value: the replay with it differs"; failures=$((failures + 1)); fi
+done < <("$cli" replay --help | sed -nE 's/^  --([a-z-]+) .*\(default ([^)]+)\)$/\1 \2/p')
+if [ "$checked" -eq 19 ]; then echo "ok   19 skill defaults of --help are the code's"
+else echo "FAIL $checked skill defaults checked, want 19"; failures=$((failures + 1)); fi
+# ... and the check can fail: a value other than the default changes that replay, for every option.
+for given in "belief ends" "conditioning joint" "initial-segment printed" "stiffness-law printed" "integrate measured" \
+  "regression-orientation measured" "conditioning-radius 0" "touch-evidence 0" "evidence-weight 1" \
+  "measured-contact on" "contact-clock off" "touch-wait-fraction 1" "hold-contact-axes off" \
+  "follow-released-axes off" "mask-pushed-axes off" "contact-damping-mass 0" "damp-relative-to-regression off" \
+  "settle-rate 0" "settle-speed 20"; do
+  read -r name value <<<"$given"
+  "$cli" replay --model "$src/fixtures/models/button.model" --input "$demo" --out "$work/given.csv" "--$name" "$value" >/dev/null
+  if cmp -s "$work/default.csv" "$work/given.csv"; then
+    echo "FAIL --$name $value replays as the default: the default check above could not fail"; failures=$((failures + 1))
+  fi
+done
+skill_help() { "$cli" "$1" --help | sed -n '/^skill options/,$p'; }
+if [ "$(skill_help replay)" = "$(skill_help controller)" ]; then echo "ok   controller lists replay's skill options"
+else echo "FAIL controller and replay list different skill options"; failures=$((failures + 1)); fi
+expect "controller help: integrate" 0 "^  --integrate measured\|commanded  \(default commanded\)$" "$cli" controller --help
+expect "controller help: radius" 0 "^  --conditioning-radius R in \[0, inf\) sd  \(default 3\)$" "$cli" controller --help
+expect "controller help: margin" 0 "^  --wrench-margin N >= 0  \(default 2\)$" "$cli" controller --help
+expect "train help: states-max" 0 "^  --states-max N in 1..20  \(default 10\)$" "$cli" train --help
+expect "train help: gamma" 0 "^  --gamma G in \(0, 2\]  \(default 2\)$" "$cli" train --help
 expect "replay missing model" 1 "cannot open" "$cli" replay --model "$work/none.model" --input "$poses" --out "$work/o.csv"
 sed 's/^period .*/period -1/' "$model" >"$work/bad.model"
 expect "replay invalid model" 1 "bad.model: line 6: field 'period': invalid model: period is not positive" \
@@ -48,7 +81,7 @@ if [ "$listed" = "$want" ]; then echo "ok   subcommands: $listed"
 else echo "FAIL subcommands: listed '$listed', want '$want'"; failures=$((failures + 1)); fi
 if [ "$sim" = ON ]; then  # the robot takes the scene options of teach and experiment (scene_options.hpp)
   expect "robot bad click force" 2 "the click force must exceed the preload" "$cli" robot --click-force 1
-  expect "robot bad lever stop" 2 "the lever's stop must be 0.05..1.4 rad" "$cli" robot --scene handle --lever-stop 90
+  expect "robot bad lever stop" 2 "the lever's stop must be 3..80 deg" "$cli" robot --scene handle --lever-stop 90
   expect "robot bad sensor seed" 2 "--sensor-seed must be >= 0" "$cli" robot --sensor-seed -3
 fi
 [ "$sim" = ON ] && expect "experiment prior with a model" 2 "--covariance-prior is a training option: not with --model" \

@@ -16,3 +16,6 @@ target_compile_definitions(test_host_skill_client PRIVATE
 incontact_add_test(test_host_train SOURCES test_train.cpp LIBS incontact_train LABELS "host;golden")
 target_compile_definitions(test_host_train PRIVATE SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/scratch")
+# The option tables: the docs' option lists and the defaults read back (incontact/host/options.hpp).
+incontact_add_test(test_host_options SOURCES test_options.cpp LIBS incontact_train LABELS host)
+target_compile_definitions(test_host_options PRIVATE SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -55,4 +55,4 @@ def test_the_option_tables_are_the_command_lines():
                                                "contact_damping_mass", "damp_relative_to_regression",
                                                "settle_rate", "settle_speed"]
     train = incontact.train_options()
-    assert "covariance_prior_relative" in train and train["gamma"].endswith("eq. 3 (default 2)")
+    assert "covariance_prior_relative" in train and train["gamma"].endswith("eq. 3 (G in (0, 2]; default 2)")

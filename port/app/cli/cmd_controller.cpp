@@ -14,15 +14,40 @@ namespace {
 using incontact::app::Args;
 using incontact::app::Command;
 using incontact::app::usage_error;
+using incontact::host::number_text;
 namespace fri = incontact::port::fri;
 
 extern const Command& self();
 
+// The controller's own options, one row each; the defaults those of ControllerOptions{}.
+const std::vector<incontact::host::OptionInfo>& options() {
+  static const std::vector<incontact::host::OptionInfo> table = [] {
+    const incontact::app::ControllerOptions d{};
+    return std::vector<incontact::host::OptionInfo>{
+        {"model", true, false, "model file (docs/model-format.md)", "M", ""},
+        {"port", true, false, "UDP port to bind (the FRI remote port; 0: any)", "P in 0..65535",
+         std::to_string(d.udp.port)},
+        {"bind", true, false, "IPv4 address to bind", "ADDR", "0.0.0.0"},
+        {"duration", true, false, "stop after S seconds (0: until SIGINT/SIGTERM)", "S >= 0", number_text(d.duration)},
+        {"idle-exit", true, false, "stop when no datagram came for S seconds after the first (0: never)", "S >= 0",
+         number_text(d.idle_exit)},
+        {"status-period", true, false, "one status line every S seconds (0: none)", "S >= 0",
+         number_text(d.status_period)},
+        {"wrench-margin", true, false, "feed-forward force bound beyond the demonstrated envelope (torque: N/10 Nm)",
+         "N >= 0", number_text(d.wrench_margin)},
+        {"trace", true, false, "CSV, one row per commanded cycle: measured, skill and sent (limited) command",
+         "FILE", ""},
+        {"rt-priority", true, false, "run under SCHED_FIFO at this priority, memory locked (0: normal scheduler)",
+         "P in 0..99", std::to_string(d.rt_priority)},
+    };
+  }();
+  return table;
+}
+
 int run(int argc, char** argv) {
   Args args;
-  std::vector<incontact::app::OptionSpec> specs = {{"model", true},         {"port", true},          {"bind", true},
-                                                   {"duration", true},      {"idle-exit", true},     {"status-period", true},
-                                                   {"wrench-margin", true}, {"trace", true},         {"rt-priority", true}};
+  std::vector<incontact::app::OptionSpec> specs;
+  incontact::app::add_option_specs(specs, options());
   incontact::app::add_skill_option_specs(specs);
   if (!args.parse(self(), argc, argv, specs)) return incontact::app::kExitUsage;
   if (args.help()) return 0;
@@ -30,16 +55,17 @@ int run(int argc, char** argv) {
   incontact::app::ControllerOptions rq;
   rq.model_path = args.get("model");
   long port_number = 0;
-  if (!args.get_int(self(), "port", fri::kDefaultRemotePort, port_number)) return incontact::app::kExitUsage;
+  if (!args.get_int(self(), options(), "port", port_number)) return incontact::app::kExitUsage;
   if (port_number < 0 || port_number > 65535) return usage_error(self(), "--port must be 0..65535");
   rq.udp.port = static_cast<std::uint16_t>(port_number);
-  const std::string bind = args.get("bind", "0.0.0.0");
+  const std::string bind = args.get(options(), "bind");
   in_addr addr{};
   if (inet_pton(AF_INET, bind.c_str(), &addr) != 1) return usage_error(self(), "--bind '" + bind + "' is not an IPv4 address");
   rq.udp.bind_address = ntohl(addr.s_addr);
-  if (!args.get_double(self(), "duration", 0, rq.duration) || !args.get_double(self(), "idle-exit", 0, rq.idle_exit) ||
-      !args.get_double(self(), "status-period", 1.0, rq.status_period) ||
-      !args.get_double(self(), "wrench-margin", 2.0, rq.wrench_margin)) {
+  if (!args.get_double(self(), options(), "duration", rq.duration) ||
+      !args.get_double(self(), options(), "idle-exit", rq.idle_exit) ||
+      !args.get_double(self(), options(), "status-period", rq.status_period) ||
+      !args.get_double(self(), options(), "wrench-margin", rq.wrench_margin)) {
     return incontact::app::kExitUsage;
   }
   if (rq.duration < 0 || rq.idle_exit < 0 || rq.status_period < 0 || rq.wrench_margin < 0) {
@@ -47,7 +73,7 @@ int run(int argc, char** argv) {
   }
   rq.trace_path = args.get("trace");
   long rt_priority = 0;
-  if (!args.get_int(self(), "rt-priority", 0, rt_priority)) return incontact::app::kExitUsage;
+  if (!args.get_int(self(), options(), "rt-priority", rt_priority)) return incontact::app::kExitUsage;
   if (rt_priority < 0 || rt_priority > 99) return usage_error(self(), "--rt-priority must be 0..99");
   rq.rt_priority = static_cast<int>(rt_priority);
   std::string error;
@@ -59,27 +85,15 @@ int run(int argc, char** argv) {
   return 0;
 }
 
+std::string help() {
+  return incontact::app::help_text({{"options:", &options()}, {incontact::app::kSkillOptionsTitle, &incontact::host::skill_options()}});
+}
+
 }  // namespace
 
 extern const Command incontact_cmd_controller = {
     "controller", "the FRI remote side: answer a KRC (or `incontact robot`) with the skill",
-    "usage: incontact controller --model M [--port P] [--bind ADDR] [--duration S] [--idle-exit S]\n"
-    "                            [--status-period S] [--wrench-margin N] [--integrate measured|commanded]\n"
-    "                            [--trace FILE] [--rt-priority P] [--conditioning-radius R]\n"
-    "  --model M          model file (docs/model-format.md)\n"
-    "  --port P           UDP port to bind (default 49938, the FRI remote port; 0 = any)\n"
-    "  --bind ADDR        IPv4 address to bind (default 0.0.0.0)\n"
-    "  --duration S       stop after S seconds (default 0: until SIGINT/SIGTERM)\n"
-    "  --idle-exit S      stop when no datagram came for S seconds after the first (default 0: never)\n"
-    "  --status-period S  one status line every S seconds (default 1; 0: none)\n"
-    "  --wrench-margin N  feed-forward force bound beyond the demonstrated envelope, N (torque N/10 Nm)\n"
-    "  --integrate W      eq. 12 integrates x* from the measured pose (default) or the last commanded x*\n"
-    "  --trace FILE       CSV, one row per commanded cycle: measured, skill and sent (limited) command\n"
-    "  --rt-priority P    run under SCHED_FIFO at priority P, memory locked (default 0: normal scheduler)\n"
-    "  --conditioning-radius R  bound GMR's conditioning offsets to R standard deviations (default 0:\n"
-    "                     eq. 9-11 as printed; docs/method.md)\n"
-    "  --belief, --conditioning, --initial-segment, --stiffness-law: as `incontact replay`\n",
-    run};
+    "usage: incontact controller --model M [options] [skill options]\n", run, help};
 
 namespace {
 const Command& self() { return incontact_cmd_controller; }

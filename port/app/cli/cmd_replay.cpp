@@ -135,27 +135,16 @@ const char kUsage[] =
     "  --input poses.csv     columns t,x,y,z,qw,qx,qy,qz; fx,fy,fz (and tx,ty,tz), when present, are\n"
     "                        the measured wrench the contact options read (others are ignored)\n"
     "  --out steps.csv       t,h_1..h_N,x,y,z,qw,qx,qy,qz,fx..tz,kx..krz,dx..drz,status\n"
-    "  skill options (default: SkillOptions{}, docs/method.md; --paper first: the paper's form):\n"
-    "  --paper                          the paper's form; the options after it change it\n"
-    "  --belief ends|occupancy          eq. 8 'segment ends at t' or 'state active at t' (default)\n"
-    "  --conditioning separate|joint    eq. 11 as in the paper (default) or joint on [x; q]\n"
-    "  --initial-segment standard|printed   the first segment (method.md; default standard)\n"
-    "  --stiffness-law compliant|printed|constant   eq. 20 (docs/method.md; default compliant in contact)\n"
-    "  --integrate measured|commanded       x* from the measured (eq. 12) or the commanded x (default)\n"
-    "  --conditioning-radius R  bound GMR's conditioning offsets to R standard deviations (default 3)\n"
-    "  --touch-evidence EPS, --evidence-weight W, --measured-contact on|off, --contact-clock on|off,\n"
-    "  --touch-wait-fraction F, --hold-contact-axes on|off, --follow-released-axes on|off,\n"
-    "  --mask-pushed-axes on|off, --contact-damping-mass M, --damp-relative-to-regression on|off,\n"
-    "  --regression-orientation measured|commanded, --settle-rate R, --settle-speed W: measured\n"
-    "  contact and q*'s settling (defaults 0.02, 0.002, off, on, 0.25, on, on, on, 4 kg, on,\n"
-    "  commanded, 5 1/s, 10 deg/s;\n"
-    "                           docs/method.md)\n"
     "  status bits: 1 lost track, 2 belief held, 4 bad measurement, 8 not ready\n";
+
+std::string help() {
+  return incontact::app::help_text({{incontact::app::kSkillOptionsTitle, &incontact::host::skill_options()}});
+}
 
 }  // namespace
 
 extern const incontact::app::Command incontact_cmd_replay = {"replay", "run the skill over recorded poses", kUsage,
-                                                             run};
+                                                             run, help};
 
 namespace {
 const Command& self() { return incontact_cmd_replay; }

@@ -45,7 +45,7 @@ int finish(const host::TrainRequest& rq, const host::TrainResult& r, const std::
 int run(int argc, char** argv) {
   Args args;
   std::vector<incontact::app::OptionSpec> specs = {{"demos", true, true}, {"out", true}};
-  for (const host::OptionInfo& o : host::train_options()) specs.push_back({o.name, o.takes_value, o.repeatable});
+  incontact::app::add_option_specs(specs, host::train_options());
   if (!args.parse(self(), argc, argv, specs)) return incontact::app::kExitUsage;
   if (args.help()) return 0;
   if (!args.require(self(), "demos") || !args.require(self(), "states") || !args.require(self(), "out")) {
@@ -86,27 +86,9 @@ int run(int argc, char** argv) {
 extern const incontact::app::Command incontact_cmd_train = {
     "train", "learn a skill model from demonstration CSV files (HSMM EM, contact model, BIC)",
     "usage: incontact train --demos DIR_OR_FILES... --states N|auto --out M.model [options]\n"
-    "  --demos PATH...          CSV files and/or directories of *.csv (docs/demo-format.md)\n"
-    "  --states N|auto          number of HSMM states, 1..20, or auto: the lowest BIC over\n"
-    "                           --states-min..--states-max (default 2..10)\n"
-    "  --out FILE               model file to write (docs/model-format.md)\n"
-    "  --durations em|counted   explicit-duration EM (default) or pbdlib's HMM EM + counted durations\n"
-    "  --wrench                 6-axis wrench demonstrations (columns tx,ty,tz)\n"
-    "  --kmin K...              stiffness lower bound: 1 value, 2 (N/m Nm/rad) or 6 (default 0)\n"
-    "  --kmax K...              stiffness upper bound (default 2000 200)\n"
-    "  --damping D...           normalised damping ratios (default 0.7)\n"
-    "  --max-iterations I       EM iteration cap (default 200)\n"
-    "  --tolerance R            stop when the relative objective change is below R (default 1e-6)\n"
-    "  --gamma G                t_max = G * ceil(T_max / N), eq. 3 (default 2)\n"
-    "  --fully-connected        start from uniform pi and A instead of left-to-right\n"
-    "  --covariance-prior NU    weight of the covariance prior, in samples (default 1)\n"
-    "  --covariance-prior-relative R  its scale, a fraction of each dimension's variance (default 1e-3)\n"
-    "  --floors P,V,Q,R,F[,T]   covariance floors (standard deviations): position m, velocity m/s,\n"
-    "                           quaternion, its rate 1/s, force N, torque Nm (default\n"
-    "                           0.003,0.01,0.005,0.02,0.5,0.02; none: off; docs/training.md, \"Floors\")\n"
-    "  --duration-spread C      duration standard deviation <= C x its mean (default 0.2; 1e300: off)\n"
-    "  --quiet                  no per-iteration progress\n",
-    run};
+    "  --demos PATH...\n      CSV files and/or directories of *.csv (docs/demo-format.md)\n"
+    "  --out FILE\n      model file to write (docs/model-format.md)\n",
+    run, [] { return incontact::app::help_text({{"training options (docs/training.md):", &host::train_options()}}); }};
 
 namespace {
 const Command& self() { return incontact_cmd_train; }

@@ -8,8 +8,16 @@
 
 namespace incontact::app {
 
+std::string help_text(const std::vector<HelpSection>& sections) {
+  std::string s;
+  for (const HelpSection& h : sections) s += std::string(h.title) + "\n" + host::options_usage(*h.table);
+  return s;
+}
+
+std::string usage_of(const Command& cmd) { return std::string(cmd.usage) + (cmd.help ? cmd.help() : ""); }
+
 int usage_error(const Command& cmd, const std::string& message) {
-  std::fprintf(stderr, "incontact %s: %s\n%s", cmd.name, message.c_str(), cmd.usage);
+  std::fprintf(stderr, "incontact %s: %s\n%s", cmd.name, message.c_str(), usage_of(cmd).c_str());
   return kExitUsage;
 }
 
@@ -17,7 +25,7 @@ bool Args::parse(const Command& cmd, int argc, char** argv, const std::vector<Op
   for (int i = 1; i < argc; ++i) {
     std::string arg = argv[i];
     if (arg == "--help" || arg == "-h") {
-      std::fputs(cmd.usage, stdout);
+      std::fputs(usage_of(cmd).c_str(), stdout);
       help_ = true;
       return true;
     }
@@ -125,15 +133,49 @@ bool Args::get_int(const Command& cmd, const std::string& name, long fallback, l
   return true;
 }
 
+namespace {
+
+const host::OptionInfo& row(const std::vector<host::OptionInfo>& table, const std::string& name) {
+  for (const host::OptionInfo& o : table) {
+    if (name == o.name) return o;
+  }
+  std::fprintf(stderr, "incontact: no option row '%s'\n", name.c_str());
+  std::abort();  // a programming error: the caller names a row its own table lacks
+}
+
+}  // namespace
+
+bool Args::get_double(const Command& cmd, const std::vector<host::OptionInfo>& table, const std::string& name,
+                      double& out) const {
+  double fallback = 0;
+  std::string error;
+  if (!host::parse_number(row(table, name).fallback, name, fallback, error)) std::abort();
+  return get_double(cmd, name, fallback, out);
+}
+
+bool Args::get_int(const Command& cmd, const std::vector<host::OptionInfo>& table, const std::string& name,
+                   long& out) const {
+  long fallback = 0;
+  std::string error;
+  if (!host::parse_integer(row(table, name).fallback, name, fallback, error)) std::abort();
+  return get_int(cmd, name, fallback, out);
+}
+
+std::string Args::get(const std::vector<host::OptionInfo>& table, const std::string& name) const {
+  return get(name, row(table, name).fallback);
+}
+
 bool Args::require(const Command& cmd, const std::string& name) const {
   if (has(name)) return true;
   usage_error(cmd, "missing required option '--" + name + "'");
   return false;
 }
 
-void add_skill_option_specs(std::vector<OptionSpec>& specs) {
-  for (const host::OptionInfo& o : host::skill_options()) specs.push_back({o.name, o.takes_value, o.repeatable});
+void add_option_specs(std::vector<OptionSpec>& specs, const std::vector<host::OptionInfo>& table) {
+  for (const host::OptionInfo& o : table) specs.push_back({o.name, o.takes_value, o.repeatable});
 }
+
+void add_skill_option_specs(std::vector<OptionSpec>& specs) { add_option_specs(specs, host::skill_options()); }
 
 bool read_skill_options(const Command& cmd, const Args& args, SkillOptions& options) {
   std::string error;

@@ -2,140 +2,254 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <functional>
+#include <limits>
 
 namespace incontact::host {
 
-const std::vector<OptionInfo>& skill_options() {
-  static const std::vector<OptionInfo> table = {
-      {"paper", false, false, "start from the paper's form (paper_options(): pose-only belief at segment ends, "
-                              "x* from the measured x, unbounded GMR); later options change it"},
-      {"belief", true, false, "ends|occupancy: eq. 8 'segment ends at t' or 'state active at t' (default)"},
-      {"conditioning", true, false, "separate|joint: eq. 11 as in the paper (default) or joint on [x; q]"},
-      {"initial-segment", true, false, "standard|printed: the first segment (docs/method.md; default standard)"},
-      {"stiffness-law", true, false,
-       "compliant|printed|constant: eq. 20 (docs/method.md; default compliant in contact), constant: k_max"},
-      {"integrate", true, false, "measured|commanded: x* from the measured (eq. 12) or the last commanded x (default)"},
-      {"regression-orientation", true, false,
-       "measured|commanded: GMR conditions on the measured q (eq. 10-11) or the commanded q* (default)"},
-      {"conditioning-radius", true, false,
-       "R: bound GMR's conditioning offsets to R standard deviations (default 3; 0: eq. 9-11 as printed)"},
-      {"touch-evidence", true, false, "EPS: the belief sees measured touch with this error rate (default 0.02; 0: pose only)"},
-      {"evidence-weight", true, false, "W: log Q of each step scaled by W (default 0.002; 1: eq. 7 as printed)"},
-      {"measured-contact", true, false, "on|off: stiffness drop and feed-forward wait for measured contact (default off)"},
-      {"contact-clock", true, false, "on|off: a state expecting touch waits until touch is measured (default on)"},
-      {"touch-wait-fraction", true, false,
-       "F: of a state expecting touch, the last F of its expected duration waits for touch (default 0.25; 1: all)"},
-      {"hold-contact-axes", true, false, "on|off: x* does not advance into a measured push (default on)"},
-      {"follow-released-axes", true, false,
-       "on|off: where the stiffness is released, x* starts from the measured x (default on)"},
-      {"mask-pushed-axes", true, false, "on|off: GMR ignores the position along a touching state's push (default on)"},
-      {"contact-damping-mass", true, false, "M: kg of damping injected where the stiffness is released (default 4; 0: off)"},
-      {"damp-relative-to-regression", true, false,
-       "on|off: that damping resists v - g xdot*, the departure from the regressed velocity (default on), or all of v"},
-      {"settle-rate", true, false,
-       "R: 1/s at which q* is drawn towards E[q | x] where the regressed rotation is slow (default 5; 0: eq. 13 alone)"},
-      {"settle-speed", true, false, "W: deg/s of regressed rotation at which that pull has faded to 0 (default 10)"},
+namespace {
+
+enum class Kind : unsigned char { preset, flag, number, choice };
+
+// One skill option: its name, meaning and the field of SkillOptions it sets. A flag is on|off,
+// a number lies in [lo, hi] (an end open where said), a choice is one of `words`.
+struct SkillRow {
+  const char* name;
+  const char* meta;  // a number's placeholder: "R"
+  const char* help;
+  Kind kind;
+  bool SkillOptions::*flag = nullptr;
+  double SkillOptions::*number = nullptr;
+  double lo = 0, hi = 0;
+  bool lo_open = false, hi_open = false;
+  const char* unit = "";
+  std::vector<const char*> words{};
+  std::function<int(const SkillOptions&)> get{};
+  std::function<void(SkillOptions&, int)> set{};
+};
+
+SkillRow preset(const char* name, const char* help) { return {name, "", help, Kind::preset}; }
+
+SkillRow flag(const char* name, bool SkillOptions::*field, const char* help) {
+  SkillRow r{name, "", help, Kind::flag};
+  r.flag = field;
+  return r;
+}
+
+SkillRow number(const char* name, const char* meta, double SkillOptions::*field, bool lo_open, double lo, double hi,
+                bool hi_open, const char* unit, const char* help) {
+  SkillRow r{name, meta, help, Kind::number};
+  r.number = field;
+  r.lo = lo, r.hi = hi, r.lo_open = lo_open, r.hi_open = hi_open, r.unit = unit;
+  return r;
+}
+
+template <class Enum>
+SkillRow choice(const char* name, Enum SkillOptions::*field, std::vector<std::pair<const char*, Enum>> words,
+                const char* help) {
+  SkillRow r{name, "", help, Kind::choice};
+  std::vector<Enum> values;
+  for (const auto& w : words) r.words.push_back(w.first), values.push_back(w.second);
+  r.get = [field, values](const SkillOptions& o) {
+    int k = 0;
+    while (values[static_cast<std::size_t>(k)] != o.*field) ++k;
+    return k;
+  };
+  r.set = [field, values](SkillOptions& o, int k) { o.*field = values[static_cast<std::size_t>(k)]; };
+  return r;
+}
+
+constexpr double kUnbounded = std::numeric_limits<double>::infinity();
+
+// The rows, in the order --help lists them; SkillOptions{} holds every default.
+const std::vector<SkillRow>& rows() {
+  using O = SkillOptions;
+  static const std::vector<SkillRow> table = {
+      preset("paper", "start from the paper's form (paper_options(): pose-only belief at segment ends, x* from the "
+                      "measured x, unbounded GMR, no extension); later options change it"),
+      choice("belief", &O::belief, {{"ends", BeliefKind::segment_end}, {"occupancy", BeliefKind::occupancy}},
+             "eq. 8: 'a segment of the state ends at t' or 'the state is active at t'"),
+      choice("conditioning", &O::conditioning, {{"separate", Conditioning::separate}, {"joint", Conditioning::joint}},
+             "GMR conditions x and q separately (eq. 11 as printed) or jointly on [x; q]"),
+      choice("initial-segment", &O::initial_segment,
+             {{"standard", InitialSegment::standard}, {"printed", InitialSegment::printed}},
+             "the first segment: the standard initial term, or eq. 6-8 as printed (it ends at t = 1)"),
+      choice("stiffness-law", &O::stiffness_law,
+             {{"compliant", StiffnessLaw::compliant_in_contact},
+              {"printed", StiffnessLaw::printed},
+              {"constant", StiffnessLaw::constant}},
+             "eq. 20 as k_max - sum h eta (k_max - k_min), as printed (k_min + ...), or k_max throughout"),
+      choice("integrate", &O::position_integration,
+             {{"measured", PositionIntegration::measured}, {"commanded", PositionIntegration::commanded}},
+             "eq. 12 integrates x* from the measured x (as printed) or from the last commanded x*"),
+      choice("regression-orientation", &O::regression_orientation,
+             {{"measured", RegressionOrientation::measured}, {"commanded", RegressionOrientation::commanded}},
+             "GMR conditions on the measured q (eq. 10-11 as printed) or on the commanded q*"),
+      number("conditioning-radius", "R", &O::conditioning_radius, false, 0, kUnbounded, true, "sd",
+             "GMR's conditioning offsets bounded to R standard deviations of each state's pose (0: eq. 9-11 as "
+             "printed)"),
+      number("touch-evidence", "EPS", &O::touch_evidence, false, 0, 0.5, true, "",
+             "the belief sees measured touch with this error rate (0: the pose only)"),
+      number("evidence-weight", "W", &O::evidence_weight, true, 0, 1, false, "",
+             "log Q of each step scaled by W (1: eq. 7 as printed)"),
+      flag("measured-contact", &O::measured_contact,
+           "the stiffness drop and the feed-forward force wait for measured contact (off: both follow the belief)"),
+      flag("contact-clock", &O::contact_clock,
+           "a state expecting touch waits, its duration not counting down, until touch is measured"),
+      number("touch-wait-fraction", "F", &O::touch_wait_fraction, false, 0, 1, false, "",
+             "of a state expecting touch, the last F of its expected duration waits for touch (1: all of it)"),
+      flag("hold-contact-axes", &O::hold_contact_axes,
+           "x* does not advance into a measured push along an axis the skill pushes along"),
+      flag("follow-released-axes", &O::follow_released_axes,
+           "where the stiffness is released, x* starts from the measured x"),
+      flag("mask-pushed-axes", &O::mask_pushed_axes, "GMR ignores the position along a touching state's push"),
+      number("contact-damping-mass", "M", &O::contact_damping_mass, false, 0, 100, false, "kg",
+             "damping mass added where the stiffness is released (0: none)"),
+      flag("damp-relative-to-regression", &O::damp_relative_to_regression,
+           "that damping resists v - g xdot*, the departure from the regressed velocity (off: all of v)"),
+      number("settle-rate", "R", &O::settle_rate, false, 0, 100, false, "1/s",
+             "rate at which q* is drawn towards E[q | x] while the regressed rotation is slow (0: eq. 13 alone)"),
+      number("settle-speed", "W", &O::settle_speed, true, 0, 360, false, "deg/s",
+             "regressed rotation speed at which that pull has faded to 0"),
   };
   return table;
 }
 
-namespace {
-
-// Sets `out` to the value whose word is `value`; false with "SHOWN takes A or B".
-template <class Enum>
-bool choose(const std::string& value, const std::string& shown, const char* first, Enum first_value,
-            const char* second, Enum second_value, Enum& out, std::string& error) {
-  if (value == first) {
-    out = first_value;
-  } else if (value == second) {
-    out = second_value;
-  } else {
-    error = shown + " takes " + first + " or " + second;
-    return false;
+const SkillRow* find(const std::string& name) {
+  for (const SkillRow& r : rows()) {
+    if (name == r.name) return &r;
   }
-  return true;
+  return nullptr;
+}
+
+// "[0, 0.5)", "(0, 360] deg/s", "[0, inf) sd"; "on|off", "ends|occupancy".
+std::string range_text(const SkillRow& r) {
+  std::string s;
+  if (r.kind == Kind::flag) return "on|off";
+  if (r.kind == Kind::choice) {
+    for (const char* w : r.words) s += (s.empty() ? "" : "|") + std::string(w);
+    return s;
+  }
+  if (r.kind == Kind::preset) return "";
+  s = std::string(r.lo_open ? "(" : "[") + number_text(r.lo) + ", " + (std::isinf(r.hi) ? "inf" : number_text(r.hi)) +
+      (r.hi_open ? ")" : "]");
+  return *r.unit ? s + " " + r.unit : s;
+}
+
+bool in_range(const SkillRow& r, double x) {
+  return (r.lo_open ? x > r.lo : x >= r.lo) && (r.hi_open ? x < r.hi : x <= r.hi);
 }
 
 }  // namespace
 
+const std::vector<OptionInfo>& skill_options() {
+  static const std::vector<OptionInfo> table = [] {
+    std::vector<OptionInfo> t;
+    const SkillOptions defaults{};
+    for (const SkillRow& r : rows()) {
+      const std::string values = r.kind == Kind::number ? std::string(r.meta) + " in " + range_text(r) : range_text(r);
+      t.push_back({r.name, r.kind != Kind::preset, false, r.help, values, skill_option_text(defaults, r.name)});
+    }
+    return t;
+  }();
+  return table;
+}
+
 bool set_skill_option(SkillOptions& o, const std::string& name, const std::string& value, const std::string& shown,
                       std::string& error) {
-  if (name == "paper") {
-    o = paper_options();
-    return true;
-  }
-  bool* flag = name == "measured-contact" ? &o.measured_contact
-               : name == "contact-clock"  ? &o.contact_clock
-               : name == "hold-contact-axes" ? &o.hold_contact_axes
-               : name == "follow-released-axes" ? &o.follow_released_axes
-               : name == "mask-pushed-axes"  ? &o.mask_pushed_axes
-               : name == "damp-relative-to-regression" ? &o.damp_relative_to_regression
-                                             : nullptr;
-  if (flag != nullptr) return choose(value, shown, "on", true, "off", false, *flag, error);
-  double* number = name == "touch-evidence"         ? &o.touch_evidence
-                   : name == "evidence-weight"      ? &o.evidence_weight
-                   : name == "touch-wait-fraction"  ? &o.touch_wait_fraction
-                   : name == "contact-damping-mass" ? &o.contact_damping_mass
-                   : name == "settle-rate"          ? &o.settle_rate
-                   : name == "settle-speed"         ? &o.settle_speed
-                                                    : nullptr;
-  if (number != nullptr) {
-    if (!parse_number(value, shown, *number, error)) return false;
-    const bool ok = name == "touch-evidence"        ? *number >= 0 && *number < 0.5
-                    : name == "evidence-weight"     ? *number > 0 && *number <= 1
-                    : name == "touch-wait-fraction" ? *number >= 0 && *number <= 1
-                    : name == "settle-speed"        ? *number > 0 && *number <= 360
-                                                    : *number >= 0 && *number <= 100;
-    if (!ok) {
-      error = shown + ": " + value + " is out of range (touch-evidence 0..0.5, evidence-weight (0, 1], "
-                                     "touch-wait-fraction 0..1, contact-damping-mass 0..100 kg, settle-rate "
-                                     "0..100 1/s, settle-speed (0, 360] deg/s)";
-      return false;
-    }
-    return true;
-  }
-  if (name == "belief") {
-    return choose(value, shown, "ends", BeliefKind::segment_end, "occupancy", BeliefKind::occupancy, o.belief, error);
-  }
-  if (name == "conditioning") {
-    return choose(value, shown, "separate", Conditioning::separate, "joint", Conditioning::joint, o.conditioning,
-                  error);
-  }
-  if (name == "initial-segment") {
-    return choose(value, shown, "standard", InitialSegment::standard, "printed", InitialSegment::printed,
-                  o.initial_segment, error);
-  }
-  if (name == "stiffness-law") {
-    if (value == "constant") {
-      o.stiffness_law = StiffnessLaw::constant;
-      return true;
-    }
-    if (choose(value, shown, "compliant", StiffnessLaw::compliant_in_contact, "printed", StiffnessLaw::printed,
-               o.stiffness_law, error)) {
-      return true;
-    }
-    error += " or constant";
+  const SkillRow* r = find(name);
+  if (r == nullptr) {
+    error = "unknown skill option " + shown;
     return false;
   }
-  if (name == "integrate") {
-    return choose(value, shown, "measured", PositionIntegration::measured, "commanded", PositionIntegration::commanded,
-                  o.position_integration, error);
-  }
-  if (name == "regression-orientation") {
-    return choose(value, shown, "measured", RegressionOrientation::measured, "commanded",
-                  RegressionOrientation::commanded, o.regression_orientation, error);
-  }
-  if (name == "conditioning-radius") {
-    if (!parse_number(value, shown, o.conditioning_radius, error)) return false;
-    if (!(o.conditioning_radius >= 0)) {
-      error = shown + " must not be negative";
+  switch (r->kind) {
+    case Kind::preset:
+      o = paper_options();
+      return true;
+    case Kind::number: {
+      double x = 0;
+      if (!parse_number(value, shown, x, error)) return false;
+      if (!in_range(*r, x)) {
+        error = shown + ": " + value + " is out of range " + range_text(*r);
+        return false;
+      }
+      o.*(r->number) = x;
+      return true;
+    }
+    case Kind::flag:
+    case Kind::choice: {
+      const std::vector<const char*> words = r->kind == Kind::flag ? std::vector<const char*>{"on", "off"} : r->words;
+      for (std::size_t k = 0; k < words.size(); ++k) {
+        if (value != words[k]) continue;
+        if (r->kind == Kind::flag) o.*(r->flag) = k == 0;
+        else r->set(o, static_cast<int>(k));
+        return true;
+      }
+      error = shown + " takes " + words[0];
+      for (std::size_t k = 1; k < words.size(); ++k) error += std::string(" or ") + words[k];
       return false;
     }
-    return true;
   }
-  error = "unknown skill option " + shown;
   return false;
+}
+
+std::string skill_option_text(const SkillOptions& o, const std::string& name) {
+  const SkillRow* r = find(name);
+  if (r == nullptr) return "";
+  switch (r->kind) {
+    case Kind::preset: return "";
+    case Kind::flag: return o.*(r->flag) ? "on" : "off";
+    case Kind::number: return number_text(o.*(r->number));
+    case Kind::choice: return r->words[static_cast<std::size_t>(r->get(o))];
+  }
+  return "";
+}
+
+std::string options_usage(const std::vector<OptionInfo>& table) {
+  std::string s;
+  for (const OptionInfo& r : table) {
+    s += std::string("  --") + r.name + (r.range.empty() ? "" : " " + r.range);
+    s += r.fallback.empty() ? "\n" : "  (default " + r.fallback + ")\n";
+    s += std::string("      ") + r.help + "\n";
+  }
+  return s;
+}
+
+std::string options_markdown(const std::vector<OptionInfo>& table) {
+  std::string s = "| option | values | default | meaning |\n| --- | --- | --- | --- |\n";
+  for (const OptionInfo& r : table) {
+    std::string values = r.range.empty() ? "(a flag)" : "";
+    for (char c : r.range) values += c == '|' ? std::string("\\|") : std::string(1, c);  // not a cell's end
+    std::string help;
+    for (const char* c = r.help; *c; ++c) help += *c == '|' ? std::string("\\|") : std::string(1, *c);
+    s += std::string("| `--") + r.name + "` | " + values + " | " +
+         (r.fallback.empty() ? "" : "`" + r.fallback + "`") + " | " + help + " |\n";
+  }
+  return s;
+}
+
+std::string option_summary(const OptionInfo& r) {
+  std::string s = r.help;
+  if (!r.range.empty() || !r.fallback.empty()) {
+    s += " (" + r.range + (r.range.empty() || r.fallback.empty() ? "" : "; ") +
+         (r.fallback.empty() ? "" : "default " + r.fallback) + ")";
+  }
+  return s;
+}
+
+std::string number_text(double x) {
+  char buffer[32];
+  // At least the integer digits (10, not 1e+01), up to 1e17.
+  const int whole = std::isfinite(x) && std::abs(x) >= 1 && std::abs(x) < 1e17
+                        ? static_cast<int>(std::floor(std::log10(std::abs(x)))) + 1
+                        : 1;
+  for (int digits = whole; digits <= 17; ++digits) {
+    std::snprintf(buffer, sizeof buffer, "%.*g", digits, x);
+    if (std::strtod(buffer, nullptr) == x) break;
+  }
+  return buffer;
 }
 
 bool parse_number(const std::string& text, const std::string& shown, double& out, std::string& error) {

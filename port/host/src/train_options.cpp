@@ -8,27 +8,61 @@
 
 namespace incontact::host {
 
+namespace {
+
+// "0", "2000 200" or six values: the shortest of the forms six_values reads.
+std::string six_text(const Vec<double, 6>& v) {
+  const bool linear = v(0) == v(1) && v(1) == v(2), angular = v(3) == v(4) && v(4) == v(5);
+  if (linear && angular && v(0) == v(3)) return number_text(v(0));
+  if (linear && angular) return number_text(v(0)) + " " + number_text(v(3));
+  std::string s;
+  for (int k = 0; k < 6; ++k) s += (k ? " " : "") + number_text(v(k));
+  return s;
+}
+
+std::string floors_text(const learn::CovarianceFloor& f) {
+  if (!f.any()) return "none";
+  std::string s;
+  for (double x : {f.position, f.velocity, f.orientation, f.orientation_rate, f.force, f.torque}) {
+    s += (s.empty() ? "" : ",") + number_text(x);
+  }
+  return s;
+}
+
+}  // namespace
+
 const std::vector<OptionInfo>& train_options() {
+  const TrainRequest d{};
+  const learn::TrainOptions& o = d.options;
+  const std::string max = std::to_string(kTrainMaxStates);
   static const std::vector<OptionInfo> table = {
-      {"states", true, false, "N|auto: number of HSMM states, 1..20, or the lowest BIC over states-min..states-max"},
-      {"states-min", true, false, "lowest state count tried by auto (default 2)"},
-      {"states-max", true, false, "highest state count tried by auto (default 10)"},
-      {"durations", true, false, "em|counted: explicit-duration EM (default) or HMM EM + counted durations"},
-      {"wrench", false, false, "6-axis wrench demonstrations (columns tx,ty,tz)"},
-      {"kmin", true, true, "stiffness lower bound: 1 value, 2 (N/m Nm/rad) or 6 (default 0)"},
-      {"kmax", true, true, "stiffness upper bound (default 2000 200)"},
-      {"damping", true, true, "normalised damping ratios (default 0.7)"},
-      {"max-iterations", true, false, "EM iteration cap (default 200)"},
-      {"tolerance", true, false, "stop when the relative objective change is below R (default 1e-6)"},
-      {"gamma", true, false, "t_max = G * ceil(T_max / N), eq. 3 (default 2)"},
-      {"fully-connected", false, false, "start from uniform pi and A instead of left-to-right"},
-      {"covariance-prior", true, false, "weight of the covariance prior, in samples (default 1)"},
-      {"covariance-prior-relative", true, false, "its scale, a fraction of each dimension's variance (default 1e-3)"},
+      {"states", true, false, "number of HSMM states, or auto: the lowest BIC over states-min..states-max",
+       "N in 1.." + max + "|auto", ""},
+      {"states-min", true, false, "lowest state count auto tries", "N in 1.." + max, std::to_string(d.states_min)},
+      {"states-max", true, false, "highest state count auto tries", "N in 1.." + max, std::to_string(d.states_max)},
+      {"durations", true, false, "explicit-duration EM, or pbdlib's HMM EM + counted durations", "em|counted",
+       o.durations == learn::DurationMode::em ? "em" : "counted"},
+      {"wrench", false, false, "6-axis wrench demonstrations (columns tx,ty,tz)", "", ""},
+      {"kmin", true, true, "stiffness lower bound: 1 value, 2 (N/m Nm/rad) or 6", "K... >= 0",
+       six_text(d.ranges.stiffness_min)},
+      {"kmax", true, true, "stiffness upper bound: 1 value, 2 (N/m Nm/rad) or 6", "K... >= kmin",
+       six_text(d.ranges.stiffness_max)},
+      {"damping", true, true, "normalised damping ratios: 1 value, 2 or 6", "D... >= 0", six_text(d.ranges.damping)},
+      {"max-iterations", true, false, "EM iteration cap", "I >= 1", std::to_string(o.max_iterations)},
+      {"tolerance", true, false, "stop when the relative objective change is below R", "R >= 0",
+       number_text(o.tolerance)},
+      {"gamma", true, false, "t_max = G * ceil(T_max / N), eq. 3", "G in (0, 2]", number_text(o.gamma)},
+      {"fully-connected", false, false, "start from uniform pi and A instead of left-to-right", "", ""},
+      {"covariance-prior", true, false, "weight of the covariance prior, in samples", "NU > 0",
+       number_text(o.covariance_prior_weight)},
+      {"covariance-prior-relative", true, false, "its scale, a fraction of each dimension's variance", "R >= 0",
+       number_text(o.covariance_prior_relative)},
       {"floors", true, false,
-       "P,V,Q,R,F[,T]: covariance floors (standard deviations; m, m/s, 1, 1/s, N, Nm; default "
-       "0.003,0.01,0.005,0.02,0.5,0.02; none: off)"},
-      {"duration-spread", true, false, "C: duration standard deviation <= C x its mean (default 0.2)"},
-      {"quiet", false, false, "no per-iteration progress"},
+       "covariance floors (standard deviations; m, m/s, 1, 1/s, N, Nm; none: off; docs/training.md, \"Floors\")",
+       "P,V,Q,R,F[,T] >= 0|none", floors_text(o.floor)},
+      {"duration-spread", true, false, "duration standard deviation <= C x its mean (1e300: off)", "C > 0",
+       number_text(o.duration_limits.relative_sd_max)},
+      {"quiet", false, false, "no per-iteration progress", "", ""},
   };
   return table;
 }

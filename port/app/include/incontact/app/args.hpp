@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "incontact/host/options.hpp"
 #include "incontact/skill_controller.hpp"
 
 namespace incontact::app {
@@ -12,9 +13,21 @@ namespace incontact::app {
 struct Command {
   const char* name;
   const char* summary;
-  const char* usage;  // the full --help text, options one per line
+  const char* usage;  // the full --help text, options one per line; with `help`, its synopsis
   int (*run)(int argc, char** argv);  // argv[0] is the subcommand name
+  // The rest of the --help text, made from option tables (help_text); null: usage says it all.
+  std::string (*help)() = nullptr;
 };
+
+// One option table's part of a --help text: TITLE, then each row (host::options_usage).
+struct HelpSection {
+  const char* title;
+  const std::vector<host::OptionInfo>* table;
+};
+std::string help_text(const std::vector<HelpSection>& sections);
+inline constexpr const char* kSkillOptionsTitle = "skill options (docs/method.md, \"Skill options\"):";
+// The whole --help text of a command: usage, then help() when given.
+std::string usage_of(const Command& cmd);
 
 inline constexpr int kExitUsage = 2;
 
@@ -37,6 +50,12 @@ class Args {
   // Numeric getters: on a malformed number print a usage error and return false.
   bool get_double(const Command& cmd, const std::string& name, double fallback, double& out) const;
   bool get_int(const Command& cmd, const std::string& name, long fallback, long& out) const;
+  // The same, the fallback the row of `table` named `name` (its default, the one --help shows).
+  bool get_double(const Command& cmd, const std::vector<host::OptionInfo>& table, const std::string& name,
+                  double& out) const;
+  bool get_int(const Command& cmd, const std::vector<host::OptionInfo>& table, const std::string& name,
+               long& out) const;
+  std::string get(const std::vector<host::OptionInfo>& table, const std::string& name) const;
   bool require(const Command& cmd, const std::string& name) const;
 
  private:
@@ -46,6 +65,8 @@ class Args {
 
 int usage_error(const Command& cmd, const std::string& message);
 
+// The rows of an option table as parser specs, appended to `specs`.
+void add_option_specs(std::vector<OptionSpec>& specs, const std::vector<host::OptionInfo>& table);
 // The skill options (incontact/host/options.hpp) on a command line: their specs appended to
 // `specs`, their values read into `options` (false after a usage error on a bad value).
 void add_skill_option_specs(std::vector<OptionSpec>& specs);
