@@ -262,8 +262,9 @@ TEST(ForwardFilter, RefusesAStepWhenNoMassIsLeftAndKeepsItsState) {
 
 // The contact clock (an extension, docs/method.md): a state held at rate 0 keeps its whole
 // occupancy for longer than t_max, as the arm resting on the cap keeps the press state; at
-// rate 1 update() is the plain filter, bit for bit; at rate 1/2 the state lasts about twice
-// as long.
+// rate 1 update() is the plain filter, bit for bit; at rate 1/2 a segment of d steps stays
+// 2 d - 1 steps on average (its first step whole, each later one advancing with probability
+// 1/2), so the expected stay, the sum over t of the occupancy, is 2 E[d] - 1 against E[d].
 TEST(ForwardFilter, TheBeliefWaitsWhileTheStateIsHeld) {
   auto c = make_case<D5>(5, 15, 20);
   c.prepared.initial.setZero();
@@ -289,10 +290,15 @@ TEST(ForwardFilter, TheBeliefWaitsWhileTheStateIsHeld) {
   EXPECT_GT(held, 0.5);
   EXPECT_NEAR(occupancy_of_0_after(0.0, beyond, true), held, 1e-12);
   for (int t : {3, 9, 14}) EXPECT_EQ(occupancy_of_0_after(1.0, t, true), occupancy_of_0_after(1.0, t, false));
-  const double half = occupancy_of_0_after(0.5, c.prepared.t_max, true);
-  EXPECT_GT(half, occupancy_of_0_after(1.0, c.prepared.t_max, true));
-  EXPECT_GT(half, 0.01);
-  EXPECT_LT(half, 1.0);
+  double mean_duration = 0;  // E[d] of state 0's duration pmf, d = 1..t_max
+  for (int k = 0; k < c.prepared.t_max; ++k) mean_duration += (k + 1) * c.prepared.duration_pmf(k, 0);
+  auto expected_stay = [&](double rate) {
+    double stay = 0;  // sum over t of P(state 0 at t); a stay outlasting 20 t_max at rate 1/2 is < 1e-30
+    for (int t = 1; t <= 20 * c.prepared.t_max; ++t) stay += occupancy_of_0_after(rate, t, true);
+    return stay;
+  };
+  EXPECT_NEAR(expected_stay(1.0), mean_duration, 1e-9);
+  EXPECT_NEAR(expected_stay(0.5), 2 * mean_duration - 1, 1e-9);
 }
 
 // touch_wait_fraction: with fraction f < 1 only a segment with less than f E left (E the state's
