@@ -39,7 +39,7 @@ std::string joined(const std::vector<std::string>& words) {
 }
 
 // The options passed through to teach and to experiment.
-const char* const kTeachOptions[] = {"count", "noise", "variability", "push-force"};
+const char* const kTeachOptions[] = {"count", "noise", "variability", "push-force", "retries"};
 const char* const kExperimentOptions[] = {"variants",         "conditioning-radius",       "covariance-prior",
                                           "covariance-prior-relative", "floors", "duration-spread", "period-ms"};
 
@@ -94,11 +94,11 @@ std::string run_outcome(const std::string& run) {
 
 int collect(const std::string& scene, const std::string& out, const std::string& command, const std::string& plots) {
   std::vector<ex::CampaignRow> rows;
-  std::vector<long> unfinished;
+  ex::CampaignGaps gaps;
   std::string error;
-  if (!ex::collect_campaign(out, rows, unfinished, error) ||
+  if (!ex::collect_campaign(out, rows, gaps, error) ||
       !ex::write_campaign_csv(out + "/campaign.csv", rows, error) ||
-      !ex::write_campaign_report(out + "/CAMPAIGN.md", scene, command, rows, unfinished, error)) {
+      !ex::write_campaign_report(out + "/CAMPAIGN.md", scene, command, rows, gaps, error)) {
     std::fprintf(stderr, "incontact campaign: %s\n", error.c_str());
     return 1;
   }
@@ -108,7 +108,7 @@ int collect(const std::string& scene, const std::string& out, const std::string&
   }
   bool met = true;
   std::printf("[campaign] %s: %s/CAMPAIGN.md\n", scene.c_str(), out.c_str());
-  for (const ex::TargetCheck& t : ex::campaign_targets(scene, rows, unfinished)) {
+  for (const ex::TargetCheck& t : ex::campaign_targets(scene, rows, gaps)) {
     std::printf("  %-4s %s: %s\n", t.met ? "met" : "NOT", t.what.c_str(), t.measured.c_str());
     met = met && t.met;
   }
@@ -225,7 +225,8 @@ extern const incontact::app::Command incontact_cmd_campaign = {
     "                    a Slurm array); then --collect DIR\n"
     "  --collect DIR     aggregate the finished runs under DIR: campaign.csv, CAMPAIGN.md, plots\n"
     "  --plots PATH      plotting script (default toolchain/report/campaign_plots.py); --no-plots\n"
-    "  teach options:      --count D (default 4 button, 10 handle), --noise, --variability, --push-force\n"
+    "  teach options:      --count D (default 4 button, 10 handle), --noise, --variability, --push-force,\n"
+    "                      --retries\n"
     "  experiment options: --variants, --conditioning-radius, --covariance-prior,\n"
     "                      --covariance-prior-relative, --floors, --duration-spread, --fri, --period-ms\n"
     INCONTACT_SCENE_OPTIONS_HELP

@@ -22,21 +22,24 @@ int run(int argc, char** argv) {
   Args args;
   std::vector<incontact::app::OptionSpec> specs = {{"scene", true},   {"count", true},       {"seed", true},
                                                    {"out", true},     {"wrench", false},     {"z-offset", true},
-                                                   {"noise", true},   {"variability", true}, {"push-force", true}};
+                                                   {"noise", true},   {"variability", true}, {"push-force", true},
+                                                   {"retries", true}};
   incontact::sim_cli::add_scene_option_specs(specs);
   if (!args.parse(self(), argc, argv, specs)) return incontact::app::kExitUsage;
   if (args.help()) return 0;
   if (!args.require(self(), "scene") || !args.require(self(), "out")) return incontact::app::kExitUsage;
   sim::SceneKind kind;
   if (!sim::parse_scene_kind(args.get("scene"), kind)) return usage_error(self(), "--scene must be button or handle");
-  long count = 0, seed = 0;
+  long count = 0, seed = 0, retries = 0;
   double z_offset = 0, noise = 0;
   if (!args.get_int(self(), "count", 4, count) || !args.get_int(self(), "seed", 1, seed) ||
+      !args.get_int(self(), "retries", 0, retries) ||
       !args.get_double(self(), "z-offset", 0.0, z_offset) ||
       !args.get_double(self(), "noise", sim::TeachOptions::default_sensor().force_noise, noise))
     return incontact::app::kExitUsage;
   if (count < 1 || count > 99) return usage_error(self(), "--count must be 1..99");
   if (seed < 0) return usage_error(self(), "--seed must be >= 0");
+  if (retries < 0 || retries > 9) return usage_error(self(), "--retries must be 0..9");
   if (std::abs(z_offset) > 0.03) return usage_error(self(), "--z-offset must be within +-0.03 m");
   if (noise < 0 || noise > 5) return usage_error(self(), "--noise must be 0..5 N");
   if (kind == sim::SceneKind::handle && z_offset != 0) return usage_error(self(), "--z-offset is for the button scene");
@@ -62,11 +65,23 @@ int run(int argc, char** argv) {
     std::fprintf(stderr, "incontact teach: cannot create %s: %s\n", out.c_str(), ec.message().c_str());
     return 1;
   }
-  int failures = 0;
+  int failures = 0, retried = 0;
   for (long i = 0; i < count; ++i) {
-    sim::Demonstration demo = sim::demonstrate(scene, static_cast<std::uint64_t>(seed), static_cast<int>(i), options);
     char name[32];
     std::snprintf(name, sizeof name, "demo_%02ld.csv", i + 1);
+    // Attempt a of demonstration i draws variation i + a * count: one no other attempt draws.
+    sim::Demonstration demo;
+    long variation = i;
+    for (long attempt = 0; attempt <= retries; ++attempt) {
+      variation = i + attempt * count;
+      demo = sim::demonstrate(scene, static_cast<std::uint64_t>(seed), static_cast<int>(variation), options);
+      if (demo.error.empty() && demo.success) break;
+      if (attempt < retries) {
+        std::printf("%s: variation %ld failed (%s); retrying with variation %ld\n", name, variation,
+                    demo.error.empty() ? demo.summary.c_str() : demo.error.c_str(), i + (attempt + 1) * count);
+      }
+    }
+    if (variation != i) ++retried;
     if (!demo.error.empty()) {
       std::fprintf(stderr, "incontact teach: %s: %s\n", name, demo.error.c_str());
       ++failures;
@@ -76,9 +91,14 @@ int run(int argc, char** argv) {
       std::fprintf(stderr, "incontact teach: %s\n", error.c_str());
       return 1;
     }
-    std::printf("%s: %s\n", name, demo.summary.c_str());
+    if (variation != i) {
+      std::printf("%s (variation %ld): %s\n", name, variation, demo.summary.c_str());
+    } else {
+      std::printf("%s: %s\n", name, demo.summary.c_str());
+    }
     if (!demo.success) ++failures;
   }
+  if (retried) std::printf("%d of %ld demonstrations retried with a new variation\n", retried, count);
   if (failures) std::fprintf(stderr, "incontact teach: %d of %ld demonstrations failed\n", failures, count);
   return failures ? 1 : 0;
 }
@@ -98,6 +118,8 @@ extern const incontact::app::Command incontact_cmd_teach = {
     "  --variability V scales every variation of the demonstrator's model (default 1: a person's;\n"
     "                  docs/simulator.md, \"The demonstrator's variability\")\n"
     "  --push-force N  the button press the person builds up and holds (default 22.5 N, +-20 %)\n"
+    "  --retries R     redo a failed demonstration up to R times, each with a new variation\n"
+    "                  (default 0; reported: the count retried is printed)\n"
     INCONTACT_SCENE_OPTIONS_HELP
     "Prints per demonstration whether the task succeeded; exit code 1 if any failed.\n",
     run};

@@ -84,6 +84,14 @@ if [ "$sim" = ON ]; then  # the robot takes the scene options of teach and exper
   expect "robot bad lever stop" 2 "the lever's stop must be 3..80 deg" "$cli" robot --scene handle --lever-stop 90
   expect "robot bad sensor seed" 2 "--sensor-seed must be >= 0" "$cli" robot --sensor-seed -3
 fi
+if [ "$sim" = ON ]; then  # seed 3 at variability 3: demonstration 2 does not click; a retry draws variation 5
+  expect "teach failed demonstration" 1 "1 of 4 demonstrations failed" \
+    "$cli" teach --scene button --seed 3 --variability 3 --out "$work/teach"
+  expect "teach retried demonstration" 0 "^1 of 4 demonstrations retried with a new variation$" \
+    "$cli" teach --scene button --seed 3 --variability 3 --retries 1 --out "$work/teach-retried"
+  expect "teach retry named" 0 "^demo_02.csv \(variation 5\): clicked" \
+    "$cli" teach --scene button --seed 3 --variability 3 --retries 1 --out "$work/teach-retried"
+fi
 [ "$sim" = ON ] && expect "experiment prior with a model" 2 "--covariance-prior is a training option: not with --model" \
   "$cli" experiment button --model "$src/fixtures/models/button.model" --covariance-prior 300 --out "$work/x"
 echo "$failures failures"

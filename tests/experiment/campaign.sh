@@ -16,7 +16,15 @@ for seed in 12 13 14; do
   got=$(awk -F, -v s="$seed" '$1 == s && $3 == "default" { printf "%s:%s ", $2, $7 }' "$work/direct/campaign.csv")
   [ "$got" = "1:0 2:0 3:1 4a:1 4b:1 " ] || { echo "FAIL: seed $seed, default: $got"; exit 1; }
 done
-grep -q "| condition 3 presses in >= 19/20 | 3/3" "$work/direct/CAMPAIGN.md" || { echo "FAIL: CAMPAIGN.md"; exit 1; }
+grep -q "| condition 3 presses in >= 3/3 (95 %) | 3/3" "$work/direct/CAMPAIGN.md" || { echo "FAIL: CAMPAIGN.md"; exit 1; }
+# A seed whose teaching failed is its own category, not an unfinished run.
+mkdir -p "$work/direct/s15" && echo "incontact teach: 1 of 4 demonstrations failed" > "$work/direct/s15/teach.log"
+mkdir -p "$work/direct/s16"
+"$cli" campaign button --collect "$work/direct" --no-plots > "$work/gaps.log" 2>&1 || true
+grep -q "^Seeds whose demonstrations failed .*: s15$" "$work/direct/CAMPAIGN.md" &&
+  grep -q "^Unfinished runs .*: s16$" "$work/direct/CAMPAIGN.md" &&
+  grep -qE "NOT +every demonstration set taught: 1 failed" "$work/gaps.log" || {
+  cat "$work/gaps.log"; echo "FAIL: the failed teaching of s15 is not its own category"; exit 1; }
 
 command -v parallel >/dev/null || { echo "GNU parallel (Debian package parallel) is not installed"; exit 1; }
 "$cli" campaign button --seeds 12..13 --out "$work/parallel" --emit-jobs "$work/jobs.txt" > /dev/null

@@ -167,6 +167,16 @@ std::vector<double> column(const std::vector<CampaignRow>& rows, const std::stri
   return v;
 }
 
+// teach exits 1 with "N of M demonstrations failed" (cmd_teach.cpp) and the experiment never ran.
+bool teaching_failed(const std::string& run) {
+  std::ifstream f(run + "/teach.log");
+  std::string line;
+  while (std::getline(f, line)) {
+    if (line.find("demonstrations failed") != std::string::npos) return true;
+  }
+  return false;
+}
+
 std::string count_text(Count c) {
   const Interval w = wilson_interval(c.k, c.n);
   return host::format("%d/%d [%.2f, %.2f]", c.k, c.n, w.low, w.high);
@@ -176,10 +186,10 @@ std::string count_text(Count c) {
 
 std::string campaign_run_dir(const std::string& dir, long seed) { return dir + "/s" + std::to_string(seed); }
 
-bool collect_campaign(const std::string& dir, std::vector<CampaignRow>& rows, std::vector<long>& unfinished,
+bool collect_campaign(const std::string& dir, std::vector<CampaignRow>& rows, CampaignGaps& gaps,
                       std::string& error) {
   rows.clear();
-  unfinished.clear();
+  gaps = CampaignGaps{};
   std::set<long> seeds;
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
@@ -196,7 +206,7 @@ bool collect_campaign(const std::string& dir, std::vector<CampaignRow>& rows, st
   for (long seed : seeds) {
     const std::string run = campaign_run_dir(dir, seed);
     if (!fs::exists(run + "/exp/table.csv")) {
-      unfinished.push_back(seed);
+      (teaching_failed(run) ? gaps.demos_failed : gaps.unfinished).push_back(seed);
       continue;
     }
     double peak = 0;
@@ -231,27 +241,34 @@ bool write_campaign_csv(const std::string& path, const std::vector<CampaignRow>&
 }
 
 std::vector<TargetCheck> campaign_targets(const std::string& scene, const std::vector<CampaignRow>& rows,
-                                          const std::vector<long>& unfinished) {
+                                          const CampaignGaps& gaps) {
   const std::string v = "default";
   std::vector<TargetCheck> t;
-  t.push_back({"every run finished", host::format("%zu unfinished", unfinished.size()), unfinished.empty()});
+  t.push_back({"every run finished", host::format("%zu unfinished", gaps.unfinished.size()), gaps.unfinished.empty()});
+  t.push_back({"every demonstration set taught", host::format("%zu failed", gaps.demos_failed.size()),
+               gaps.demos_failed.empty()});
+  // "in >= 19/20 (95 %)": the count the fraction asks of the n seeds measured.
   auto at_least = [&](const std::string& what, Count c, double fraction) {
-    t.push_back({what, count_text(c), c.n > 0 && c.k >= std::ceil(fraction * c.n - 1e-9)});
+    const int need = static_cast<int>(std::ceil(fraction * c.n - 1e-9));
+    t.push_back({host::format("%s in >= %d/%d (%g %%)", what.c_str(), need, c.n, 100 * fraction), count_text(c),
+                 c.n > 0 && c.k >= need});
   };
   auto at_most = [&](const std::string& what, Count c, double fraction) {
-    t.push_back({what, count_text(c), c.n > 0 && c.k <= std::floor(fraction * c.n + 1e-9)});
+    const int most = static_cast<int>(std::floor(fraction * c.n + 1e-9));
+    t.push_back({host::format("%s in <= %d/%d (%g %%)", what.c_str(), most, c.n, 100 * fraction), count_text(c),
+                 c.n > 0 && c.k <= most});
   };
   if (scene == "button") {
-    at_least("condition 3 presses in >= 19/20", successes(rows, v, "3"), 0.95);
-    at_least("condition 4a presses in >= 18/20", successes(rows, v, "4a"), 0.9);
-    at_least("condition 4b presses in >= 18/20", successes(rows, v, "4b"), 0.9);
-    at_most("condition 1 presses in <= 2/20", successes(rows, v, "1"), 0.1);
-    at_most("condition 2 presses in <= 2/20", successes(rows, v, "2"), 0.1);
-    at_least("force RMSE 3 < 2 < 1 in >= 18/20", force_order(rows, v), 0.9);
+    at_least("condition 3 presses", successes(rows, v, "3"), 0.95);
+    at_least("condition 4a presses", successes(rows, v, "4a"), 0.9);
+    at_least("condition 4b presses", successes(rows, v, "4b"), 0.9);
+    at_most("condition 1 presses", successes(rows, v, "1"), 0.1);
+    at_most("condition 2 presses", successes(rows, v, "2"), 0.1);
+    at_least("force RMSE 3 < 2 < 1", force_order(rows, v), 0.9);
     const double pos = median(column(rows, v, "3", &CampaignRow::position));
     t.push_back({"condition 3 position RMSE (median) <= 0.02 m", host::format("%.4f m", pos), pos <= 0.02});
   } else {
-    at_least("the lever reaches its stop in >= 18/20", successes(rows, v, "handle"), 0.9);
+    at_least("the lever reaches its stop and is let back", successes(rows, v, "handle"), 0.9);
     const double pos = median(column(rows, v, "handle", &CampaignRow::position));
     const double ori = median(column(rows, v, "handle", &CampaignRow::orientation));
     const double force = median(column(rows, v, "handle", &CampaignRow::force));
@@ -270,7 +287,7 @@ std::vector<TargetCheck> campaign_targets(const std::string& scene, const std::v
 }
 
 bool write_campaign_report(const std::string& path, const std::string& scene, const std::string& command,
-                           const std::vector<CampaignRow>& rows, const std::vector<long>& unfinished,
+                           const std::vector<CampaignRow>& rows, const CampaignGaps& gaps,
                            std::string& error) {
   std::ofstream f(path);
   if (!f) {
@@ -285,13 +302,19 @@ bool write_campaign_report(const std::string& path, const std::string& scene, co
   f << "Made by `" << command << "`. Each seed teaches its own demonstration set, trains with the "
        "learner's defaults and runs every condition and variant (campaign.csv: one row each). "
        "Counts are seeds, with 95 % Wilson intervals.\n\n";
-  if (!unfinished.empty()) {
+  if (!gaps.demos_failed.empty()) {
+    f << "Seeds whose demonstrations failed (teach.log; no model trained, counted in no rate below; "
+         "`teach --retries` redoes a failed demonstration with a new variation):";
+    for (long s : gaps.demos_failed) f << " s" << s;
+    f << "\n\n";
+  }
+  if (!gaps.unfinished.empty()) {
     f << "Unfinished runs (no table.csv; see their logs):";
-    for (long s : unfinished) f << " s" << s;
+    for (long s : gaps.unfinished) f << " s" << s;
     f << "\n\n";
   }
   f << "## Targets (variant `default`)\n\n| target | measured | met |\n|---|---|---|\n";
-  for (const TargetCheck& t : campaign_targets(scene, rows, unfinished))
+  for (const TargetCheck& t : campaign_targets(scene, rows, gaps))
     f << "| " << t.what << " | " << t.measured << " | " << (t.met ? "yes" : "**NO**") << " |\n";
   f << "\n## " << (button ? "Pressed" : "Reached the stop") << "\n\n| variant |";
   for (const std::string& c : conditions) f << " " << c << " |";

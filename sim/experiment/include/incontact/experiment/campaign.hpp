@@ -24,9 +24,16 @@ struct CampaignRow {
 // A run directory of a campaign: DIR/s<seed>/ with demos/ and exp/table.csv.
 std::string campaign_run_dir(const std::string& dir, long seed);
 
-// Every finished run under dir (s<seed>/exp/table.csv), by seed; `unfinished` lists the
-// s<seed>/ directories without a table. False with a message on a malformed file.
-bool collect_campaign(const std::string& dir, std::vector<CampaignRow>& rows, std::vector<long>& unfinished,
+// The seeds of a campaign that have no table: those whose teaching failed (a demonstration
+// did not succeed, teach.log says so; no model was trained) and the other unfinished runs.
+struct CampaignGaps {
+  std::vector<long> demos_failed;
+  std::vector<long> unfinished;
+};
+
+// Every finished run under dir (s<seed>/exp/table.csv), by seed; `gaps` lists the s<seed>/
+// directories without a table. False with a message on a malformed file.
+bool collect_campaign(const std::string& dir, std::vector<CampaignRow>& rows, CampaignGaps& gaps,
                       std::string& error);
 
 struct Interval {
@@ -44,12 +51,12 @@ struct TargetCheck {
 };
 // The targets for the scene ("button" or "handle") on the variant `default`.
 std::vector<TargetCheck> campaign_targets(const std::string& scene, const std::vector<CampaignRow>& rows,
-                                          const std::vector<long>& unfinished);
+                                          const CampaignGaps& gaps);
 
 // CAMPAIGN.md: success counts with intervals per condition and variant, RMSE medians and
 // ranges, the force order, the safety ratios and the targets. `command` is quoted at the top.
 bool write_campaign_report(const std::string& path, const std::string& scene, const std::string& command,
-                           const std::vector<CampaignRow>& rows, const std::vector<long>& unfinished,
+                           const std::vector<CampaignRow>& rows, const CampaignGaps& gaps,
                            std::string& error);
 
 }  // namespace incontact::experiment
