@@ -23,7 +23,7 @@ endif()
 
 # The simulator's areas only with INCONTACT_SIM (their tests need ODE); the other areas skip
 # their simulator tests themselves (e.g. port's KRC and end-to-end tests).
-set(areas support layers core cli learn host python report port target fuzz bench install golden pure)
+set(areas support layers docs core cli learn host python report port target fuzz bench install golden pure)
 if(INCONTACT_SIM)
   list(APPEND areas sim experiment)
 endif()

@@ -245,8 +245,10 @@ int run(int argc, char** argv) {
       }
     }
   }
-  ex::write_report(out + "/REPORT.md", button, states, static_cast<int>(files.size()), ticks, period, results, plots,
-               static_cast<int>(fri_period_ms), training);
+  sim::SceneConfig reported = button ? sim::SceneConfig::button_scene(0) : sim::SceneConfig::handle_scene();
+  if (!scene_options.apply(reported, error)) return usage_error(self(), error);
+  ex::write_report(out + "/REPORT.md", reported, states, static_cast<int>(files.size()), ticks, period, results,
+                   plots, static_cast<int>(fri_period_ms), training);
   std::printf("\n%-7s %-9s %12s %12s %10s  %s\n", "cond", "variant", "position m", "orient deg", "force N",
               button ? "pressed (paper)" : "stop (paper)");
   for (const ex::Result& r : results) {

@@ -175,8 +175,10 @@ void write_table_csv(const std::string& path, const std::vector<Result>& results
   }
 }
 
-void write_report(const std::string& path, bool button, int states, int demos, int ticks, double period,
-                  const std::vector<Result>& results, bool plots, int fri_period_ms, const std::string& training) {
+void write_report(const std::string& path, const sim::SceneConfig& scene, int states, int demos, int ticks,
+                  double period, const std::vector<Result>& results, bool plots, int fri_period_ms,
+                  const std::string& training) {
+  const bool button = scene.kind == sim::SceneKind::button;
   std::ofstream f(path);
   char line[1024];
   f << "# " << (button ? "Button" : "Handle") << " experiment (simulation)\n\n";
@@ -188,8 +190,15 @@ void write_report(const std::string& path, bool button, int states, int demos, i
        "time index from the start, no alignment), measured pose (forward kinematics) and F/T force "
        "against the demonstration; Euclidean norm over x y z (m), rotation angle 2 acos|<q, q_d>| (deg), "
        "norm over fx fy fz (N); then averaged over the demonstrations.\n\n";
-  f << "Success: " << (button ? "the button clicked (travel past 2.5 mm) at least once." :
-                                "the lever reached its 40 deg stop at least once.") << "\n\n";
+  if (button) {
+    std::snprintf(line, sizeof line, "Success: the button clicked (its travel past %.0f mm, at %.0f N) at least once.",
+                  scene.button.click_travel * 1e3, scene.button.click_force());
+  } else {
+    std::snprintf(line, sizeof line,
+                  "Success: the lever reached its %.0f deg stop, and it was let back (below %.0f deg) at the end.",
+                  scene.handle.stop_angle * 180 / 3.14159265358979323846, kLetBack * 180 / 3.14159265358979323846);
+  }
+  f << line << "\n\n";
   for (const Variant& v : kVariants) {
     bool ran = false;
     for (const Result& r : results) ran = ran || r.variant == &v;
@@ -253,7 +262,7 @@ void write_report(const std::string& path, bool button, int states, int demos, i
         << ", " << press_cause(r) << "\n";
     }
     f << "\nThe variant default is the library's: its belief sees measured touch and waits for it, and its "
-         "stiffness and feed-forward wait for measured contact (docs/method.md, \"Measured contact\"). The "
+         "stiffness and feed-forward follow the belief, as in the paper (docs/method.md, \"Measured contact\"). The "
          "paper-form variants (paper, commanded, occupancy, joint, bounded) see the pose only: the belief "
          "enters or skips the press states on time, not on touch, so their presses, when there are any, come "
          "from the setpoint or the stiffness, not from the press states' feed-forward (docs/experiments.md, "
@@ -261,7 +270,7 @@ void write_report(const std::string& path, bool button, int states, int demos, i
   } else {
     f << "## The paper's expectation\n\n";
     for (const Result& r : results) {
-      f << "- the lever reaches its stop (variant `" << r.variant->name << "`): " << (r.success ? "holds" : "DOES NOT HOLD")
+      f << "- the lever reaches its stop and is let back (variant `" << r.variant->name << "`): " << (r.success ? "holds" : "DOES NOT HOLD")
         << "\n";
     }
     f << "\n";

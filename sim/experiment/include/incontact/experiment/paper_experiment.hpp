@@ -10,6 +10,7 @@
 #include "incontact/experiment/closed_loop.hpp"
 #include "incontact/experiment/fri_loop.hpp"
 #include "incontact/experiment/metrics.hpp"
+#include "incontact/sim/scene.hpp"
 #include "incontact/skill_controller.hpp"
 
 namespace incontact::experiment {
@@ -74,7 +75,9 @@ void score_run(const std::vector<TraceRow>& rows, bool button, double period, Re
 void write_table_csv(const std::string& path, const std::vector<Result>& results);
 
 // REPORT.md: one table per variant run, the paper's expectations, the FRI path's runs, figures.
-void write_report(const std::string& path, bool button, int states, int demos, int ticks, double period,
-                  const std::vector<Result>& results, bool plots, int fri_period_ms, const std::string& training);
+// scene: the one run (its changes applied; the button at no offset), for the success line.
+void write_report(const std::string& path, const sim::SceneConfig& scene, int states, int demos, int ticks,
+                  double period, const std::vector<Result>& results, bool plots, int fri_period_ms,
+                  const std::string& training);
 
 }  // namespace incontact::experiment
