@@ -11,20 +11,15 @@
 #include <thread>
 #include <vector>
 
-#include "incontact/app/args.hpp"
+#include "incontact/app/command_file.hpp"
 #include "incontact/experiment/campaign.hpp"
 #include "incontact/host/process.hpp"
 #include "scene_options.hpp"
 
 namespace {
 
-using incontact::app::Args;
-using incontact::app::Command;
-using incontact::app::usage_error;
 namespace ex = incontact::experiment;
 namespace fs = std::filesystem;
-
-extern const Command& self();
 
 std::string quoted(const std::string& s) {
   std::string q = "'";

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "incontact/app/args.hpp"
+#include "incontact/app/command_file.hpp"
 #include "incontact/experiment/closed_loop.hpp"
 #include "incontact/experiment/fri_loop.hpp"
 #include "incontact/experiment/metrics.hpp"
@@ -26,14 +26,9 @@ extern const incontact::app::Command incontact_cmd_train;
 
 namespace {
 
-using incontact::app::Args;
-using incontact::app::Command;
-using incontact::app::usage_error;
 namespace sim = incontact::sim;
 namespace ex = incontact::experiment;
 namespace fs = std::filesystem;
-
-extern const Command& self();
 
 std::vector<std::string> demo_files(const std::string& dir) {
   std::vector<std::string> files;

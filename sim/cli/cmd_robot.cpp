@@ -11,7 +11,7 @@
 
 #include <arpa/inet.h>
 
-#include "incontact/app/args.hpp"
+#include "incontact/app/command_file.hpp"
 #include "incontact/host/line_log.hpp"
 #include "incontact/krc/simulated_robot.hpp"
 #include "incontact/sim/demonstrator.hpp"
@@ -20,13 +20,8 @@
 
 namespace {
 
-using incontact::app::Args;
-using incontact::app::Command;
-using incontact::app::usage_error;
 namespace krc = incontact::krc;
 namespace port = incontact::port;
-
-extern const Command& self();
 
 const char* trace_header() {
   return "t,seq,state,power,x,y,z,r00,r01,r02,r10,r11,r12,r20,r21,r22,"

@@ -6,18 +6,13 @@
 #include <string>
 #include <vector>
 
-#include "incontact/app/args.hpp"
+#include "incontact/app/command_file.hpp"
 #include "incontact/host/csv.hpp"
 #include "incontact/sim/playback.hpp"
 
 namespace {
 
-using incontact::app::Args;
-using incontact::app::Command;
-using incontact::app::usage_error;
 namespace sim = incontact::sim;
-
-extern const Command& self();
 
 const char* const kColumns[] = {"t",  "x",  "y",  "z",  "qw", "qx",  "qy",  "qz",  "fx",
                                 "fy", "fz", "tx", "ty", "tz", "kx",  "ky",  "kz",  "krx",

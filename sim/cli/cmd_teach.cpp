@@ -5,18 +5,13 @@
 #include <filesystem>
 #include <string>
 
-#include "incontact/app/args.hpp"
+#include "incontact/app/command_file.hpp"
 #include "incontact/sim/demonstrator.hpp"
 #include "scene_options.hpp"
 
 namespace {
 
-using incontact::app::Args;
-using incontact::app::Command;
-using incontact::app::usage_error;
 namespace sim = incontact::sim;
-
-extern const Command& self();
 
 int run(int argc, char** argv) {
   Args args;

@@ -6,18 +6,13 @@
 
 #include <arpa/inet.h>
 
-#include "incontact/app/args.hpp"
+#include "incontact/app/command_file.hpp"
 #include "incontact/app/controller.hpp"
 
 namespace {
 
-using incontact::app::Args;
-using incontact::app::Command;
-using incontact::app::usage_error;
 using incontact::host::number_text;
 namespace fri = incontact::port::fri;
-
-extern const Command& self();
 
 // The controller's own options, one row each; the defaults those of ControllerOptions{}.
 const std::vector<incontact::host::OptionInfo>& options() {

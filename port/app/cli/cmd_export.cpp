@@ -7,17 +7,12 @@
 #include <cstdio>
 #include <string>
 
-#include "incontact/app/args.hpp"
+#include "incontact/app/command_file.hpp"
 #include "incontact/host/model_export.hpp"
 
 namespace {
 
-using incontact::app::Args;
-using incontact::app::Command;
-using incontact::app::usage_error;
 using incontact::host::ExportResult;
-
-extern const Command& self();
 
 int run(int argc, char** argv) {
   Args args;

@@ -6,16 +6,11 @@
 #include <string>
 #include <vector>
 
-#include "incontact/app/args.hpp"
+#include "incontact/app/command_file.hpp"
 #include "incontact/host/any_skill.hpp"
 #include "incontact/host/csv.hpp"
 
 namespace {
-
-using incontact::app::Args;
-using incontact::app::Command;
-
-extern const Command& self();
 
 struct Request {
   std::string model_path, input_path, out_path;

@@ -6,17 +6,12 @@
 #include <string>
 #include <vector>
 
-#include "incontact/app/args.hpp"
+#include "incontact/app/command_file.hpp"
 #include "incontact/host/train.hpp"
 
 namespace {
 
-using incontact::app::Args;
-using incontact::app::Command;
-using incontact::app::usage_error;
 namespace host = incontact::host;
-
-extern const Command& self();
 
 // The BIC table (--states auto), the chosen model's contact model, then the file.
 int finish(const host::TrainRequest& rq, const host::TrainResult& r, const std::string& out) {

@@ -145,20 +145,17 @@ const host::OptionInfo& row(const std::vector<host::OptionInfo>& table, const st
 
 }  // namespace
 
+// The value given, else the row's default, read as the untabled getters read a value.
 bool Args::get_double(const Command& cmd, const std::vector<host::OptionInfo>& table, const std::string& name,
                       double& out) const {
-  double fallback = 0;
   std::string error;
-  if (!host::parse_number(row(table, name).fallback, name, fallback, error)) std::abort();
-  return get_double(cmd, name, fallback, out);
+  return host::parse_number(get(table, name), "option '--" + name + "'", out, error) || usage_error(cmd, error) == 0;
 }
 
 bool Args::get_int(const Command& cmd, const std::vector<host::OptionInfo>& table, const std::string& name,
                    long& out) const {
-  long fallback = 0;
   std::string error;
-  if (!host::parse_integer(row(table, name).fallback, name, fallback, error)) std::abort();
-  return get_int(cmd, name, fallback, out);
+  return host::parse_integer(get(table, name), "option '--" + name + "'", out, error) || usage_error(cmd, error) == 0;
 }
 
 std::string Args::get(const std::vector<host::OptionInfo>& table, const std::string& name) const {
