@@ -111,8 +111,10 @@ Writes the model as a C++ header of constexpr arrays for a firmware build, as `i
 export` does (docs/porting.md); name defaults to the header's file stem. Returns scalar,
 states, t_max, capacity and force_dim.)";
 constexpr const char* skill_options =
-    "The keyword options Skill() and replay() take (those of `incontact replay`), as a dict keyword -> help.";
+    "The keyword options Skill() and replay() take (those of `incontact replay`), as a dict keyword ->\n"
+    "'meaning (values; default D)', the defaults those of SkillOptions{} (docs/method.md, \"Skill options\").";
 constexpr const char* train_options =
-    "The keyword options train() takes (those of `incontact train`), as a dict keyword -> help.";
+    "The keyword options train() takes (those of `incontact train`), as a dict keyword ->\n"
+    "'meaning (values; default D)' (docs/training.md, \"Options\").";
 
 }  // namespace incontact::python::doc

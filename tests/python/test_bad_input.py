@@ -167,9 +167,9 @@ def test_bad_poses_for_replay(button_model):
 def test_bad_skill_options(button_model):
     with pytest.raises(ValueError, match="^belief takes ends or occupancy$"):
         incontact.Skill(button_model, belief="maybe")
-    with pytest.raises(ValueError, match="^conditioning_radius must not be negative$"):
+    with pytest.raises(ValueError, match=r"^conditioning_radius: -1 is out of range \[0, inf\) sd$"):
         incontact.replay(button_model, np.tile([0.55, 0, 0.255, 1.0, 0, 0, 0], (3, 1)), conditioning_radius=-1)
-    with pytest.raises(ValueError, match=r"^settle_rate: -1 is out of range .*settle-rate 0\.\.100 1/s"):
+    with pytest.raises(ValueError, match=r"^settle_rate: -1 is out of range \[0, 100\] 1/s$"):
         incontact.Skill(button_model, settle_rate=-1)
     with pytest.raises(TypeError, match="unknown skill option 'beleif'"):
         incontact.Skill(button_model, beleif="ends")

@@ -1,9 +1,8 @@
-# Training and long replays release the GIL (another Python thread makes progress meanwhile);
+# Training and long replays release the GIL (another Python thread runs before they return);
 # repeated calls leave no references or memory behind.
 import gc
 import sys
 import threading
-import time
 import tracemalloc
 
 import numpy as np
@@ -11,67 +10,52 @@ import numpy as np
 import incontact
 
 
-class Counter(threading.Thread):
-    """Counts in Python while `work` runs in the main thread: with the GIL held throughout, it
-    would barely run (the interpreter's switch interval is 5 ms, a call of seconds never yields)."""
+def seen_beside(work):
+    """Runs work() and returns (its result, what another thread saw when it ran: (work started,
+    work returned)). The switch interval made huge, a thread waiting for the GIL gets it only
+    when the running thread lets go of it: the other thread runs before work() has returned
+    only if work() releases the GIL, whatever the machine's speed or load."""
+    state = {"started": False, "returned": False, "seen": None}
+    go = threading.Event()
 
-    def __init__(self):
-        super().__init__(daemon=True)
-        self.count = 0
-        self.stop = False
+    def other():
+        go.wait()
+        state["seen"] = (state["started"], state["returned"])
 
-    def run(self):
-        while not self.stop:
-            self.count += 1
-
-
-def count_during(work, least=0.3, most=50):
-    """Runs `work` until it has run `least` seconds in all (at most `most` times), so that the
-    comparison below never depends on how fast one call is on this machine."""
-    counter = Counter()
-    counter.start()
-    time.sleep(0.05)
-    during, seconds = 0, 0.0
-    for _ in range(most):
-        before = counter.count
-        started = time.perf_counter()
+    interval = sys.getswitchinterval()
+    sys.setswitchinterval(1000.0)
+    try:
+        thread = threading.Thread(target=other)
+        thread.start()
+        state["started"] = True
+        go.set()
         result = work()
-        seconds += time.perf_counter() - started
-        during += counter.count - before
-        if seconds >= least:
-            break
-    counter.stop = True
-    counter.join()
-    return result, during, seconds
+        state["returned"] = True
+        thread.join()
+    finally:
+        sys.setswitchinterval(interval)
+    return result, state["seen"]
 
 
-def solo_rate():
-    """How fast the counter counts with the main thread asleep, per second."""
-    counter = Counter()
-    counter.start()
-    time.sleep(0.2)
-    counter.stop = True
-    counter.join()
-    return counter.count / 0.2
+def test_the_check_sees_a_held_gil():
+    # Pure Python holds the GIL: the other thread runs only once the work has returned.
+    _, seen = seen_beside(lambda: sum(i * i for i in range(200_000)))
+    assert seen == (True, True)
 
 
 def test_training_releases_the_gil(button_demos):
-    rate = solo_rate()
-    model, during, seconds = count_during(lambda: incontact.train(button_demos[:2], states=4, max_iterations=20))
+    model, seen = seen_beside(lambda: incontact.train(button_demos[:2], states=4, max_iterations=20))
     assert model.states == 4
-    # Released, the counter runs beside the training at a good fraction of its solo rate;
-    # held, it would get at most a switch interval or two (5 ms each) per call of about 0.2 s.
-    assert during > 0.2 * rate * seconds, (during, rate, seconds)
+    assert seen == (True, False)
 
 
 def test_a_long_replay_releases_the_gil(button_model):
     rows = 200_000
     poses = np.tile([0.55, 0.0, 0.255, 1.0, 0.0, 0.0, 0.0], (rows, 1))
     poses[:, 2] -= np.linspace(0, 0.01, rows)
-    rate = solo_rate()
-    out, during, seconds = count_during(lambda: incontact.replay(button_model, poses))
+    out, seen = seen_beside(lambda: incontact.replay(button_model, poses))
     assert out["belief"].shape == (rows, 10)
-    assert during > 0.2 * rate * seconds, (during, rate, seconds)
+    assert seen == (True, False)
 
 
 def assert_no_growth(run, times, watched):
