@@ -224,10 +224,9 @@ extern const incontact::app::Command incontact_cmd_campaign = {
     "                      --retries\n"
     "  experiment options: --variants, --conditioning-radius, --covariance-prior,\n"
     "                      --covariance-prior-relative, --floors, --duration-spread, --fri, --period-ms\n"
-    INCONTACT_SCENE_OPTIONS_HELP
     "The scene options change the reproduction's scene, not the demonstrations'. Exit code 3\n"
     "when a target of CAMPAIGN.md is not met.\n",
-    run};
+    run, incontact::sim_cli::scene_options_help};
 
 namespace {
 const Command& self() { return incontact_cmd_campaign; }

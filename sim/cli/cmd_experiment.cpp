@@ -281,11 +281,10 @@ extern const incontact::app::Command incontact_cmd_experiment = {
     "                  measured-contact, no-clock, full-wait, no-hold, no-follow, no-mask, no-damping,\n"
     "                  damping-at-rest, measured-q, measured-x, segment-end, unbounded, no-settle\n"
     "  --sensor-seed S seed of the F/T sensor's noise and drift in the runs (default 1000)\n"
-    INCONTACT_SCENE_OPTIONS_HELP
     "Variant default is the library's defaults; paper the paper's form (segment-end belief,\n"
     "separate conditioning, x* from the measured x); commanded, occupancy, joint and bounded\n"
     "the steps between. Commands pass the board's limits (port/limits.hpp). See docs/experiments.md.\n",
-    run};
+    run, incontact::sim_cli::scene_options_help};
 
 namespace {
 const Command& self() { return incontact_cmd_experiment; }

@@ -229,9 +229,8 @@ extern const Command incontact_cmd_robot = {
     "  --tool-yaw DEG     start with the TCP turned DEG about the tool's axis (default 0)\n"
     "  --trace FILE       CSV, one row per cycle: the measurement sent, the answer applied, the arm\n"
     "  --status-period S  status line every S seconds (default 1; 0: none)\n"
-    "  --rt-priority P    run under SCHED_FIFO at priority P, memory locked (default 0: normal scheduler)\n"
-    INCONTACT_SCENE_OPTIONS_HELP,
-    run};
+    "  --rt-priority P    run under SCHED_FIFO at priority P, memory locked (default 0: normal scheduler)\n",
+    run, incontact::sim_cli::scene_options_help};
 
 namespace {
 const Command& self() { return incontact_cmd_robot; }

@@ -115,9 +115,8 @@ extern const incontact::app::Command incontact_cmd_teach = {
     "  --push-force N  the button press the person builds up and holds (default 22.5 N, +-20 %)\n"
     "  --retries R     redo a failed demonstration up to R times, each with a new variation\n"
     "                  (default 0; reported: the count retried is printed)\n"
-    INCONTACT_SCENE_OPTIONS_HELP
     "Prints per demonstration whether the task succeeded; exit code 1 if any failed.\n",
-    run};
+    run, incontact::sim_cli::scene_options_help};
 
 namespace {
 const Command& self() { return incontact_cmd_teach; }

@@ -9,24 +9,39 @@
 #include "incontact/quaternion.hpp"
 #include "incontact/sim/scene.hpp"
 
-// The options' lines of a command's usage text.
-#define INCONTACT_SCENE_OPTIONS_HELP                                                              \
-  "scene options (a scene the demonstrations did not see; default: the scene's own):\n"           \
-  "  --button-offset M     the button this much higher (m, added to every condition's offset)\n"   \
-  "  --click-force N       the click's force (default 15 N; the click travel follows)\n"          \
-  "  --button-stiffness K  the spring (default 1000 N/m; the click force stays unless given)\n"   \
-  "  --button-travel M     travel to the hard stop (default: 2 mm past the click's end)\n"        \
-  "  --lever-torque NM     the lever's return-spring preload (default 0.6 Nm)\n"                  \
-  "  --lever-stop DEG      the lever's stop angle (default 40 deg)\n"
-
 namespace incontact::sim_cli {
 
-inline const char* const kSceneOptions[] = {"button-offset", "click-force", "button-stiffness", "button-travel",
-                                            "lever-torque", "lever-stop"};
-
-inline void add_scene_option_specs(std::vector<app::OptionSpec>& specs) {
-  for (const char* o : kSceneOptions) specs.push_back({o, true});
+// One row per scene option, the defaults those of the scenes (ButtonParams{}, HandleParams{}).
+inline const std::vector<host::OptionInfo>& scene_options() {
+  static const std::vector<host::OptionInfo> table = [] {
+    const sim::ButtonParams b{};
+    const sim::HandleParams h{};
+    return std::vector<host::OptionInfo>{
+        {"button-offset", true, false, "the button this much higher (added to every condition's offset)",
+         "M in [-0.05, 0.05] m", host::number_text(0)},
+        {"click-force", true, false, "the click's force (the click travel follows)",
+         "F > " + host::number_text(b.preload) + " N (the preload)",
+         host::number_text(b.click_force())},
+        {"button-stiffness", true, false, "the spring (the click force stays unless given)", "K > 0 N/m",
+         host::number_text(b.stiffness)},
+        {"button-travel", true, false,
+         "travel to the hard stop (with a new click force or spring: 2 mm past the click's end)",
+         "M >= the click's end, m", host::number_text(b.stop_travel)},
+        {"lever-torque", true, false, "the lever's return-spring preload", "NM > 0 Nm", host::number_text(h.preload)},
+        {"lever-stop", true, false, "the lever's stop angle", "DEG in [3, 80] deg",
+         host::number_text(std::round(h.stop_angle / kRadiansPerDegree * 1e9) / 1e9)},
+    };
+  }();
+  return table;
 }
+
+// The scene options' part of a --help text.
+inline std::string scene_options_help() {
+  return app::help_text(
+      {{"scene options (a scene the demonstrations did not see; default: the scene's own):", &scene_options()}});
+}
+
+inline void add_scene_option_specs(std::vector<app::OptionSpec>& specs) { app::add_option_specs(specs, scene_options()); }
 
 
 // Reads the scene options into `changes`; false (the message printed) on a bad value.
@@ -51,10 +66,10 @@ inline bool parse_scene_options(const app::Command& cmd, const app::Args& args, 
 // The scene options given, as arguments to pass on to another command.
 inline std::vector<std::string> scene_option_words(const app::Args& args) {
   std::vector<std::string> words;
-  for (const char* o : kSceneOptions) {
-    if (!args.has(o)) continue;
-    words.push_back(std::string("--") + o);
-    words.push_back(args.get(o));
+  for (const host::OptionInfo& o : scene_options()) {
+    if (!args.has(o.name)) continue;
+    words.push_back(std::string("--") + o.name);
+    words.push_back(args.get(o.name));
   }
   return words;
 }

@@ -26,17 +26,20 @@ SceneConfig SceneConfig::button_scene(double z_offset) {
 bool SceneChanges::apply(SceneConfig& scene, std::string& error) const {
   ButtonParams& b = scene.button;
   b.z_offset += button_offset;
-  if (!std::isnan(button_stiffness)) {
+  // A spring or click force equal to the scene's own changes nothing (its travels stay bitwise).
+  const bool new_spring = !std::isnan(button_stiffness) && button_stiffness != b.stiffness;
+  const bool new_click = !std::isnan(click_force) && click_force != b.click_force();
+  if (new_spring) {
     if (!(button_stiffness > 0)) return error = "the button's stiffness must be > 0 N/m", false;
     const double click = b.click_force();
     b.stiffness = button_stiffness;
-    if (std::isnan(click_force)) b.click_travel = (click - b.preload) / b.stiffness;  // the click force stays
+    if (!new_click) b.click_travel = (click - b.preload) / b.stiffness;  // the click force stays
   }
-  if (!std::isnan(click_force)) {
+  if (new_click) {
     if (!(click_force > b.preload)) return error = "the click force must exceed the preload (" + std::to_string(b.preload) + " N)", false;
     b.click_travel = (click_force - b.preload) / b.stiffness;
   }
-  if (!std::isnan(button_stiffness) || !std::isnan(click_force)) {  // the snap, stop and release follow the click
+  if (new_spring || new_click) {  // the snap, stop and release follow the click
     b.snap_end_travel = b.click_travel + 0.001;
     b.stop_travel = b.snap_end_travel + 0.002;
     b.release_travel = 0.25 * b.click_travel;

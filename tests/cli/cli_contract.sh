@@ -84,6 +84,19 @@ if [ "$sim" = ON ]; then  # the robot takes the scene options of teach and exper
   expect "robot bad lever stop" 2 "the lever's stop must be 3..80 deg" "$cli" robot --scene handle --lever-stop 90
   expect "robot bad sensor seed" 2 "--sensor-seed must be >= 0" "$cli" robot --sensor-seed -3
 fi
+if [ "$sim" = ON ]; then  # each scene default --help states gives the scene's own demonstration, bit for bit
+  "$cli" teach --scene button --count 1 --out "$work/scene-button" >/dev/null
+  "$cli" teach --scene handle --count 1 --out "$work/scene-handle" >/dev/null
+  checked=0
+  while read -r name value; do
+    case $name in lever-*) scene=handle ;; *) scene=button ;; esac
+    "$cli" teach --scene $scene --count 1 --out "$work/scene-$name" "--$name" "$value" >/dev/null
+    if cmp -s "$work/scene-$scene/demo_01.csv" "$work/scene-$name/demo_01.csv"; then checked=$((checked + 1))
+    else echo "FAIL teach --help says --$name defaults to $value: the demonstration with it differs"; failures=$((failures + 1)); fi
+  done < <("$cli" teach --help | sed -n '/^scene options/,$p' | sed -nE 's/^  --([a-z-]+) .*\(default ([^)]+)\)$/\1 \2/p')
+  if [ "$checked" -eq 6 ]; then echo "ok   6 scene defaults of --help are the scenes'"
+  else echo "FAIL $checked scene defaults checked, want 6"; failures=$((failures + 1)); fi
+fi
 if [ "$sim" = ON ]; then  # seed 3 at variability 3: demonstration 2 does not click; a retry draws variation 5
   expect "teach failed demonstration" 1 "1 of 4 demonstrations failed" \
     "$cli" teach --scene button --seed 3 --variability 3 --out "$work/teach"
