@@ -16,7 +16,11 @@
 #include "incontact/host/process.hpp"
 #include "scene_options.hpp"
 
+extern const incontact::app::Command incontact_cmd_campaign;
+
 namespace {
+
+const Command& self() { return incontact_cmd_campaign; }
 
 namespace ex = incontact::experiment;
 namespace fs = std::filesystem;
@@ -227,7 +231,3 @@ extern const incontact::app::Command incontact_cmd_campaign = {
     "The scene options change the reproduction's scene, not the demonstrations'. Exit code 3\n"
     "when a target of CAMPAIGN.md is not met.\n",
     run, incontact::sim_cli::scene_options_help};
-
-namespace {
-const Command& self() { return incontact_cmd_campaign; }
-}  // namespace

@@ -23,8 +23,11 @@
 #include "scene_options.hpp"
 
 extern const incontact::app::Command incontact_cmd_train;
+extern const incontact::app::Command incontact_cmd_experiment;
 
 namespace {
+
+const Command& self() { return incontact_cmd_experiment; }
 
 namespace sim = incontact::sim;
 namespace ex = incontact::experiment;
@@ -285,7 +288,3 @@ extern const incontact::app::Command incontact_cmd_experiment = {
     "separate conditioning, x* from the measured x); commanded, occupancy, joint and bounded\n"
     "the steps between. Commands pass the board's limits (port/limits.hpp). See docs/experiments.md.\n",
     run, incontact::sim_cli::scene_options_help};
-
-namespace {
-const Command& self() { return incontact_cmd_experiment; }
-}  // namespace

@@ -18,7 +18,11 @@
 #include "incontact/sim/scene.hpp"
 #include "scene_options.hpp"
 
+extern const incontact::app::Command incontact_cmd_robot;
+
 namespace {
+
+const Command& self() { return incontact_cmd_robot; }
 
 namespace krc = incontact::krc;
 namespace port = incontact::port;
@@ -231,7 +235,3 @@ extern const Command incontact_cmd_robot = {
     "  --status-period S  status line every S seconds (default 1; 0: none)\n"
     "  --rt-priority P    run under SCHED_FIFO at priority P, memory locked (default 0: normal scheduler)\n",
     run, incontact::sim_cli::scene_options_help};
-
-namespace {
-const Command& self() { return incontact_cmd_robot; }
-}  // namespace

@@ -10,7 +10,11 @@
 #include "incontact/host/csv.hpp"
 #include "incontact/sim/playback.hpp"
 
+extern const incontact::app::Command incontact_cmd_simulate;
+
 namespace {
+
+const Command& self() { return incontact_cmd_simulate; }
 
 namespace sim = incontact::sim;
 
@@ -113,7 +117,3 @@ extern const incontact::app::Command incontact_cmd_simulate = {
     "  --out DIR       writes DIR/simulation.csv: pose, F/T wrench and scene state per command\n"
     "  --z-offset M    move the button along z by M metres (default 0)\n",
     run};
-
-namespace {
-const Command& self() { return incontact_cmd_simulate; }
-}  // namespace

@@ -9,7 +9,11 @@
 #include "incontact/sim/demonstrator.hpp"
 #include "scene_options.hpp"
 
+extern const incontact::app::Command incontact_cmd_teach;
+
 namespace {
+
+const Command& self() { return incontact_cmd_teach; }
 
 namespace sim = incontact::sim;
 
@@ -117,7 +121,3 @@ extern const incontact::app::Command incontact_cmd_teach = {
     "                  (default 0; reported: the count retried is printed)\n"
     "Prints per demonstration whether the task succeeded; exit code 1 if any failed.\n",
     run, incontact::sim_cli::scene_options_help};
-
-namespace {
-const Command& self() { return incontact_cmd_teach; }
-}  // namespace

@@ -9,7 +9,11 @@
 #include "incontact/app/command_file.hpp"
 #include "incontact/app/controller.hpp"
 
+extern const incontact::app::Command incontact_cmd_controller;
+
 namespace {
+
+const Command& self() { return incontact_cmd_controller; }
 
 using incontact::host::number_text;
 namespace fri = incontact::port::fri;
@@ -89,7 +93,3 @@ std::string help() {
 extern const Command incontact_cmd_controller = {
     "controller", "the FRI remote side: answer a KRC (or `incontact robot`) with the skill",
     "usage: incontact controller --model M [options] [skill options]\n", run, help};
-
-namespace {
-const Command& self() { return incontact_cmd_controller; }
-}  // namespace

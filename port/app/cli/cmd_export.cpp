@@ -10,7 +10,11 @@
 #include "incontact/app/command_file.hpp"
 #include "incontact/host/model_export.hpp"
 
+extern const incontact::app::Command incontact_cmd_export;
+
 namespace {
+
+const Command& self() { return incontact_cmd_export; }
 
 using incontact::host::ExportResult;
 
@@ -58,7 +62,3 @@ extern const incontact::app::Command incontact_cmd_export = {
     "  --capacity T      duration capacity TMax of the emitted Spec (default: the model's t_max)\n"
     "The header defines incontact::exported::ID::Spec and fill(PreparedModel<Spec>&).\n",
     run};
-
-namespace {
-const Command& self() { return incontact_cmd_export; }
-}  // namespace

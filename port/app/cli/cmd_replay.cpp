@@ -10,7 +10,11 @@
 #include "incontact/host/any_skill.hpp"
 #include "incontact/host/csv.hpp"
 
+extern const incontact::app::Command incontact_cmd_replay;
+
 namespace {
+
+const Command& self() { return incontact_cmd_replay; }
 
 struct Request {
   std::string model_path, input_path, out_path;
@@ -140,7 +144,3 @@ std::string help() {
 
 extern const incontact::app::Command incontact_cmd_replay = {"replay", "run the skill over recorded poses", kUsage,
                                                              run, help};
-
-namespace {
-const Command& self() { return incontact_cmd_replay; }
-}  // namespace

@@ -9,7 +9,11 @@
 #include "incontact/app/command_file.hpp"
 #include "incontact/host/train.hpp"
 
+extern const incontact::app::Command incontact_cmd_train;
+
 namespace {
+
+const Command& self() { return incontact_cmd_train; }
 
 namespace host = incontact::host;
 
@@ -84,7 +88,3 @@ extern const incontact::app::Command incontact_cmd_train = {
     "  --demos PATH...\n      CSV files and/or directories of *.csv (docs/demo-format.md)\n"
     "  --out FILE\n      model file to write (docs/model-format.md)\n",
     run, [] { return incontact::app::help_text({{"training options (docs/training.md):", &host::train_options()}}); }};
-
-namespace {
-const Command& self() { return incontact_cmd_train; }
-}  // namespace

@@ -1,5 +1,5 @@
-// The frame of a subcommand's file (port/app/cli, sim/cli: cmd_*.cpp): the names its code
-// uses, and self(), the file's own Command, which the file defines after that Command.
+// The names a subcommand's file (port/app/cli, sim/cli: cmd_*.cpp) uses; the file declares its
+// Command first and defines self() as it: `const Command& self() { return incontact_cmd_X; }`.
 #pragma once
 
 #include "incontact/app/args.hpp"
@@ -9,7 +9,5 @@ namespace {
 using incontact::app::Args;
 using incontact::app::Command;
 using incontact::app::usage_error;
-
-const Command& self();
 
 }  // namespace
