@@ -41,7 +41,9 @@ inline std::string scene_options_help() {
       {{"scene options (a scene the demonstrations did not see; default: the scene's own):", &scene_options()}});
 }
 
-inline void add_scene_option_specs(std::vector<app::OptionSpec>& specs) { app::add_option_specs(specs, scene_options()); }
+inline void add_scene_option_specs(std::vector<app::OptionSpec>& specs) {
+  app::add_option_specs(specs, scene_options());
+}
 
 
 // Reads the scene options into `changes`; false (the message printed) on a bad value.

@@ -85,7 +85,8 @@ int run(int argc, char** argv) {
 }
 
 std::string help() {
-  return incontact::app::help_text({{"options:", &options()}, {incontact::app::kSkillOptionsTitle, &incontact::host::skill_options()}});
+  return incontact::app::help_text(
+      {{"options:", &options()}, {incontact::app::kSkillOptionsTitle, &incontact::host::skill_options()}});
 }
 
 }  // namespace

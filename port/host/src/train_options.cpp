@@ -32,38 +32,40 @@ std::string floors_text(const learn::CovarianceFloor& f) {
 }  // namespace
 
 const std::vector<OptionInfo>& train_options() {
-  const TrainRequest d{};
-  const learn::TrainOptions& o = d.options;
-  const std::string max = std::to_string(kTrainMaxStates);
-  static const std::vector<OptionInfo> table = {
-      {"states", true, false, "number of HSMM states, or auto: the lowest BIC over states-min..states-max",
-       "N in 1.." + max + "|auto", ""},
-      {"states-min", true, false, "lowest state count auto tries", "N in 1.." + max, std::to_string(d.states_min)},
-      {"states-max", true, false, "highest state count auto tries", "N in 1.." + max, std::to_string(d.states_max)},
-      {"durations", true, false, "explicit-duration EM, or pbdlib's HMM EM + counted durations", "em|counted",
-       o.durations == learn::DurationMode::em ? "em" : "counted"},
-      {"wrench", false, false, "6-axis wrench demonstrations (columns tx,ty,tz)", "", ""},
-      {"kmin", true, true, "stiffness lower bound: 1 value, 2 (N/m Nm/rad) or 6", "K... >= 0",
-       six_text(d.ranges.stiffness_min)},
-      {"kmax", true, true, "stiffness upper bound: 1 value, 2 (N/m Nm/rad) or 6", "K... >= kmin",
-       six_text(d.ranges.stiffness_max)},
-      {"damping", true, true, "normalised damping ratios: 1 value, 2 or 6", "D... >= 0", six_text(d.ranges.damping)},
-      {"max-iterations", true, false, "EM iteration cap", "I >= 1", std::to_string(o.max_iterations)},
-      {"tolerance", true, false, "stop when the relative objective change is below R", "R >= 0",
-       number_text(o.tolerance)},
-      {"gamma", true, false, "t_max = G * ceil(T_max / N), eq. 3", "G in (0, 2]", number_text(o.gamma)},
-      {"fully-connected", false, false, "start from uniform pi and A instead of left-to-right", "", ""},
-      {"covariance-prior", true, false, "weight of the covariance prior, in samples", "NU > 0",
-       number_text(o.covariance_prior_weight)},
-      {"covariance-prior-relative", true, false, "its scale, a fraction of each dimension's variance", "R >= 0",
-       number_text(o.covariance_prior_relative)},
-      {"floors", true, false,
-       "covariance floors (standard deviations; m, m/s, 1, 1/s, N, Nm; none: off; docs/training.md, \"Floors\")",
-       "P,V,Q,R,F[,T] >= 0|none", floors_text(o.floor)},
-      {"duration-spread", true, false, "duration standard deviation <= C x its mean (1e300: off)", "C > 0",
-       number_text(o.duration_limits.relative_sd_max)},
-      {"quiet", false, false, "no per-iteration progress", "", ""},
-  };
+  static const std::vector<OptionInfo> table = [] {
+    const TrainRequest d{};
+    const learn::TrainOptions& o = d.options;
+    const std::string max = std::to_string(kTrainMaxStates);
+    return std::vector<OptionInfo>{
+        {"states", true, false, "number of HSMM states, or auto: the lowest BIC over states-min..states-max",
+         "N in 1.." + max + "|auto", ""},
+        {"states-min", true, false, "lowest state count auto tries", "N in 1.." + max, std::to_string(d.states_min)},
+        {"states-max", true, false, "highest state count auto tries", "N in 1.." + max, std::to_string(d.states_max)},
+        {"durations", true, false, "explicit-duration EM, or pbdlib's HMM EM + counted durations", "em|counted",
+         o.durations == learn::DurationMode::em ? "em" : "counted"},
+        {"wrench", false, false, "6-axis wrench demonstrations (columns tx,ty,tz)", "", ""},
+        {"kmin", true, true, "stiffness lower bound: 1 value, 2 (N/m Nm/rad) or 6", "K... >= 0",
+         six_text(d.ranges.stiffness_min)},
+        {"kmax", true, true, "stiffness upper bound: 1 value, 2 (N/m Nm/rad) or 6", "K... >= kmin",
+         six_text(d.ranges.stiffness_max)},
+        {"damping", true, true, "normalised damping ratios: 1 value, 2 or 6", "D... >= 0", six_text(d.ranges.damping)},
+        {"max-iterations", true, false, "EM iteration cap", "I >= 1", std::to_string(o.max_iterations)},
+        {"tolerance", true, false, "stop when the relative objective change is below R", "R >= 0",
+         number_text(o.tolerance)},
+        {"gamma", true, false, "t_max = G * ceil(T_max / N), eq. 3", "G in (0, 2]", number_text(o.gamma)},
+        {"fully-connected", false, false, "start from uniform pi and A instead of left-to-right", "", ""},
+        {"covariance-prior", true, false, "weight of the covariance prior, in samples", "NU > 0",
+         number_text(o.covariance_prior_weight)},
+        {"covariance-prior-relative", true, false, "its scale, a fraction of each dimension's variance", "R >= 0",
+         number_text(o.covariance_prior_relative)},
+        {"floors", true, false,
+         "covariance floors (standard deviations; m, m/s, 1, 1/s, N, Nm; none: off; docs/training.md, \"Floors\")",
+         "P,V,Q,R,F[,T] >= 0|none", floors_text(o.floor)},
+        {"duration-spread", true, false, "duration standard deviation <= C x its mean (1e300: off)", "C > 0",
+         number_text(o.duration_limits.relative_sd_max)},
+        {"quiet", false, false, "no per-iteration progress", "", ""},
+    };
+  }();
   return table;
 }
 
