@@ -11,20 +11,19 @@
 #include <thread>
 #include <vector>
 
-#include "incontact/app/args.hpp"
+#include "incontact/app/command_file.hpp"
 #include "incontact/experiment/campaign.hpp"
 #include "incontact/host/process.hpp"
 #include "scene_options.hpp"
 
+extern const incontact::app::Command incontact_cmd_campaign;
+
 namespace {
 
-using incontact::app::Args;
-using incontact::app::Command;
-using incontact::app::usage_error;
+const Command& self() { return incontact_cmd_campaign; }
+
 namespace ex = incontact::experiment;
 namespace fs = std::filesystem;
-
-extern const Command& self();
 
 std::string quoted(const std::string& s) {
   std::string q = "'";
@@ -39,8 +38,9 @@ std::string joined(const std::vector<std::string>& words) {
 }
 
 // The options passed through to teach and to experiment.
-const char* const kTeachOptions[] = {"count",     "noise",     "variability", "push-force",   "tempo-spread",
-                                     "ft-offset", "ft-drift",  "ft-drift-time", "force-spread"};
+const char* const kTeachOptions[] = {"count",        "noise",     "variability", "push-force",
+                                     "retries",      "tempo-spread", "ft-offset", "ft-drift",
+                                     "ft-drift-time", "force-spread"};
 const char* const kExperimentOptions[] = {"variants",         "conditioning-radius",       "covariance-prior",
                                           "covariance-prior-relative", "floors", "duration-spread", "period-ms"};
 
@@ -95,11 +95,11 @@ std::string run_outcome(const std::string& run) {
 
 int collect(const std::string& scene, const std::string& out, const std::string& command, const std::string& plots) {
   std::vector<ex::CampaignRow> rows;
-  std::vector<long> unfinished;
+  ex::CampaignGaps gaps;
   std::string error;
-  if (!ex::collect_campaign(out, rows, unfinished, error) ||
+  if (!ex::collect_campaign(out, rows, gaps, error) ||
       !ex::write_campaign_csv(out + "/campaign.csv", rows, error) ||
-      !ex::write_campaign_report(out + "/CAMPAIGN.md", scene, command, rows, unfinished, error)) {
+      !ex::write_campaign_report(out + "/CAMPAIGN.md", scene, command, rows, gaps, error)) {
     std::fprintf(stderr, "incontact campaign: %s\n", error.c_str());
     return 1;
   }
@@ -109,7 +109,7 @@ int collect(const std::string& scene, const std::string& out, const std::string&
   }
   bool met = true;
   std::printf("[campaign] %s: %s/CAMPAIGN.md\n", scene.c_str(), out.c_str());
-  for (const ex::TargetCheck& t : ex::campaign_targets(scene, rows, unfinished)) {
+  for (const ex::TargetCheck& t : ex::campaign_targets(scene, rows, gaps)) {
     std::printf("  %-4s %s: %s\n", t.met ? "met" : "NOT", t.what.c_str(), t.measured.c_str());
     met = met && t.met;
   }
@@ -227,14 +227,10 @@ extern const incontact::app::Command incontact_cmd_campaign = {
     "  --collect DIR     aggregate the finished runs under DIR: campaign.csv, CAMPAIGN.md, plots\n"
     "  --plots PATH      plotting script (default toolchain/report/campaign_plots.py); --no-plots\n"
     "  teach options:      --count D (default 4 button, 10 handle), --noise, --variability, --push-force,\n"
-    "                      --tempo-spread, --ft-offset, --ft-drift, --ft-drift-time, --force-spread\n"
+    "                      --retries, --tempo-spread, --ft-offset, --ft-drift, --ft-drift-time,\n"
+    "                      --force-spread\n"
     "  experiment options: --variants, --conditioning-radius, --covariance-prior,\n"
     "                      --covariance-prior-relative, --floors, --duration-spread, --fri, --period-ms\n"
-    INCONTACT_SCENE_OPTIONS_HELP
     "The scene options change the reproduction's scene, not the demonstrations'. Exit code 3\n"
     "when a target of CAMPAIGN.md is not met.\n",
-    run};
-
-namespace {
-const Command& self() { return incontact_cmd_campaign; }
-}  // namespace
+    run, incontact::sim_cli::scene_options_help};

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "incontact/app/args.hpp"
+#include "incontact/app/command_file.hpp"
 #include "incontact/experiment/closed_loop.hpp"
 #include "incontact/experiment/fri_loop.hpp"
 #include "incontact/experiment/metrics.hpp"
@@ -23,17 +23,15 @@
 #include "scene_options.hpp"
 
 extern const incontact::app::Command incontact_cmd_train;
+extern const incontact::app::Command incontact_cmd_experiment;
 
 namespace {
 
-using incontact::app::Args;
-using incontact::app::Command;
-using incontact::app::usage_error;
+const Command& self() { return incontact_cmd_experiment; }
+
 namespace sim = incontact::sim;
 namespace ex = incontact::experiment;
 namespace fs = std::filesystem;
-
-extern const Command& self();
 
 std::vector<std::string> demo_files(const std::string& dir) {
   std::vector<std::string> files;
@@ -245,8 +243,10 @@ int run(int argc, char** argv) {
       }
     }
   }
-  ex::write_report(out + "/REPORT.md", button, states, static_cast<int>(files.size()), ticks, period, results, plots,
-               static_cast<int>(fri_period_ms), training);
+  sim::SceneConfig reported = button ? sim::SceneConfig::button_scene(0) : sim::SceneConfig::handle_scene();
+  if (!scene_options.apply(reported, error)) return usage_error(self(), error);
+  ex::write_report(out + "/REPORT.md", reported, states, static_cast<int>(files.size()), ticks, period, results,
+                   plots, static_cast<int>(fri_period_ms), training);
   std::printf("\n%-7s %-9s %12s %12s %10s  %s\n", "cond", "variant", "position m", "orient deg", "force N",
               button ? "pressed (paper)" : "stop (paper)");
   for (const ex::Result& r : results) {
@@ -284,12 +284,7 @@ extern const incontact::app::Command incontact_cmd_experiment = {
     "                  measured-contact, no-clock, full-wait, no-hold, no-follow, no-mask, no-damping,\n"
     "                  damping-at-rest, measured-q, measured-x, segment-end, unbounded, no-settle\n"
     "  --sensor-seed S seed of the F/T sensor's noise and drift in the runs (default 1000)\n"
-    INCONTACT_SCENE_OPTIONS_HELP
     "Variant default is the library's defaults; paper the paper's form (segment-end belief,\n"
     "separate conditioning, x* from the measured x); commanded, occupancy, joint and bounded\n"
     "the steps between. Commands pass the board's limits (port/limits.hpp). See docs/experiments.md.\n",
-    run};
-
-namespace {
-const Command& self() { return incontact_cmd_experiment; }
-}  // namespace
+    run, incontact::sim_cli::scene_options_help};

@@ -11,22 +11,21 @@
 
 #include <arpa/inet.h>
 
-#include "incontact/app/args.hpp"
+#include "incontact/app/command_file.hpp"
 #include "incontact/host/line_log.hpp"
 #include "incontact/krc/simulated_robot.hpp"
 #include "incontact/sim/demonstrator.hpp"
 #include "incontact/sim/scene.hpp"
 #include "scene_options.hpp"
 
+extern const incontact::app::Command incontact_cmd_robot;
+
 namespace {
 
-using incontact::app::Args;
-using incontact::app::Command;
-using incontact::app::usage_error;
+const Command& self() { return incontact_cmd_robot; }
+
 namespace krc = incontact::krc;
 namespace port = incontact::port;
-
-extern const Command& self();
 
 const char* trace_header() {
   return "t,seq,state,power,x,y,z,r00,r01,r02,r10,r11,r12,r20,r21,r22,"
@@ -234,10 +233,5 @@ extern const Command incontact_cmd_robot = {
     "  --tool-yaw DEG     start with the TCP turned DEG about the tool's axis (default 0)\n"
     "  --trace FILE       CSV, one row per cycle: the measurement sent, the answer applied, the arm\n"
     "  --status-period S  status line every S seconds (default 1; 0: none)\n"
-    "  --rt-priority P    run under SCHED_FIFO at priority P, memory locked (default 0: normal scheduler)\n"
-    INCONTACT_SCENE_OPTIONS_HELP,
-    run};
-
-namespace {
-const Command& self() { return incontact_cmd_robot; }
-}  // namespace
+    "  --rt-priority P    run under SCHED_FIFO at priority P, memory locked (default 0: normal scheduler)\n",
+    run, incontact::sim_cli::scene_options_help};

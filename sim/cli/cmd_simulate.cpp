@@ -6,18 +6,17 @@
 #include <string>
 #include <vector>
 
-#include "incontact/app/args.hpp"
+#include "incontact/app/command_file.hpp"
 #include "incontact/host/csv.hpp"
 #include "incontact/sim/playback.hpp"
 
+extern const incontact::app::Command incontact_cmd_simulate;
+
 namespace {
 
-using incontact::app::Args;
-using incontact::app::Command;
-using incontact::app::usage_error;
-namespace sim = incontact::sim;
+const Command& self() { return incontact_cmd_simulate; }
 
-extern const Command& self();
+namespace sim = incontact::sim;
 
 const char* const kColumns[] = {"t",  "x",  "y",  "z",  "qw", "qx",  "qy",  "qz",  "fx",
                                 "fy", "fz", "tx", "ty", "tz", "kx",  "ky",  "kz",  "krx",
@@ -118,7 +117,3 @@ extern const incontact::app::Command incontact_cmd_simulate = {
     "  --out DIR       writes DIR/simulation.csv: pose, F/T wrench and scene state per command\n"
     "  --z-offset M    move the button along z by M metres (default 0)\n",
     run};
-
-namespace {
-const Command& self() { return incontact_cmd_simulate; }
-}  // namespace

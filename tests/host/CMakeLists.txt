@@ -19,3 +19,6 @@ target_compile_definitions(test_host_train PRIVATE SOURCE_DIR="${PROJECT_SOURCE_
 # host::evaluate (`incontact evaluate`): leave-one-out on the button fixtures, every figure recomputed.
 incontact_add_test(test_host_evaluate SOURCES test_evaluate.cpp LIBS incontact_evaluate LABELS "host;golden")
 target_compile_definitions(test_host_evaluate PRIVATE SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The option tables: the docs' option lists and the defaults read back (incontact/host/options.hpp).
+incontact_add_test(test_host_options SOURCES test_options.cpp LIBS incontact_train LABELS host)
+target_compile_definitions(test_host_options PRIVATE SOURCE_DIR="${PROJECT_SOURCE_DIR}")

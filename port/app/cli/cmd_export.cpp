@@ -7,17 +7,16 @@
 #include <cstdio>
 #include <string>
 
-#include "incontact/app/args.hpp"
+#include "incontact/app/command_file.hpp"
 #include "incontact/host/model_export.hpp"
+
+extern const incontact::app::Command incontact_cmd_export;
 
 namespace {
 
-using incontact::app::Args;
-using incontact::app::Command;
-using incontact::app::usage_error;
-using incontact::host::ExportResult;
+const Command& self() { return incontact_cmd_export; }
 
-extern const Command& self();
+using incontact::host::ExportResult;
 
 int run(int argc, char** argv) {
   Args args;
@@ -63,7 +62,3 @@ extern const incontact::app::Command incontact_cmd_export = {
     "  --capacity T      duration capacity TMax of the emitted Spec (default: the model's t_max)\n"
     "The header defines incontact::exported::ID::Spec and fill(PreparedModel<Spec>&).\n",
     run};
-
-namespace {
-const Command& self() { return incontact_cmd_export; }
-}  // namespace
