@@ -126,7 +126,9 @@ TEST(Gmr, ForceGainScalesOnlyTheForcesConditioningTerms) {
       EXPECT_LE((out.force - f).norm(), 1e-10 * (1 + f.norm())) << "gain " << gain;
       EXPECT_EQ(out.velocity, printed.velocity);
       EXPECT_EQ(out.orientation_rate, printed.orientation_rate);
-      if (gain == 1.0) EXPECT_EQ(out.force, printed.force);  // bit for bit: the default changes nothing
+      if (gain == 1.0) {
+        EXPECT_EQ(out.force, printed.force);  // bit for bit: the default changes nothing
+      }
     }
   }
 }
