@@ -11,33 +11,22 @@ if(INCONTACT_BUILD_BENCH)
   target_link_libraries(bench_train PRIVATE incontact::learn benchmark::benchmark incontact_warnings)
 endif()
 
+# A script test of the CLI: bash tests/learn/SCRIPT.sh INCONTACT SOURCE_DIR WORK_DIR, registered
+# when the build has the CLI and the fixture it reads exists.
+function(learn_cli_test name script fixture labels)
+  if(TARGET incontact AND EXISTS ${CMAKE_SOURCE_DIR}/${fixture})
+    add_test(NAME ${name}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}.sh $<TARGET_FILE:incontact> ${CMAKE_SOURCE_DIR}
+                     ${CMAKE_CURRENT_BINARY_DIR}/${script})
+    set_tests_properties(${name} PROPERTIES LABELS "${labels}")
+  endif()
+endfunction()
+
 # The fixture models retrained from the fixture demonstrations, compared bytewise (golden).
-if(TARGET incontact AND EXISTS ${CMAKE_SOURCE_DIR}/fixtures/models/button.model)
-  add_test(NAME learn_fixture_models
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fixture_models.sh $<TARGET_FILE:incontact> ${CMAKE_SOURCE_DIR}
-                   ${CMAKE_CURRENT_BINARY_DIR}/fixture_models)
-  set_tests_properties(learn_fixture_models PROPERTIES LABELS "learn;golden")
-endif()
-
+learn_cli_test(learn_fixture_models fixture_models fixtures/models/button.model "learn;golden")
 # incontact train end to end (BIC table, progress, errors with file/line/column, usage errors).
-if(TARGET incontact AND EXISTS ${CMAKE_SOURCE_DIR}/fixtures/demos/button)
-  add_test(NAME learn_train_cli
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/train_cli.sh $<TARGET_FILE:incontact> ${CMAKE_SOURCE_DIR}
-                   ${CMAKE_CURRENT_BINARY_DIR}/train_cli)
-  set_tests_properties(learn_train_cli PROPERTIES LABELS "learn;cli")
-endif()
-
-# Real demonstrations (fixtures/demos/rim): training at every count, data-quality warnings,
-# replay's time checks.
-if(TARGET incontact AND EXISTS ${CMAKE_SOURCE_DIR}/fixtures/demos/rim)
-  add_test(NAME learn_rim_cli
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rim_cli.sh $<TARGET_FILE:incontact> ${CMAKE_SOURCE_DIR}
-                   ${CMAKE_CURRENT_BINARY_DIR}/rim_cli)
-  set_tests_properties(learn_rim_cli PROPERTIES LABELS "learn;cli;real;slow")
-endif()
-if(TARGET incontact AND EXISTS ${CMAKE_SOURCE_DIR}/fixtures/golden/evaluate/rim_defaults.csv)
-  add_test(NAME learn_rim_evaluate
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rim_evaluate.sh $<TARGET_FILE:incontact> ${CMAKE_SOURCE_DIR}
-                   ${CMAKE_CURRENT_BINARY_DIR}/rim_evaluate)
-  set_tests_properties(learn_rim_evaluate PROPERTIES LABELS "learn;golden;real")
-endif()
+learn_cli_test(learn_train_cli train_cli fixtures/demos/button "learn;cli")
+# Real demonstrations (fixtures/demos/rim): training at every count in both modes, the
+# data-quality warnings, replay's time checks; leave-one-out against its committed records.
+learn_cli_test(learn_rim_cli rim_cli fixtures/demos/rim "learn;cli;real;slow")
+learn_cli_test(learn_rim_evaluate rim_evaluate fixtures/golden/evaluate/rim_defaults.csv "learn;golden;real")
