@@ -20,6 +20,8 @@ expect "replay bad belief" 2 "--belief takes ends or occupancy" "$cli" replay --
 expect "replay bad integrate" 2 "--integrate takes measured or commanded" "$cli" replay --model "$model" --input "$poses" --out "$work/o.csv" --integrate sideways
 expect "replay bad settle speed" 2 "--settle-speed: 0 is out of range .*settle-speed \\(0, 360\\] deg/s" "$cli" replay --model "$model" --input "$poses" --out "$work/o.csv" --settle-speed 0
 expect "controller bad law" 2 "--stiffness-law takes compliant or printed or constant" "$cli" controller --model "$model" --stiffness-law soft
+expect "controller bad feed" 2 "--feed must be none or force, not 'half'" "$cli" controller --model "$model" --feed half
+expect "controller bad krc" 2 "--krc '10.0.0.1:0' is not ADDR or ADDR:PORT" "$cli" controller --model "$model" --krc 10.0.0.1:0
 expect "train bad gamma" 2 "--gamma must be in \\(0, 2\\]" "$cli" train --demos "$src/fixtures/demos/button" --states 2 --gamma 3 --out "$work/m.model"
 expect "train bad kmin" 2 "--kmin: 'soft' is not a number" "$cli" train --demos "$src/fixtures/demos/button" --states 2 --kmin soft --out "$work/m.model"
 expect "replay missing model" 1 "cannot open" "$cli" replay --model "$work/none.model" --input "$poses" --out "$work/o.csv"

@@ -19,8 +19,10 @@ if(TARGET incontact)
     SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/scratch")
   # The FRI path: `incontact robot` as a second process, over loopback UDP, in real time.
-  incontact_add_test(test_experiment_fri SOURCES test_experiment_fri.cpp LIBS incontact_experiment
-                     LABELS "experiment;slow")
+  # One real-time pair at a time, with tests/port's end-to-end runs (RESOURCE_LOCK).
+  incontact_add_test(test_experiment_fri SOURCES test_experiment_fri.cpp
+                     LIBS incontact_experiment incontact_realtime_platform
+                     LABELS "experiment;slow" RESOURCE_LOCK fri_realtime)
   add_dependencies(test_experiment_fri incontact)
   target_compile_definitions(test_experiment_fri PRIVATE INCONTACT_CLI="$<TARGET_FILE:incontact>"
                              SOURCE_DIR="${PROJECT_SOURCE_DIR}")

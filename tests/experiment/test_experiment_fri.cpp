@@ -1,16 +1,25 @@
 // The closed loop through the FRI path (sim/experiment/fri_loop.hpp): `incontact robot` as its
 // own process, this test the remote side over loopback UDP. Condition 3 with x* from x*
 // (the variant that presses) gives the lockstep loop's outcome, one trace row per skill step.
+// Both processes ask for SCHED_FIFO; the claims of a run the platform did not hold in real
+// time are skipped (realtime_platform.hpp), after the robot's exit is checked.
 #include <gtest/gtest.h>
+
+#include <sched.h>
+#include <sys/mman.h>
 
 #include <algorithm>
 #include <filesystem>
+#include <memory>
 #include <string>
 
 #include "incontact/experiment/closed_loop.hpp"
 #include "incontact/experiment/fri_loop.hpp"
 #include "incontact/experiment/metrics.hpp"
+#include "incontact/host/process.hpp"
+#include "incontact/port/udp_transport.hpp"
 #include "incontact/sim/demonstrator.hpp"
+#include "realtime_platform.hpp"
 
 namespace ex = incontact::experiment;
 namespace sim = incontact::sim;
@@ -26,6 +35,33 @@ std::unique_ptr<incontact::host::AnySkill> commanded_skill() {
   EXPECT_TRUE(skill) << error;
   return skill;
 }
+
+// This process (the remote side) and the robot under SCHED_FIFO, below the platform's watcher.
+ex::FriSettings realtime_fri(const std::string& log_name) {
+  ex::FriSettings fri;
+  fri.cli = INCONTACT_CLI;
+  fri.robot_log = ::testing::TempDir() + log_name;
+  fri.scene_options = {"--rt-priority", "30"};
+  return fri;
+}
+// The FRI loop's thread under SCHED_FIFO 20, memory locked, while it lives (not the lockstep
+// runs around it), and what the platform did meanwhile.
+struct RealtimeRun {
+  const bool granted = incontact::port::request_realtime(20);
+  incontact::test::PlatformRecord platform;
+  ~RealtimeRun() {
+    sched_param normal{};
+    sched_setscheduler(0, SCHED_OTHER, &normal);
+    munlockall();
+  }
+  bool realtime(const ex::FriSettings& fri) const {
+    return granted && incontact::host::read_all(fri.robot_log).find("robot: real-time: SCHED_FIFO") != std::string::npos;
+  }
+};
+#define SKIP_UNLESS_THE_PLATFORM_HELD(rt, fri)                       \
+  (rt).platform.finish();                                            \
+  if (!(rt).platform.held((rt).realtime(fri), (fri).period_ms))      \
+  GTEST_SKIP() << (rt).platform.describe((rt).realtime(fri), (fri).period_ms)
 
 ex::LoopSettings condition_3(const incontact::host::AnySkill& skill) {
   ex::LoopSettings settings;
@@ -49,12 +85,13 @@ TEST(ExperimentFri, ConditionThreeThroughTheFriPathPressesAsInLockstep) {
   int lockstep_clicks = 0;
   for (const ex::TraceRow& r : lockstep) lockstep_clicks = std::max(lockstep_clicks, r.scene.click_count);
 
-  ex::FriSettings fri;
-  fri.cli = INCONTACT_CLI;
-  fri.robot_log = ::testing::TempDir() + "experiment_fri_robot.log";
+  const ex::FriSettings fri = realtime_fri("experiment_fri_robot.log");
   std::vector<ex::TraceRow> rows;
   ex::FriOutcome outcome;
+  auto rt = std::make_unique<RealtimeRun>();
   ASSERT_TRUE(ex::run_fri_loop(*skill, settings, fri, rows, outcome, error)) << error;
+  SKIP_UNLESS_THE_PLATFORM_HELD(*rt, fri);
+  rt.reset();
   EXPECT_TRUE(outcome.completed);
   EXPECT_EQ(outcome.fri_starts, 1);
   EXPECT_EQ(outcome.fallbacks, 0);
@@ -103,14 +140,15 @@ TEST(ExperimentFri, TheRobotRunsTheLockstepScene) {
   }
   EXPECT_EQ(lockstep_clicks, 0);
 
-  ex::FriSettings fri;
-  fri.cli = INCONTACT_CLI;
-  fri.robot_log = ::testing::TempDir() + "experiment_fri_stiff_robot.log";
+  ex::FriSettings fri = realtime_fri("experiment_fri_stiff_robot.log");
   fri.sensor_seed = 1002;
-  fri.scene_options = {"--click-force", "60"};
+  fri.scene_options.insert(fri.scene_options.end(), {"--click-force", "60"});
   std::vector<ex::TraceRow> rows;
   ex::FriOutcome outcome;
+  auto rt = std::make_unique<RealtimeRun>();
   ASSERT_TRUE(ex::run_fri_loop(*skill, settings, fri, rows, outcome, error)) << error;
+  SKIP_UNLESS_THE_PLATFORM_HELD(*rt, fri);
+  rt.reset();
   // What a real-time run's failure needs to be told apart from the skill's.
   const std::string run = "FRI run: " + std::to_string(outcome.fri_starts) + " starts, " +
                           std::to_string(outcome.link_losses) + " link losses, " +

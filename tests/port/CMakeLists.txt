@@ -3,9 +3,13 @@ incontact_add_test(test_port_codec SOURCES test_codec.cpp LIBS incontact::port L
 incontact_add_test(test_port_wire_map SOURCES test_wire_map.cpp LIBS incontact::port LABELS port)
 incontact_add_test(test_port_limits SOURCES test_limits.cpp LIBS incontact::port LABELS port)
 incontact_add_test(test_port_session SOURCES test_session.cpp LIBS incontact::port LABELS port)
+target_compile_definitions(test_port_session PRIVATE
+  INCONTACT_KRL_PROGRAM="${PROJECT_SOURCE_DIR}/port/krl/incontact_fri.src")
+incontact_add_test(test_port_session_link SOURCES test_session_link.cpp LIBS incontact::port LABELS port)
 incontact_add_test(test_port_skill_rate SOURCES test_skill_rate.cpp LIBS incontact::port LABELS port)
 incontact_add_test(test_port_no_heap SOURCES test_no_heap.cpp LIBS incontact::port incontact_heap_counter LABELS "port;heap")
 incontact_add_test(test_port_udp SOURCES test_udp.cpp LIBS incontact::port LABELS port)
+incontact_add_test(test_port_remote_loop SOURCES test_remote_loop.cpp LIBS incontact::port LABELS port)
 
 if(INCONTACT_BUILD_BENCH)
   find_package(benchmark REQUIRED)
@@ -18,9 +22,11 @@ if(TARGET incontact_krc)
   incontact_add_test(test_port_krc SOURCES test_krc.cpp LIBS incontact_krc LABELS port)
 endif()
 if(TARGET incontact_krc AND TARGET incontact)
-  # Two real processes over loopback UDP (`incontact robot` and `incontact controller`).
-  incontact_add_test(test_port_end_to_end SOURCES test_end_to_end.cpp LIBS incontact_host incontact::port
-                     LABELS "port;slow")
+  # Two real processes over loopback UDP (`incontact robot` and `incontact controller`), in
+  # real time: one such pair at a time (the lock is shared with tests/experiment's FRI path).
+  incontact_add_test(test_port_end_to_end SOURCES test_end_to_end.cpp
+                     LIBS incontact_host incontact::port incontact_realtime_platform
+                     LABELS "port;slow" RESOURCE_LOCK fri_realtime)
   target_compile_definitions(test_port_end_to_end PRIVATE
     INCONTACT_CLI="$<TARGET_FILE:incontact>"
     INCONTACT_FIXTURE_MODEL="${PROJECT_SOURCE_DIR}/fixtures/models/button.model"

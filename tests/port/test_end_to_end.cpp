@@ -9,13 +9,9 @@
 // docs/fri-port.md.
 #include <gtest/gtest.h>
 
-#include <pthread.h>
-#include <sched.h>
-#include <time.h>
 #include <unistd.h>
 
 #include <Eigen/Geometry>
-#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -24,178 +20,19 @@
 #include <memory>
 #include <sstream>
 #include <string>
-#include <thread>
 #include <vector>
 
+#include "end_to_end_run.hpp"
 #include "incontact/host/csv.hpp"
-#include "incontact/host/process.hpp"
 #include "incontact/model_file.hpp"
 #include "incontact/port/limits.hpp"
 
 namespace {
 
-using incontact::host::Process;
-using incontact::host::read_all;
-using incontact::host::spawn;
-using incontact::host::summary;
-using incontact::host::wait_for;
-
-// CPU time the hypervisor reports it took from this VM (/proc/stat "steal", all CPUs), ms.
-// Many hypervisors report none (this VM: 0 since boot under any load), so this alone proves
-// nothing; StallMonitor measures the platform's latency itself.
-double stolen_ms() {
-  std::ifstream in("/proc/stat");
-  std::string cpu;
-  double v[8] = {};
-  in >> cpu;
-  for (double& x : v) in >> x;
-  return cpu == "cpu" ? v[7] * 1000.0 / static_cast<double>(sysconf(_SC_CLK_TCK)) : 0.0;
-}
-
-// The yardstick of whether a run could hold its period: one thread per CPU, pinned, at
-// SCHED_FIFO 90 (above both processes), waking on absolute deadlines every 500 us. Nothing in
-// the guest outranks them, so how late they wake is the platform's own latency: a hypervisor
-// descheduling the VM, or a kernel section that cannot be preempted (PREEMPT_NONE). On the
-// shared 2-core VM under the other builds they wake 1-19 ms late hundreds of times a minute.
-class StallMonitor {
- public:
-  StallMonitor() {
-    const long cpus = sysconf(_SC_NPROCESSORS_ONLN);
-    for (long cpu = 0; cpu < cpus && cpu < 8; ++cpu) threads_.emplace_back([this, cpu] { watch(static_cast<int>(cpu)); });
-  }
-  ~StallMonitor() { stop(); }
-  void stop() {
-    running_ = false;
-    for (std::thread& t : threads_)
-      if (t.joinable()) t.join();
-  }
-  bool realtime() const { return realtime_; }
-  double max_lateness_ms() const { return static_cast<double>(max_late_us_.load()) / 1000.0; }
-
- private:
-  void watch(int cpu) {
-    cpu_set_t set;
-    CPU_ZERO(&set);
-    CPU_SET(cpu, &set);
-    sched_param param{};
-    param.sched_priority = 90;
-    if (pthread_setaffinity_np(pthread_self(), sizeof set, &set) != 0 ||
-        pthread_setschedparam(pthread_self(), SCHED_FIFO, &param) != 0) {
-      realtime_ = false;
-    }
-    timespec next{};
-    clock_gettime(CLOCK_MONOTONIC, &next);
-    while (running_) {
-      next.tv_nsec += 500000;
-      if (next.tv_nsec >= 1000000000) {
-        next.tv_nsec -= 1000000000;
-        ++next.tv_sec;
-      }
-      clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr);
-      timespec now{};
-      clock_gettime(CLOCK_MONOTONIC, &now);
-      const long late_us = (now.tv_sec - next.tv_sec) * 1000000 + (now.tv_nsec - next.tv_nsec) / 1000;
-      for (long seen = max_late_us_; late_us > seen && !max_late_us_.compare_exchange_weak(seen, late_us);) {
-      }
-    }
-  }
-  std::vector<std::thread> threads_;
-  std::atomic<bool> running_{true};
-  std::atomic<bool> realtime_{true};
-  std::atomic<long> max_late_us_{0};
-};
-
-struct RunResult {
-  std::map<std::string, double> robot, controller;
-  std::map<std::string, double> timing;  // the robot's real-time loop (robot timing: line)
-  std::string robot_log, controller_log;
-  int robot_exit = -1, controller_exit = -1;
-  bool realtime = false;       // both processes and the monitor got SCHED_FIFO
-  double stolen_ms = 0;        // reported by the hypervisor during the run
-  double max_stall_ms = 0;     // StallMonitor's latest wake during the run
-  double period_ms = 10;
-};
-
-// Whether the platform held the run's period: SCHED_FIFO everywhere, nothing stolen, and no
-// wake of the monitor later than 2 periods. Shorter stalls cost at most a bridged miss or a
-// skipped period; the watchdog trips at 3 missed periods and the KRC falls back at 5 misses
-// in a row, by design. The claims of a run whose platform did not hold are not checked: the
-// test is skipped (ctest reports it), with what the platform did.
-bool platform_held(const RunResult& r) {
-  return r.realtime && r.stolen_ms == 0 && r.max_stall_ms < 2 * r.period_ms;
-}
-double value(const std::map<std::string, double>& m, const char* key) {
-  const auto it = m.find(key);
-  return it == m.end() ? -1 : it->second;
-}
-#define SKIP_UNLESS_THE_PLATFORM_HELD(r)                                                                        \
-  if (!platform_held(r))                                                                                        \
-  GTEST_SKIP() << "the platform did not hold " << (r).period_ms << " ms: SCHED_FIFO "                          \
-               << ((r).realtime ? "granted" : "refused") << ", " << (r).stolen_ms                               \
-               << " ms stolen, a top-priority thread woke up to " << (r).max_stall_ms << " ms late (limit "   \
-               << 2 * (r).period_ms << " ms); fri_starts=" << value((r).robot, "fri_starts")                           \
-               << " fallbacks=" << value((r).robot, "fallbacks") << " link_losses=" << value((r).controller, "link_losses")  \
-               << " seeds=" << value((r).controller, "seeds")
-
-struct RunOptions {
-  std::vector<std::string> robot;       // extra `incontact robot` arguments (faults, ...)
-  std::vector<std::string> controller;  // extra `incontact controller` arguments
-  std::string integrate = "measured";
-  std::string model = INCONTACT_FIXTURE_MODEL;
-};
-
-// The controller binds any free port (several test runs may share the machine) and says which.
-long controller_port(const std::string& log_path) {
-  const std::string marker = "listening on UDP port ";
-  for (int i = 0; i < 200; ++i) {
-    const std::string log = read_all(log_path);
-    const std::size_t at = log.find(marker);
-    if (at != std::string::npos && log.find('\n', at) != std::string::npos) {
-      return std::atol(log.c_str() + at + marker.size());
-    }
-    usleep(25000);
-  }
-  return -1;
-}
-
-RunResult run(const std::string& name, int period_ms, const RunOptions& o) {
-  const double run_time = 6.0;
-  const std::string cli = INCONTACT_CLI;
-  const std::string dir = ::testing::TempDir() + "incontact_" + std::to_string(getpid()) + "_";
-  RunResult r;
-  r.period_ms = period_ms;
-  std::vector<std::string> controller_args = {cli, "controller", "--model", o.model, "--port", "0", "--bind",
-                                              "127.0.0.1", "--idle-exit", "1.0", "--duration", "60", "--integrate",
-                                              o.integrate, "--rt-priority", "20"};
-  controller_args.insert(controller_args.end(), o.controller.begin(), o.controller.end());
-  StallMonitor monitor;
-  const double stolen_before = stolen_ms();
-  const Process controller = spawn(controller_args, dir + name + "_controller.log");
-  const long port = controller_port(controller.out_path);
-  EXPECT_GT(port, 0) << read_all(controller.out_path);
-  std::vector<std::string> robot_args = {cli, "robot", "--scene", "button", "--period-ms", std::to_string(period_ms),
-                                         "--port", std::to_string(port), "--run-time", std::to_string(run_time),
-                                         "--rt-priority", "30"};
-  robot_args.insert(robot_args.end(), o.robot.begin(), o.robot.end());
-  const Process robot = spawn(robot_args, dir + name + "_robot.log");
-  r.robot_exit = wait_for(robot);
-  r.controller_exit = wait_for(controller);
-  monitor.stop();
-  r.robot_log = read_all(robot.out_path);
-  r.controller_log = read_all(controller.out_path);
-  r.stolen_ms = stolen_ms() - stolen_before;
-  r.max_stall_ms = monitor.max_lateness_ms();
-  r.robot = summary(r.robot_log, "robot summary:");
-  r.timing = summary(r.robot_log, "robot timing:");
-  r.controller = summary(r.controller_log, "controller summary:");
-  r.realtime = monitor.realtime() && r.robot_log.find("robot: real-time: SCHED_FIFO") != std::string::npos &&
-               r.controller_log.find("controller: real-time: SCHED_FIFO") != std::string::npos;
-  const std::size_t at = r.robot_log.find("robot timing:");
-  std::printf("[ %s ] %s", name.c_str(), at == std::string::npos ? "no timing line\n" : r.robot_log.substr(at).c_str());
-  std::printf("[ %s ] SCHED_FIFO %s, %.0f ms of CPU stolen, a top-priority thread woke up to %.2f ms late\n",
-              name.c_str(), r.realtime ? "granted" : "refused", r.stolen_ms, r.max_stall_ms);
-  return r;
-}
+using incontact::test::RunOptions;
+using incontact::test::RunResult;
+using incontact::test::run;
+using incontact::test::value;
 
 RunOptions pressing(std::vector<std::string> robot = {}) {
   RunOptions o;
@@ -292,8 +129,6 @@ TEST(EndToEnd, FivePercentLossIsBridged) {
 TEST(EndToEnd, OutageOf200msFallsBackHoldsAndRecoversWithTheFriOffset) {
   const RunResult r = run("e2e_outage", 10, pressing({"--outage-at", "3.0", "--outage-ms", "200"}));
   SKIP_UNLESS_THE_PLATFORM_HELD(r);
-  ASSERT_EQ(r.robot_exit, 0) << r.robot_log;
-  ASSERT_EQ(r.controller_exit, 0) << r.controller_log;
   EXPECT_GE(r.robot.at("fallbacks"), 1) << r.robot_log;             // persistent misses -> MON
   EXPECT_GE(r.controller.at("link_losses"), 1) << r.controller_log;  // watchdog tripped
   EXPECT_GE(r.robot.at("fri_starts"), 2) << r.robot_log;            // the KRL restarted
@@ -319,6 +154,31 @@ TEST(EndToEnd, DrivesOffInCommandModeMirrorThenResume) {
   expect_no_jump(r, 10);
 }
 
+// A third party on the network (this test process, its own port) sends forged measurements,
+// state CMD and a pose 5 cm from the arm's, every 10 ms from 1.5 s (the KRC has spoken) to the
+// end of the run. The
+// controller belongs to the KRC that spoke first: each forged datagram is dropped, counted and
+// never answered, and the run is the run without it: the skill steps once per KRC cycle, the
+// limits clip no setpoint step, and the arm moves no faster (the press without an intruder:
+// 0.064 m/s, steps up to 0.63 mm; answering the intruder: 912 steps clipped, 2.5 mm steps,
+// 0.17 m/s, no click).
+TEST(EndToEnd, ForgedMeasurementsFromAnotherSenderAreDroppedAndNeverAnswered) {
+  RunOptions o = pressing();
+  o.forge_period_ms = 10;
+  const RunResult r = run("e2e_forged", 10, o);
+  SKIP_UNLESS_THE_PLATFORM_HELD(r);
+  expect_commanded_to_the_end(r);
+  expect_link_held(r);
+  EXPECT_GT(r.forged_sent, 250);
+  EXPECT_EQ(value(r.controller, "foreign"), r.forged_sent) << r.controller_log;
+  EXPECT_LE(r.controller.at("accepted"), r.robot.at("sent")) << r.controller_log << r.robot_log;
+  EXPECT_EQ(r.controller.at("skill_steps"), r.controller.at("commanded")) << r.controller_log;
+  EXPECT_EQ(r.controller.at("limit_step"), 0) << r.controller_log;
+  EXPECT_EQ(r.robot.at("clicks"), 1) << r.robot_log;
+  EXPECT_LT(r.robot.at("max_setpoint_step_mm"), 1.0) << r.robot_log;
+  EXPECT_LT(r.robot.at("max_tcp_speed"), 0.1) << r.robot_log;
+}
+
 // --- Frames end to end: the TCP turned 30 deg about the tool's axis -------------------------
 
 using Vec3 = Eigen::Vector3d;
@@ -330,7 +190,7 @@ using Mat3 = Eigen::Matrix3d;
 // The mean and covariance's orientation blocks go through the (orthogonal) matrix of q -> q p.
 bool turned_model(const std::string& from, const std::string& to, double yaw, std::string& error) {
   using Spec = incontact::SkillSpec<double, 10, 256, 3>;
-  const std::string text = read_all(from);
+  const std::string text = incontact::host::read_all(from);
   auto model = std::make_unique<incontact::Model<Spec>>();
   incontact::ModelFileError err;
   if (!incontact::load_model(text.data(), text.size(), *model, err)) {

@@ -1,16 +1,19 @@
 // The remote-side session: MON mirroring, entry into CMD, flag constancy, re-seeding,
-// watchdog, counters and their wrap, and what bad or odd datagrams do.
+// counters and their wrap, the FRI offset, the feed, and what bad or odd datagrams do (the
+// watchdog and link losses: test_session_link.cpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <functional>
 #include <limits>
+#include <map>
+#include <sstream>
+#include <string>
 
 #include <Eigen/Geometry>
 
-#include "fake_skill.hpp"
-#include "fri_test_util.hpp"
-#include "incontact/port/session.hpp"
+#include "session_test.hpp"
 
 namespace incontact::port {
 namespace {
@@ -18,26 +21,8 @@ namespace {
 using fri::State;
 using test::FakeSkill;
 using test::measurement;
+using test::SessionTest;
 
-class SessionTest : public ::testing::Test {
- protected:
-  // Feeds one measurement; returns whether a reply came, decoded into `reply`.
-  bool feed(const fri::MsrDatagram& m, double now) {
-    const auto bytes = test::bytes_of(m);
-    return feed_bytes(bytes.data(), bytes.size(), now);
-  }
-  bool feed_bytes(const std::uint8_t* data, std::size_t size, double now) {
-    std::array<std::uint8_t, 512> tx{};
-    const std::size_t n = session.step(data, size, now, tx.data(), tx.size());
-    if (n == 0) return false;
-    EXPECT_EQ(n, fri::kCmdSize);
-    EXPECT_TRUE(fri::decode(tx.data(), n, reply).ok());
-    return true;
-  }
-  FakeSkill skill;
-  Session<FakeSkill> session{skill};
-  fri::CmdDatagram reply;
-};
 
 TEST_F(SessionTest, MonitorModeMirrorsTheCommandedPoseWithTheFullFlagSet) {
   fri::MsrDatagram m = measurement(State::mon, 10);
@@ -48,8 +33,8 @@ TEST_F(SessionTest, MonitorModeMirrorsTheCommandedPoseWithTheFullFlagSet) {
   EXPECT_EQ(reply.cmd.cmd_flags, 0x3500u);
   EXPECT_EQ(reply.cmd.cart_pos, m.data.cmd_cart_pos);  // cmdCartPos itself: FRI added nothing yet
   EXPECT_EQ(reply.cmd.add_tcp_ft, (fri::CartArray{0, 0, 0, 0, 0, 0}));
-  // Safe stiffness 1000 N/m, 100 Nm/rad: the same in any tool orientation.
-  EXPECT_EQ(reply.cmd.cart_stiffness, (fri::CartArray{1000, 1000, 1000, 100, 100, 100}));
+  // The KRL program's 2000 N/m, 200 Nm/rad (incontact_fri.src): the same in any tool orientation.
+  EXPECT_EQ(reply.cmd.cart_stiffness, (fri::CartArray{2000, 2000, 2000, 200, 200, 200}));
   EXPECT_EQ(reply.cmd.cart_damping, (fri::CartArray{0.7f, 0.7f, 0.7f, 0.7f, 0.7f, 0.7f}));
   EXPECT_EQ(reply.head.refl_seq, 10);
   EXPECT_EQ(reply.krl.integer[0], static_cast<std::int32_t>(RemoteStatus::ready));
@@ -107,69 +92,6 @@ TEST_F(SessionTest, SequenceCountersReflectAndWrap) {
   EXPECT_EQ(wrapping.counters().stale, 0u);
   EXPECT_EQ(wrapping.counters().accepted, 4u);
   EXPECT_EQ(skill.seeds, 1);
-}
-
-// Watchdog (session.hpp, missed_periods): last valid measurement at t0, period T; the k-th
-// next one is expected in [t0 + kT, t0 + (k+1)T) and missed once that period is over.
-TEST_F(SessionTest, WatchdogCountsMissedPeriodsAndTripsAtTheThird) {
-  feed(measurement(State::mon, 1), 0.00);
-  feed(measurement(State::cmd, 2), 0.01);
-  feed(measurement(State::cmd, 3), 0.02);  // t0 = 0.02, T = 10 ms
-  EXPECT_EQ(session.missed_periods(0.0299), 0);
-  EXPECT_EQ(session.missed_periods(0.0399), 0);  // the 1st is late but its period is not over
-  EXPECT_EQ(session.missed_periods(0.0401), 1);
-  EXPECT_EQ(session.missed_periods(0.0501), 2);
-  EXPECT_EQ(session.step(nullptr, 0, 0.0599, nullptr, 0), 0u);  // 2 missed: still commanding
-  EXPECT_EQ(session.state(), LinkState::commanding);
-  EXPECT_EQ(session.counters().link_losses, 0u);
-  EXPECT_EQ(session.missed_periods(0.0601), 3);
-  EXPECT_EQ(session.step(nullptr, 0, 0.0601, nullptr, 0), 0u);  // the 3rd missed: link lost
-  EXPECT_EQ(session.state(), LinkState::lost);
-  EXPECT_EQ(session.counters().link_losses, 1u);
-  EXPECT_TRUE(session.needs_seed());
-  // The KRC is still in CMD (it bridged), its setpoint where the last command left it.
-  feed(measurement(State::cmd, 4, 0.5f, 0, 0.398f), 0.065);
-  EXPECT_EQ(skill.seeds, 2);  // re-seeded before commanding again
-  EXPECT_NEAR(skill.seeded.position(2), 0.398, 1e-7);
-  EXPECT_NEAR(reply.cmd.cart_pos[11], 0.397f, 1e-6);
-  EXPECT_EQ(session.state(), LinkState::commanding);
-  EXPECT_EQ(session.missed_periods(0.065), 0);
-}
-
-TEST_F(SessionTest, TwoMissedMeasurementsKeepTheLink) {
-  feed(measurement(State::cmd, 1), 0.00);
-  feed(measurement(State::cmd, 2), 0.01);  // t0 = 0.01; seq 3 and 4 are lost
-  ASSERT_TRUE(feed(measurement(State::cmd, 5), 0.0495));  // the 3rd expected, 5 ms late
-  EXPECT_EQ(session.counters().link_losses, 0u);
-  EXPECT_EQ(skill.seeds, 1);
-  EXPECT_EQ(skill.commands, 3);
-  EXPECT_EQ(session.state(), LinkState::commanding);
-}
-
-TEST_F(SessionTest, ThreeMissedMeasurementsSeenOnlyWhenTheNextArrivesLoseTheLink) {
-  feed(measurement(State::cmd, 1), 0.00);
-  feed(measurement(State::cmd, 2), 0.01);  // t0 = 0.01; seq 3, 4 and 5 are lost
-  ASSERT_TRUE(feed(measurement(State::cmd, 6), 0.0505));  // no timeout call in between
-  EXPECT_EQ(session.counters().link_losses, 1u);
-  EXPECT_EQ(skill.seeds, 2);  // re-seeded from the mirrored setpoint, then commanding
-  EXPECT_EQ(session.state(), LinkState::commanding);
-}
-
-TEST_F(SessionTest, AGapSeenOnlyWhenTheNextDatagramArrivesAlsoReseeds) {
-  feed(measurement(State::cmd, 1), 0.00);
-  feed(measurement(State::cmd, 2), 0.01);
-  EXPECT_EQ(skill.seeds, 1);
-  feed(measurement(State::cmd, 3), 0.25);  // 240 ms without anything, no timeout call
-  EXPECT_EQ(session.counters().link_losses, 1u);
-  EXPECT_EQ(skill.seeds, 2);
-}
-
-TEST_F(SessionTest, WatchdogFollowsTheKrcPeriod) {
-  feed(measurement(State::cmd, 1, 0.5f, 0, 0.4f, fri::Quality::perfect, 0.001f), 0.0);
-  session.step(nullptr, 0, 0.00395, nullptr, 0);  // 2 missed at 1 ms
-  EXPECT_EQ(session.state(), LinkState::commanding);
-  session.step(nullptr, 0, 0.00405, nullptr, 0);  // 3 missed
-  EXPECT_EQ(session.state(), LinkState::lost);
 }
 
 TEST_F(SessionTest, MalformedDatagramsAreCountedAndChangeNothing) {
@@ -245,7 +167,8 @@ TEST_F(SessionTest, FirstCommandAfterEntryCannotJumpAwayFromTheSetpoint) {
   feed(measurement(State::cmd, 2, 0.5f, 0, 0.4f), 0.01);
   const Vec3<double> sent(reply.cmd.cart_pos[3], reply.cmd.cart_pos[7], reply.cmd.cart_pos[11]);
   EXPECT_NEAR((sent - Vec3<double>(0.5, 0, 0.4)).norm(), 0.25 * 0.01, 1e-6);
-  EXPECT_NEAR(reply.cmd.cart_stiffness[0], 1000 + 200, 1e-3);  // rate-limited from the safe value
+  // rate-limited from the safe value (the KRL's 2000 N/m) by 200 N/m per cycle
+  EXPECT_NEAR(reply.cmd.cart_stiffness[0], 2000 + 200, 1e-3);
 }
 
 TEST_F(SessionTest, NotReadyOnlyMirrorsEvenInCommandMode) {
@@ -277,7 +200,7 @@ TEST_F(SessionTest, AReplyDecodesBackToTheCommandTheSkillGave) {
   given.pose.position << 0.5, 0.0, 0.4;
   given.pose.orientation << 0, 1, 0, 0;  // w x y z: pi about base x, tool down
   given.wrench << 1.5, -0.5, -1.8, 0.1, -0.05, 0.15;
-  given.stiffness << 1000, 1000, 1000, 100, 100, 100;  // the safe values: no rate limit acts
+  given.stiffness = SessionConfig<double>{}.safe_stiffness;  // no rate limit acts
   given.damping << 0.7, 0.6, 0.5, 0.4, 0.3, 0.2;
   skill.next = given;
   feed(m, 0.0);
@@ -356,11 +279,73 @@ TEST_F(SessionTest, EntryIntoCommandModeSeedsFromTheAppliedSetpointWithItsOffset
   EXPECT_NEAR((sent - applied.translation()).norm(), 0.25 * 0.01, 1e-6);  // one step, no jump
 }
 
-TEST_F(SessionTest, AnOffsetThatIsNotARigidFrameIsRejected) {
+// An all-zero offset (what a KRC may send while FRI has added nothing) is no offset: answered
+// in MON and CMD as the identity would be, counted; any other non-rigid offset is rejected.
+TEST_F(SessionTest, AnAllZeroOffsetIsNoOffsetAndOtherNonRigidOffsetsAreRejected) {
   fri::MsrDatagram m = with_offset(State::mon, 1);
-  m.data.cmd_cart_pos_fri_offset = {};  // all zero: not a rotation
-  EXPECT_FALSE(feed(m, 0.0));
+  m.data.cmd_cart_pos_fri_offset = {};
+  ASSERT_TRUE(feed(m, 0.0));
+  EXPECT_EQ(reply.cmd.cart_pos, m.data.cmd_cart_pos);
+  fri::MsrDatagram c = with_offset(State::cmd, 2);
+  c.data.cmd_cart_pos_fri_offset = {};
+  ASSERT_TRUE(feed(c, 0.01));
+  EXPECT_EQ(session.state(), LinkState::commanding);
+  EXPECT_LT((isometry(session.last_measurement().data.cmd_cart_pos).translation() -
+             Eigen::Vector3d(skill.seeded.position)).norm(), 1e-7);
+  EXPECT_EQ(session.counters().zero_offsets, 2u);
+  EXPECT_EQ(session.counters().rejected_frame, 0u);
+  fri::MsrDatagram scaled = with_offset(State::cmd, 3);
+  scaled.data.cmd_cart_pos_fri_offset = {2, 0, 0, 0, 0, 2, 0, 0, 0, 0, 2, 0};  // not a rotation
+  EXPECT_FALSE(feed(scaled, 0.02));
   EXPECT_EQ(session.counters().rejected_frame, 1u);
+  EXPECT_EQ(session.counters().zero_offsets, 2u);
+}
+
+// Without feed-forward (condition 1) the reply's addTcpFT is zero, the pose and gains as given.
+TEST(SessionFeed, WithoutFeedForwardNoWrenchIsSent) {
+  test::FakeSkill skill;
+  ImpedanceCommand<double> given;
+  given.pose.position << 0.5, 0.0, 0.399;
+  given.wrench << 1.5, -0.5, -1.8, 0.1, -0.05, 0.15;
+  given.stiffness = SessionConfig<double>{}.safe_stiffness;
+  given.damping.setConstant(0.7);
+  skill.next = given;
+  SessionConfig<double> config;
+  config.feed_forward = false;
+  Session<test::FakeSkill> session(skill, config);
+  std::array<std::uint8_t, fri::kCmdSize> tx{};
+  for (std::uint16_t seq : {std::uint16_t{1}, std::uint16_t{2}}) {
+    const auto bytes = test::bytes_of(measurement(seq == 1 ? State::mon : State::cmd, seq));
+    ASSERT_EQ(session.step(bytes.data(), bytes.size(), 0.01 * seq, tx.data(), tx.size()), fri::kCmdSize);
+  }
+  fri::CmdDatagram reply;
+  ASSERT_TRUE(fri::decode(tx.data(), tx.size(), reply).ok());
+  EXPECT_EQ(skill.commands, 1);
+  EXPECT_EQ(reply.cmd.add_tcp_ft, (fri::CartArray{0, 0, 0, 0, 0, 0}));
+  EXPECT_NEAR(reply.cmd.cart_pos[11], 0.399f, 1e-6);
+  EXPECT_EQ(reply.cmd.cart_stiffness, (fri::CartArray{2000, 2000, 2000, 200, 200, 200}));
+}
+
+// The mirror's impedance is the KRL program's, read from the program itself.
+TEST(KrlProgram, HoldsTheImpedanceTheMirrorCommands) {
+  std::ifstream in(INCONTACT_KRL_PROGRAM);
+  ASSERT_TRUE(in) << INCONTACT_KRL_PROGRAM;
+  std::map<std::string, double> held;
+  const std::string fields[] = {"cpstiffness", "rotstiffness", "cpdamping", "rotdamping"};
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream words(line);
+    std::string name, equals;
+    double v = 0;
+    if (!(words >> name >> equals >> v) || equals != "=") continue;
+    for (const std::string& f : fields)
+      if (name == "$stiffness." + f) held[f] = v;
+  }
+  ASSERT_EQ(held.size(), 4u);
+  const SessionConfig<double> config;
+  EXPECT_EQ(config.safe_stiffness, (Vec6<double>() << Vec3<double>::Constant(held["cpstiffness"]),
+                                    Vec3<double>::Constant(held["rotstiffness"])).finished());
+  EXPECT_EQ(held["cpdamping"], held["rotdamping"]);
+  EXPECT_EQ(config.safe_damping, Vec6<double>::Constant(held["cpdamping"]));
 }
 
 // Drive power (KUKA's remote mirrors unless in CMD with power on): the skill commands only in

@@ -81,9 +81,9 @@ bool training(const char* name, const char* csv, std::size_t size, learn::DemoSe
 }
 
 port::ReceiveStatus remote_cycles(port::Transport& transport, port::Session<Rated10>& a, port::Session<Rated15>& b,
-                                  port::CycleBuffers& buffers, double (*clock)()) {
-  const port::ReceiveStatus first = port::remote_cycle(transport, a, buffers, clock);
-  return first == port::ReceiveStatus::datagram ? port::remote_cycle(transport, b, buffers, clock) : first;
+                                  port::KrcPeer& peer, port::CycleBuffers& buffers, double (*clock)()) {
+  const port::ReceiveStatus first = port::remote_cycle(transport, a, peer, buffers, clock);
+  return first == port::ReceiveStatus::datagram ? port::remote_cycle(transport, b, peer, buffers, clock) : first;
 }
 
 ImpedanceCommand<float> wire_back(const port::fri::CommandData& c, const port::Mat3<float>& r) {

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstring>
 #include <memory>
+#include <string>
 
 #include "incontact/host/any_skill_client.hpp"
 #include "incontact/host/line_log.hpp"
@@ -23,6 +24,13 @@ using host::LineLog;
 
 // The receive timeout while nothing arrives: the watchdog looks four times per period.
 std::uint32_t poll_timeout_us(double period) { return static_cast<std::uint32_t>(period * 1e6 / 4); }
+
+std::string to_string(const port::Endpoint& e) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%u.%u.%u.%u:%u", (e.address >> 24) & 0xFFu, (e.address >> 16) & 0xFFu,
+                (e.address >> 8) & 0xFFu, e.address & 0xFFu, static_cast<unsigned>(e.port));
+  return text;
+}
 
 volatile std::sig_atomic_t g_stop = 0;
 void on_signal(int) { g_stop = 1; }
@@ -59,15 +67,15 @@ void trace_row(LineLog& trace, double t, const Session& s, const Client& client)
 }
 
 template <class Session, class Client>
-void print_status(LineLog& log, double t, const Session& s, const Client& client) {
+void print_status(LineLog& log, double t, const Session& s, const port::KrcPeer& peer, const Client& client) {
   const port::SessionCounters& c = s.counters();
-  char line[320];
-  std::snprintf(line, sizeof line, "t=%.1f state=%s krc=%s quality=%s cycles=%u commanded=%u misses=%u rejected=%u seeds=%u "
-              "losses=%u belief=%d status=%u",
+  char line[352];
+  std::snprintf(line, sizeof line, "t=%.1f state=%s krc=%s quality=%s cycles=%u commanded=%u misses=%u rejected=%u "
+              "foreign=%u seeds=%u losses=%u belief=%d status=%u",
               t, port::to_string(s.state()), fri::to_string(s.krc_state()), fri::to_string(s.quality()), c.accepted,
               c.cycles_commanded, s.last_measurement().intf.stat.miss_counter,
               c.rejected_size + c.rejected_packet_size + c.rejected_id + c.rejected_non_finite + c.rejected_frame,
-              c.seeds, c.link_losses, client.belief_argmax(), static_cast<unsigned>(client.last_status()));
+              peer.foreign(), c.seeds, c.link_losses, client.belief_argmax(), static_cast<unsigned>(client.last_status()));
   log.write(line);
 }
 
@@ -81,6 +89,7 @@ bool run_controller(const ControllerOptions& rq, std::string& error) {
   skill->wrench_envelope(config.limits.wrench_min, config.limits.wrench_max);
   config.limits.wrench_margin.head<3>().setConstant(rq.wrench_margin);
   config.limits.wrench_margin.tail<3>().setConstant(rq.wrench_margin / 10);
+  config.feed_forward = rq.feed_forward;
 
   using Client = host::AnySkillClient;
   auto client = std::make_unique<Client>(*skill, config);
@@ -94,10 +103,10 @@ bool run_controller(const ControllerOptions& rq, std::string& error) {
     error = "cannot bind UDP port " + std::to_string(udp.port) + ": " + std::strerror(errno);
     return false;
   }
-  std::printf("controller: model %s (%d states, force_dim %d, eq. 12 from the %s pose), listening on UDP port %u\n",
+  std::printf("controller: model %s (%d states, force_dim %d, eq. 12 from the %s pose, feed %s), listening on UDP port %u\n",
               rq.model_path.c_str(), skill->states(), skill->force_dim(),
               rq.skill.position_integration == PositionIntegration::commanded ? "commanded" : "measured",
-              transport.local_port());
+              rq.feed_forward ? "force" : "none", transport.local_port());
   if (rq.rt_priority > 0) {
     if (port::request_realtime(rq.rt_priority)) {
       std::printf("controller: real-time: SCHED_FIFO priority %d, memory locked\n", rq.rt_priority);
@@ -124,6 +133,9 @@ bool run_controller(const ControllerOptions& rq, std::string& error) {
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   auto buffers = std::make_unique<port::CycleBuffers>();
+  port::KrcPeer peer(rq.krc);
+  if (peer.pinned()) log.write("controller: answering only the KRC at " + to_string(peer.endpoint()));
+  bool pinned = peer.pinned();
   const double start = port::monotonic_seconds();
   double next_status = start + rq.status_period;
   double last_datagram = 0;
@@ -131,8 +143,12 @@ bool run_controller(const ControllerOptions& rq, std::string& error) {
   double polled_period = session->period();
   std::uint32_t traced = 0;
   while (!g_stop) {
-    const port::ReceiveStatus r = port::remote_cycle(transport, *session, *buffers, &port::monotonic_seconds);
+    const port::ReceiveStatus r = port::remote_cycle(transport, *session, peer, *buffers, &port::monotonic_seconds);
     const double now = port::monotonic_seconds();
+    if (peer.pinned() != pinned) {
+      pinned = true;
+      log.write("controller: the KRC is " + to_string(peer.endpoint()) + " until the controller ends; others are dropped");
+    }
     if (session->period() != polled_period) {  // the KRC's period: the watchdog looks at T/4
       polled_period = session->period();
       transport.set_receive_timeout(poll_timeout_us(polled_period));
@@ -148,7 +164,7 @@ bool run_controller(const ControllerOptions& rq, std::string& error) {
       }
     }
     if (rq.status_period > 0 && now >= next_status) {
-      print_status(log, now - start, *session, *client);
+      print_status(log, now - start, *session, peer, *client);
       next_status += rq.status_period;
     }
     if (rq.duration > 0 && now - start >= rq.duration) break;
@@ -161,13 +177,13 @@ bool run_controller(const ControllerOptions& rq, std::string& error) {
   }
   const port::SessionCounters& c = session->counters();
   const port::LimitCounters& l = session->limit_counters();
-  std::printf("controller summary: accepted=%u replies=%u commanded=%u skill_steps=%u seeds=%u link_losses=%u duplicates=%u stale=%u "
+  std::printf("controller summary: accepted=%u foreign=%u replies=%u commanded=%u skill_steps=%u seeds=%u link_losses=%u duplicates=%u stale=%u "
               "rejected_size=%u rejected_packet_size=%u rejected_id=%u rejected_non_finite=%u rejected_frame=%u "
-              "rejected_state=%u non_finite_unread=%u drives_off=%u "
+              "rejected_state=%u zero_offsets=%u non_finite_unread=%u drives_off=%u "
               "limit_non_finite=%u limit_stiffness=%u limit_damping=%u limit_rate=%u limit_wrench=%u limit_step=%u\n",
-              c.accepted, c.replies, c.cycles_commanded, rate->skill_steps(), c.seeds, c.link_losses, c.duplicates, c.stale,
+              c.accepted, peer.foreign(), c.replies, c.cycles_commanded, rate->skill_steps(), c.seeds, c.link_losses, c.duplicates, c.stale,
               c.rejected_size, c.rejected_packet_size, c.rejected_id, c.rejected_non_finite, c.rejected_frame,
-              c.rejected_state, c.non_finite_unread, c.drives_off,
+              c.rejected_state, c.zero_offsets, c.non_finite_unread, c.drives_off,
               l.non_finite_held, l.stiffness_clamped, l.damping_clamped, l.stiffness_rate_limited, l.wrench_bounded,
               l.pose_step_limited);
   return true;

@@ -90,12 +90,13 @@ bool run_fri_loop(host::AnySkill& skill, const LoopSettings& settings, const Fri
     return false;
   }
   auto buffers = std::make_unique<port::CycleBuffers>();
+  port::KrcPeer krc;  // the robot process, once it has spoken
   rows.reserve(static_cast<std::size_t>(settings.ticks) + 16);
   double start = -1;
   int exit_code = -1;
   std::uint32_t commanded = 0;
   while (!host::try_wait(robot, exit_code)) {
-    const port::ReceiveStatus r = port::remote_cycle(transport, *session, *buffers, &port::monotonic_seconds);
+    const port::ReceiveStatus r = port::remote_cycle(transport, *session, krc, *buffers, &port::monotonic_seconds);
     if (r != port::ReceiveStatus::datagram || session->counters().cycles_commanded == commanded) continue;
     commanded = session->counters().cycles_commanded;
     if (!rate.stepped()) continue;

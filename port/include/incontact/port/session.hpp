@@ -15,6 +15,7 @@
 
 #include "incontact/port/codec.hpp"
 #include "incontact/port/fri_types.hpp"
+#include "incontact/port/krl_program.hpp"
 #include "incontact/port/limits.hpp"
 #include "incontact/port/wire_map.hpp"
 
@@ -55,11 +56,15 @@ template <typename Scalar>
 struct SessionConfig {
   double default_period = 0.01;  // s, when msr.desiredMsrSampleTime is not usable
   int watchdog_periods = 3;      // this many missed measurements: link lost (missed_periods)
-  // Sent in MON (and by SkillClient while its skill is not ready): safe, valid values for
-  // every flagged field.
-  Vec6<Scalar> safe_stiffness = (Vec6<Scalar>() << 1000, 1000, 1000, 100, 100, 100).finished();
-  Vec6<Scalar> safe_damping = Vec6<Scalar>::Constant(Scalar(0.7));
+  // Sent in MON (and by SkillClient while its skill is not ready): the impedance the KRL
+  // program holds the robot with (krl_program.hpp), so entering CMD changes nothing.
+  Vec6<Scalar> safe_stiffness = (Vec6<Scalar>() << Vec3<Scalar>::Constant(Scalar(krl::kTranslationalStiffness)),
+                                 Vec3<Scalar>::Constant(Scalar(krl::kRotationalStiffness)))
+                                    .finished();
+  Vec6<Scalar> safe_damping = Vec6<Scalar>::Constant(Scalar(krl::kDamping));
   LimitsConfig<Scalar> limits{};
+  // false: the skill's feed-forward wrench is never sent (addTcpFT 0; the paper's condition 1).
+  bool feed_forward = true;
   std::uint16_t first_send_seq = 0;
   // A msr whose counter is behind the last one by less than this is a late (reordered) copy.
   int stale_window = 100;
@@ -74,6 +79,7 @@ struct SessionCounters {
   std::uint32_t rejected_id = 0;
   std::uint32_t rejected_non_finite = 0;  // NaN/inf in a field the session reads (read_fields_finite)
   std::uint32_t rejected_frame = 0;  // msrCartPos, cmdCartPos or its FRI offset not a rigid transform in reach
+  std::uint32_t zero_offsets = 0;    // an all-zero cmdCartPosFriOffset, taken as no offset
   std::uint32_t rejected_state = 0;  // intf.state or intf.quality not one of FRI's values
   std::uint32_t non_finite_unread = 0;  // accepted with NaN/inf only in fields nobody reads
   std::uint32_t drives_off = 0;   // CMD measurements mirrored: not every drive powered
@@ -105,6 +111,12 @@ class Session {
     ++counters_.received;
     fri::MsrDatagram msr;
     const fri::DecodeResult decoded = fri::decode(rx, rx_size, msr);
+    // friComm.h does not say what a KRC sends while FRI has added nothing: all zero is read
+    // as no offset (the identity), counted; any other non-rigid offset is rejected below.
+    if (decoded.ok() && all_zero(msr.data.cmd_cart_pos_fri_offset)) {
+      msr.data.cmd_cart_pos_fri_offset = kIdentityFrame;
+      ++counters_.zero_offsets;
+    }
     if (!decoded.ok()) {
       count_rejection(decoded.status);
       return 0;  // never act on a bad datagram: the KRC holds its setpoint
@@ -153,6 +165,7 @@ class Session {
     if (in_cmd && drives_on && ready_) {
       if (needs_seed_) enter_command(m);
       c = skill_.command(m);
+      if (!config_.feed_forward) c.wrench.setZero();
       limits_.apply(c, static_cast<Scalar>(period_), &m.pose);
       state_ = LinkState::commanding;
       ++counters_.cycles_commanded;
@@ -200,6 +213,11 @@ class Session {
     const Scalar orthogonality = (r * r.transpose() - Mat3<Scalar>::Identity()).cwiseAbs().maxCoeff();
     const Vec3<Scalar> t = translation_of<Scalar>(frame);
     return orthogonality < Scalar(1e-3) && r.determinant() > Scalar(0) && t.cwiseAbs().maxCoeff() < Scalar(10);
+  }
+  static bool all_zero(const fri::FrameArray& frame) {
+    for (float v : frame)
+      if (v != 0.0f) return false;
+    return true;
   }
   static bool usable_period(float t) { return t >= 0.0005f && t <= 0.2f; }
 

@@ -15,7 +15,8 @@ struct Endpoint {
 
 inline constexpr std::uint32_t kLoopback = 0x7F000001u;  // 127.0.0.1
 
-enum class ReceiveStatus : std::uint8_t { datagram, timeout, oversize, error };
+// foreign: only remote_cycle's (remote_loop.hpp), a datagram dropped as not from the KRC.
+enum class ReceiveStatus : std::uint8_t { datagram, timeout, oversize, error, foreign };
 
 struct Received {
   ReceiveStatus status = ReceiveStatus::timeout;
