@@ -179,6 +179,48 @@ TEST(EndToEnd, ForgedMeasurementsFromAnotherSenderAreDroppedAndNeverAnswered) {
   EXPECT_LT(r.robot.at("max_tcp_speed"), 0.1) << r.robot_log;
 }
 
+// A link loss the KRC rides through: 40 ms with nothing through at 3.0 s (on the cap), 4
+// measurements lost, fewer than the KRC's 5 in a row, so it stays in CMD while the
+// controller's watchdog trips (3 missed periods). The skill goes on from its belief (resumed,
+// not re-seeded: one seed in the run) and presses the button as without the loss (measured:
+// 15.009 mm travel, 0.0638 m/s; without the loss 15.008 mm, 0.0638 m/s). Re-seeded, as before
+// the resume, its belief restarted on the cap and the button was not pressed (3.54 mm).
+TEST(EndToEnd, ALinkLossTheKrcRodeThroughResumesTheSkill) {
+  const RunResult r = run("e2e_ride", 10, pressing({"--outage-at", "3.0", "--outage-ms", "40"}));
+  SKIP_UNLESS_THE_PLATFORM_HELD(r);
+  expect_commanded_to_the_end(r);
+  EXPECT_EQ(r.robot.at("outage"), 4) << r.robot_log;
+  EXPECT_EQ(r.robot.at("fallbacks"), 0) << r.robot_log;
+  EXPECT_EQ(r.robot.at("fri_starts"), 1) << r.robot_log;
+  EXPECT_EQ(r.controller.at("link_losses"), 2) << r.controller_log;  // the outage, and friClose
+  EXPECT_EQ(value(r.controller, "resumes"), 1) << r.controller_log;
+  EXPECT_EQ(r.controller.at("seeds"), 1) << r.controller_log;
+  EXPECT_EQ(r.robot.at("clicks"), 1) << r.robot_log;
+  EXPECT_GT(r.robot.at("max_travel_mm"), 3.0) << r.robot_log;
+  expect_no_jump(r, 10);
+}
+
+// The controller stopped (SIGSTOP) for 100 ms, 3.0 s after the robot started: 9 answers
+// missed, the KRC falls back to MON (5 misses in a row) and the KRL starts FRI again. Woken,
+// the controller reads the queued measurements: the first, sent while the KRC was still in
+// CMD, resumes the skill (answered late, applied by nobody), the MON ones after it make it
+// re-seed at the second friStart (the KRC left CMD). Nothing jumps; the button is pressed.
+TEST(EndToEnd, AStallOfTheRemoteOf100msTheKrcFellBackFromReseedsTheSkill) {
+  RunOptions o = pressing();
+  o.stall_at = 3.0;
+  o.stall_ms = 100;
+  const RunResult r = run("e2e_stall", 10, o);
+  SKIP_UNLESS_THE_PLATFORM_HELD(r);
+  EXPECT_EQ(r.robot.at("fallbacks"), 1) << r.robot_log;
+  EXPECT_EQ(r.robot.at("fri_starts"), 2) << r.robot_log;
+  EXPECT_EQ(r.robot.at("refused"), 0) << r.robot_log;
+  EXPECT_EQ(r.robot.at("completed"), 1) << r.robot_log;
+  EXPECT_EQ(value(r.controller, "resumes"), 1) << r.controller_log;
+  EXPECT_EQ(r.controller.at("seeds"), 2) << r.controller_log;
+  EXPECT_EQ(r.robot.at("clicks"), 1) << r.robot_log;
+  expect_no_jump(r, 10);
+}
+
 // --- Frames end to end: the TCP turned 30 deg about the tool's axis -------------------------
 
 using Vec3 = Eigen::Vector3d;

@@ -177,11 +177,11 @@ bool run_controller(const ControllerOptions& rq, std::string& error) {
   }
   const port::SessionCounters& c = session->counters();
   const port::LimitCounters& l = session->limit_counters();
-  std::printf("controller summary: accepted=%u foreign=%u replies=%u commanded=%u skill_steps=%u seeds=%u link_losses=%u duplicates=%u stale=%u "
+  std::printf("controller summary: accepted=%u foreign=%u replies=%u commanded=%u skill_steps=%u seeds=%u resumes=%u link_losses=%u duplicates=%u stale=%u "
               "rejected_size=%u rejected_packet_size=%u rejected_id=%u rejected_non_finite=%u rejected_frame=%u "
               "rejected_state=%u zero_offsets=%u non_finite_unread=%u drives_off=%u "
               "limit_non_finite=%u limit_stiffness=%u limit_damping=%u limit_rate=%u limit_wrench=%u limit_step=%u\n",
-              c.accepted, peer.foreign(), c.replies, c.cycles_commanded, rate->skill_steps(), c.seeds, c.link_losses, c.duplicates, c.stale,
+              c.accepted, peer.foreign(), c.replies, c.cycles_commanded, rate->skill_steps(), c.seeds, c.resumes, c.link_losses, c.duplicates, c.stale,
               c.rejected_size, c.rejected_packet_size, c.rejected_id, c.rejected_non_finite, c.rejected_frame,
               c.rejected_state, c.zero_offsets, c.non_finite_unread, c.drives_off,
               l.non_finite_held, l.stiffness_clamped, l.damping_clamped, l.stiffness_rate_limited, l.wrench_bounded,

@@ -36,7 +36,7 @@ enum class LinkState : std::uint8_t {
   waiting,     // no valid measurement yet
   monitoring,  // KRC in OFF/MON (or drives off): mirroring its setpoint
   commanding,  // KRC in CMD with every drive powered: the skill commands
-  lost,        // watchdog_periods measurements missed: re-seed before commanding again
+  lost,        // watchdog_periods measurements missed: resume, or re-seed if the KRC left CMD
 };
 
 inline const char* to_string(LinkState state) {
@@ -86,6 +86,7 @@ struct SessionCounters {
   std::uint32_t duplicates = 0;   // same sendSeqCount again: answered with the same command
   std::uint32_t stale = 0;        // older sendSeqCount: dropped
   std::uint32_t seeds = 0;        // skill re-seeded (entry into CMD)
+  std::uint32_t resumes = 0;      // skill continued after a link loss the KRC rode through in CMD
   std::uint32_t link_losses = 0;  // watchdog trips
   std::uint32_t cycles_commanded = 0;
 };
@@ -164,6 +165,7 @@ class Session {
     if (in_cmd && !drives_on) ++counters_.drives_off;
     if (in_cmd && drives_on && ready_) {
       if (needs_seed_) enter_command(m);
+      if (resume_) resume_command(m);
       c = skill_.command(m);
       if (!config_.feed_forward) c.wrench.setZero();
       limits_.apply(c, static_cast<Scalar>(period_), &m.pose);
@@ -176,6 +178,7 @@ class Session {
       // setpoint with safe values (KUKA's remote mirrors unless in CMD with power on).
       c = mirror(m);
       needs_seed_ = true;
+      resume_ = false;
       state_ = LinkState::monitoring;
       fill_reply(c, r_tcp, ready_ ? RemoteStatus::ready : RemoteStatus::not_ready);
       reply_.cmd.cart_pos = applied;  // the setpoint as the KRC applies it: it cannot jump
@@ -194,6 +197,7 @@ class Session {
   const ImpedanceCommand<Scalar>& last_command() const { return limits_.last(); }
   const fri::MsrDatagram& last_measurement() const { return last_msr_; }
   bool needs_seed() const { return needs_seed_; }
+  bool resuming() const { return resume_; }
   double period() const { return period_; }
 
   // The watchdog's count. With T the measurement period (the KRC's desiredMsrSampleTime, else
@@ -246,10 +250,13 @@ class Session {
     if (state_ != LinkState::lost && link_timed_out(now)) lose_link();
   }
 
+  // A link lost while commanding is resumed if the next measurement still says CMD with every
+  // drive on (the KRC bridged the gap: it cannot re-enter CMD without the remote's answers);
+  // anything else seen first (MON, drives off) re-seeds as every entry into CMD does.
   void lose_link() {
     if (state_ == LinkState::lost) return;
+    resume_ = state_ == LinkState::commanding;
     state_ = LinkState::lost;
-    needs_seed_ = true;
     ++counters_.link_losses;
   }
 
@@ -258,6 +265,16 @@ class Session {
     limits_.reset(mirror(m));
     needs_seed_ = false;
     ++counters_.seeds;
+  }
+
+  // The skill goes on from its belief and targets; the limiter from the setpoint the KRC holds
+  // (what it applied last) with the gains it last sent, so the next command cannot jump.
+  void resume_command(const Measurement<Scalar>& m) {
+    ImpedanceCommand<Scalar> held = limits_.last();
+    held.pose = m.commanded;
+    limits_.reset(held);
+    resume_ = false;
+    ++counters_.resumes;
   }
 
   ImpedanceCommand<Scalar> mirror(const Measurement<Scalar>& m) const {
@@ -325,6 +342,7 @@ class Session {
   std::uint16_t send_seq_;
   bool have_msr_ = false;
   bool needs_seed_ = true;
+  bool resume_ = false;  // a link loss in CMD: resume on the next CMD measurement
   bool ready_ = true;
   double last_valid_time_ = 0;
   double period_ = 0.01;
