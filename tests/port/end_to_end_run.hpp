@@ -89,10 +89,7 @@ inline long controller_port(const std::string& log_path) {
 // (the KRL's home, TCP at (0.55, 0, 0.255) m, axes the base's) 5 cm higher, every drive on.
 inline void forge(int period_ms, double after, long port, const std::atomic<bool>& running, int& sent) {
   port::UdpTransport socket;
-  port::UdpConfig config;
-  config.port = 0;
-  config.bind_address = port::kLoopback;
-  if (!socket.open(config)) return;
+  if (!socket.open(port::test::any_loopback_port(0))) return;
   const port::Endpoint to{port::kLoopback, static_cast<std::uint16_t>(port)};
   std::uint8_t buffer[port::fri::kMsrSize];
   std::uint16_t seq = 30000;

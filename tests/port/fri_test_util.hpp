@@ -7,6 +7,7 @@
 
 #include "incontact/port/codec.hpp"
 #include "incontact/port/fri_types.hpp"
+#include "incontact/port/udp_transport.hpp"
 #include "incontact/port/wire_map.hpp"
 
 namespace incontact::port::test {
@@ -65,6 +66,15 @@ inline std::array<std::uint8_t, fri::kMsrSize> bytes_of(const fri::MsrDatagram& 
   std::array<std::uint8_t, fri::kMsrSize> b{};
   fri::encode(m, b.data(), b.size());
   return b;
+}
+
+// A UDP socket on loopback, any free port.
+inline UdpConfig any_loopback_port(std::uint32_t timeout_us) {
+  UdpConfig c;
+  c.port = 0;
+  c.bind_address = kLoopback;
+  c.receive_timeout_us = timeout_us;
+  return c;
 }
 
 }  // namespace incontact::port::test

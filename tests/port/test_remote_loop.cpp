@@ -14,20 +14,14 @@ namespace {
 
 using fri::State;
 
-UdpConfig loopback(std::uint32_t timeout_us) {
-  UdpConfig c;
-  c.port = 0;
-  c.bind_address = kLoopback;
-  c.receive_timeout_us = timeout_us;
-  return c;
-}
+using test::any_loopback_port;
 
 class RemoteLoop : public ::testing::Test {
  protected:
   void SetUp() override {
-    ASSERT_TRUE(remote.open(loopback(20000)));
-    ASSERT_TRUE(krc.open(loopback(20000)));
-    ASSERT_TRUE(intruder.open(loopback(20000)));
+    ASSERT_TRUE(remote.open(any_loopback_port(20000)));
+    ASSERT_TRUE(krc.open(any_loopback_port(20000)));
+    ASSERT_TRUE(intruder.open(any_loopback_port(20000)));
   }
   // `from` sends one measurement; the remote runs one cycle.
   ReceiveStatus send_and_cycle(UdpTransport& from, const fri::MsrDatagram& m, KrcPeer& peer) {

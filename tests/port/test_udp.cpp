@@ -11,13 +11,7 @@
 namespace incontact::port {
 namespace {
 
-UdpConfig any_port(std::uint32_t timeout_us) {
-  UdpConfig c;
-  c.port = 0;
-  c.bind_address = kLoopback;
-  c.receive_timeout_us = timeout_us;
-  return c;
-}
+using test::any_loopback_port;
 
 TEST(UdpTransport, DefaultsToTheFriRemotePort) {
   EXPECT_EQ(UdpConfig{}.port, 49938);
@@ -25,7 +19,7 @@ TEST(UdpTransport, DefaultsToTheFriRemotePort) {
 
 TEST(UdpTransport, ReceiveTimesOut) {
   UdpTransport t;
-  ASSERT_TRUE(t.open(any_port(20000)));
+  ASSERT_TRUE(t.open(any_loopback_port(20000)));
   EXPECT_NE(t.local_port(), 0);
   std::array<std::uint8_t, 2048> buf{};
   const double start = monotonic_seconds();
@@ -38,8 +32,8 @@ TEST(UdpTransport, ReceiveTimesOut) {
 
 TEST(UdpTransport, OversizeDatagramIsReportedNotTruncated) {
   UdpTransport a, b;
-  ASSERT_TRUE(a.open(any_port(500000)));
-  ASSERT_TRUE(b.open(any_port(500000)));
+  ASSERT_TRUE(a.open(any_loopback_port(500000)));
+  ASSERT_TRUE(b.open(any_loopback_port(500000)));
   std::array<std::uint8_t, 1200> big{};
   ASSERT_TRUE(b.send(big.data(), big.size(), {kLoopback, a.local_port()}));
   std::array<std::uint8_t, 1024> buf{};
@@ -48,8 +42,8 @@ TEST(UdpTransport, OversizeDatagramIsReportedNotTruncated) {
 
 TEST(UdpTransport, KrcAndRemoteExchangeOverLoopback) {
   UdpTransport remote, krc;
-  ASSERT_TRUE(remote.open(any_port(500000)));
-  ASSERT_TRUE(krc.open(any_port(500000)));
+  ASSERT_TRUE(remote.open(any_loopback_port(500000)));
+  ASSERT_TRUE(krc.open(any_loopback_port(500000)));
   const Endpoint remote_at{kLoopback, remote.local_port()};
   std::thread server([&] {
     test::FakeSkill skill;
