@@ -38,9 +38,33 @@ const std::vector<incontact::host::OptionInfo>& options() {
          "FILE", ""},
         {"rt-priority", true, false, "run under SCHED_FIFO at this priority, memory locked (0: normal scheduler)",
          "P in 0..99", std::to_string(d.rt_priority)},
+        {"krc", true, false,
+         "answer only this KRC (without PORT: its first port; default: the first sender of a valid measurement); "
+         "datagrams from anyone else are dropped and counted (foreign=), never answered (docs/fri-port.md)",
+         "ADDR[:PORT]", ""},
+        {"feed", true, false,
+         "force: the skill's feed-forward wrench is sent (addTcpFT); none: it never is (the paper's condition 1 = "
+         "--feed none --stiffness-law constant)",
+         "none|force", d.feed_forward ? "force" : "none"},
     };
   }();
   return table;
+}
+
+// ADDR or ADDR:PORT (IPv4; without a port, the first port that address sends a valid measurement from).
+bool parse_krc(const std::string& text, incontact::port::Endpoint& krc) {
+  const std::size_t colon = text.find(':');
+  in_addr addr{};
+  if (inet_pton(AF_INET, text.substr(0, colon).c_str(), &addr) != 1 || addr.s_addr == 0) return false;
+  krc.address = ntohl(addr.s_addr);
+  krc.port = 0;
+  if (colon == std::string::npos) return true;
+  const std::string digits = text.substr(colon + 1);
+  if (digits.empty() || digits.size() > 5 || digits.find_first_not_of("0123456789") != std::string::npos) return false;
+  const long port = std::stol(digits);
+  if (port < 1 || port > 65535) return false;
+  krc.port = static_cast<std::uint16_t>(port);
+  return true;
 }
 
 int run(int argc, char** argv) {
@@ -61,6 +85,9 @@ int run(int argc, char** argv) {
   in_addr addr{};
   if (inet_pton(AF_INET, bind.c_str(), &addr) != 1) return usage_error(self(), "--bind '" + bind + "' is not an IPv4 address");
   rq.udp.bind_address = ntohl(addr.s_addr);
+  if (args.has("krc") && !parse_krc(args.get("krc"), rq.krc)) {
+    return usage_error(self(), "--krc '" + args.get("krc") + "' is not ADDR or ADDR:PORT (IPv4, port 1..65535)");
+  }
   if (!args.get_double(self(), options(), "duration", rq.duration) ||
       !args.get_double(self(), options(), "idle-exit", rq.idle_exit) ||
       !args.get_double(self(), options(), "status-period", rq.status_period) ||
@@ -70,6 +97,9 @@ int run(int argc, char** argv) {
   if (rq.duration < 0 || rq.idle_exit < 0 || rq.status_period < 0 || rq.wrench_margin < 0) {
     return usage_error(self(), "durations and the margin must not be negative");
   }
+  const std::string feed = args.get("feed", "force");
+  if (feed != "none" && feed != "force") return usage_error(self(), "--feed must be none or force, not '" + feed + "'");
+  rq.feed_forward = feed == "force";
   rq.trace_path = args.get("trace");
   long rt_priority = 0;
   if (!args.get_int(self(), options(), "rt-priority", rt_priority)) return incontact::app::kExitUsage;

@@ -15,6 +15,7 @@
 
 #include "incontact/port/codec.hpp"
 #include "incontact/port/fri_types.hpp"
+#include "incontact/port/krl_program.hpp"
 #include "incontact/port/limits.hpp"
 #include "incontact/port/wire_map.hpp"
 
@@ -35,7 +36,7 @@ enum class LinkState : std::uint8_t {
   waiting,     // no valid measurement yet
   monitoring,  // KRC in OFF/MON (or drives off): mirroring its setpoint
   commanding,  // KRC in CMD with every drive powered: the skill commands
-  lost,        // watchdog_periods measurements missed: re-seed before commanding again
+  lost,        // watchdog_periods measurements missed: resume, or re-seed if the KRC left CMD
 };
 
 inline const char* to_string(LinkState state) {
@@ -55,11 +56,15 @@ template <typename Scalar>
 struct SessionConfig {
   double default_period = 0.01;  // s, when msr.desiredMsrSampleTime is not usable
   int watchdog_periods = 3;      // this many missed measurements: link lost (missed_periods)
-  // Sent in MON (and by SkillClient while its skill is not ready): safe, valid values for
-  // every flagged field.
-  Vec6<Scalar> safe_stiffness = (Vec6<Scalar>() << 1000, 1000, 1000, 100, 100, 100).finished();
-  Vec6<Scalar> safe_damping = Vec6<Scalar>::Constant(Scalar(0.7));
+  // Sent in MON (and by SkillClient while its skill is not ready): the impedance the KRL
+  // program holds the robot with (krl_program.hpp), so entering CMD changes nothing.
+  Vec6<Scalar> safe_stiffness = (Vec6<Scalar>() << Vec3<Scalar>::Constant(Scalar(krl::kTranslationalStiffness)),
+                                 Vec3<Scalar>::Constant(Scalar(krl::kRotationalStiffness)))
+                                    .finished();
+  Vec6<Scalar> safe_damping = Vec6<Scalar>::Constant(Scalar(krl::kDamping));
   LimitsConfig<Scalar> limits{};
+  // false: the skill's feed-forward wrench is never sent (addTcpFT 0; the paper's condition 1).
+  bool feed_forward = true;
   std::uint16_t first_send_seq = 0;
   // A msr whose counter is behind the last one by less than this is a late (reordered) copy.
   int stale_window = 100;
@@ -74,12 +79,14 @@ struct SessionCounters {
   std::uint32_t rejected_id = 0;
   std::uint32_t rejected_non_finite = 0;  // NaN/inf in a field the session reads (read_fields_finite)
   std::uint32_t rejected_frame = 0;  // msrCartPos, cmdCartPos or its FRI offset not a rigid transform in reach
+  std::uint32_t zero_offsets = 0;    // an all-zero cmdCartPosFriOffset, taken as no offset
   std::uint32_t rejected_state = 0;  // intf.state or intf.quality not one of FRI's values
   std::uint32_t non_finite_unread = 0;  // accepted with NaN/inf only in fields nobody reads
   std::uint32_t drives_off = 0;   // CMD measurements mirrored: not every drive powered
   std::uint32_t duplicates = 0;   // same sendSeqCount again: answered with the same command
   std::uint32_t stale = 0;        // older sendSeqCount: dropped
   std::uint32_t seeds = 0;        // skill re-seeded (entry into CMD)
+  std::uint32_t resumes = 0;      // skill continued after a link loss the KRC rode through in CMD
   std::uint32_t link_losses = 0;  // watchdog trips
   std::uint32_t cycles_commanded = 0;
 };
@@ -105,6 +112,12 @@ class Session {
     ++counters_.received;
     fri::MsrDatagram msr;
     const fri::DecodeResult decoded = fri::decode(rx, rx_size, msr);
+    // friComm.h does not say what a KRC sends while FRI has added nothing: all zero is read
+    // as no offset (the identity), counted; any other non-rigid offset is rejected below.
+    if (decoded.ok() && all_zero(msr.data.cmd_cart_pos_fri_offset)) {
+      msr.data.cmd_cart_pos_fri_offset = kIdentityFrame;
+      ++counters_.zero_offsets;
+    }
     if (!decoded.ok()) {
       count_rejection(decoded.status);
       return 0;  // never act on a bad datagram: the KRC holds its setpoint
@@ -152,7 +165,9 @@ class Session {
     if (in_cmd && !drives_on) ++counters_.drives_off;
     if (in_cmd && drives_on && ready_) {
       if (needs_seed_) enter_command(m);
+      if (resume_) resume_command(m);
       c = skill_.command(m);
+      if (!config_.feed_forward) c.wrench.setZero();
       limits_.apply(c, static_cast<Scalar>(period_), &m.pose);
       state_ = LinkState::commanding;
       ++counters_.cycles_commanded;
@@ -163,6 +178,7 @@ class Session {
       // setpoint with safe values (KUKA's remote mirrors unless in CMD with power on).
       c = mirror(m);
       needs_seed_ = true;
+      resume_ = false;
       state_ = LinkState::monitoring;
       fill_reply(c, r_tcp, ready_ ? RemoteStatus::ready : RemoteStatus::not_ready);
       reply_.cmd.cart_pos = applied;  // the setpoint as the KRC applies it: it cannot jump
@@ -181,6 +197,7 @@ class Session {
   const ImpedanceCommand<Scalar>& last_command() const { return limits_.last(); }
   const fri::MsrDatagram& last_measurement() const { return last_msr_; }
   bool needs_seed() const { return needs_seed_; }
+  bool resuming() const { return resume_; }
   double period() const { return period_; }
 
   // The watchdog's count. With T the measurement period (the KRC's desiredMsrSampleTime, else
@@ -200,6 +217,11 @@ class Session {
     const Scalar orthogonality = (r * r.transpose() - Mat3<Scalar>::Identity()).cwiseAbs().maxCoeff();
     const Vec3<Scalar> t = translation_of<Scalar>(frame);
     return orthogonality < Scalar(1e-3) && r.determinant() > Scalar(0) && t.cwiseAbs().maxCoeff() < Scalar(10);
+  }
+  static bool all_zero(const fri::FrameArray& frame) {
+    for (float v : frame)
+      if (v != 0.0f) return false;
+    return true;
   }
   static bool usable_period(float t) { return t >= 0.0005f && t <= 0.2f; }
 
@@ -228,10 +250,13 @@ class Session {
     if (state_ != LinkState::lost && link_timed_out(now)) lose_link();
   }
 
+  // A link lost while commanding is resumed if the next measurement still says CMD with every
+  // drive on (the KRC bridged the gap: it cannot re-enter CMD without the remote's answers);
+  // anything else seen first (MON, drives off) re-seeds as every entry into CMD does.
   void lose_link() {
     if (state_ == LinkState::lost) return;
+    resume_ = state_ == LinkState::commanding;
     state_ = LinkState::lost;
-    needs_seed_ = true;
     ++counters_.link_losses;
   }
 
@@ -240,6 +265,16 @@ class Session {
     limits_.reset(mirror(m));
     needs_seed_ = false;
     ++counters_.seeds;
+  }
+
+  // The skill goes on from its belief and targets; the limiter from the setpoint the KRC holds
+  // (what it applied last) with the gains it last sent, so the next command cannot jump.
+  void resume_command(const Measurement<Scalar>& m) {
+    ImpedanceCommand<Scalar> held = limits_.last();
+    held.pose = m.commanded;
+    limits_.reset(held);
+    resume_ = false;
+    ++counters_.resumes;
   }
 
   ImpedanceCommand<Scalar> mirror(const Measurement<Scalar>& m) const {
@@ -307,6 +342,7 @@ class Session {
   std::uint16_t send_seq_;
   bool have_msr_ = false;
   bool needs_seed_ = true;
+  bool resume_ = false;  // a link loss in CMD: resume on the next CMD measurement
   bool ready_ = true;
   double last_valid_time_ = 0;
   double period_ = 0.01;
