@@ -41,7 +41,8 @@ std::string joined(const std::vector<std::string>& words) {
 // The options passed through to teach and to experiment.
 const char* const kTeachOptions[] = {"count", "noise", "variability", "push-force"};
 const char* const kExperimentOptions[] = {"variants",         "conditioning-radius",       "covariance-prior",
-                                          "covariance-prior-relative", "floors", "duration-spread", "period-ms"};
+                                          "covariance-prior-relative", "floors", "duration-spread", "period-ms",
+                                          "remote"};
 
 bool parse_seeds(const std::string& text, long& first, long& last) {
   const std::size_t dots = text.find("..");
@@ -227,7 +228,8 @@ extern const incontact::app::Command incontact_cmd_campaign = {
     "  --plots PATH      plotting script (default toolchain/report/campaign_plots.py); --no-plots\n"
     "  teach options:      --count D (default 4 button, 10 handle), --noise, --variability, --push-force\n"
     "  experiment options: --variants, --conditioning-radius, --covariance-prior,\n"
-    "                      --covariance-prior-relative, --floors, --duration-spread, --fri, --period-ms\n"
+    "                      --covariance-prior-relative, --floors, --duration-spread, --fri, --period-ms,\n"
+    "                      --remote\n"
     INCONTACT_SCENE_OPTIONS_HELP
     "The scene options change the reproduction's scene, not the demonstrations'. Exit code 3\n"
     "when a target of CAMPAIGN.md is not met.\n",

@@ -68,7 +68,8 @@ int run(int argc, char** argv) {
       {"demos", true},     {"out", true},        {"model", true},      {"plots", true},
       {"no-plots", false}, {"quiet", false},     {"fri", false},       {"period-ms", true},
       {"conditioning-radius", true}, {"covariance-prior", true}, {"covariance-prior-relative", true},
-      {"floors", true},    {"duration-spread", true}, {"variants", true},  {"sensor-seed", true}};
+      {"floors", true},    {"duration-spread", true}, {"variants", true},  {"sensor-seed", true},
+      {"remote", true}};
   incontact::sim_cli::add_scene_option_specs(specs);
   if (!args.parse(self(), argc, argv, specs)) return incontact::app::kExitUsage;
   if (args.help()) return 0;
@@ -78,7 +79,10 @@ int run(int argc, char** argv) {
   const std::string demos_dir = args.get("demos", std::string("fixtures/demos/") + name);
   const std::string out = args.get("out", std::string("out/experiment-") + name);
   const bool quiet = args.has("quiet");
-  const bool fri = args.has("fri");
+  // --remote CMD: the FRI path's remote side is CMD's process (a board's binary under QEMU).
+  const std::vector<std::string> remote = ex::command_words(args.get("remote"));
+  if (args.has("remote") && remote.empty()) return usage_error(self(), "--remote needs a command line");
+  const bool fri = args.has("fri") || !remote.empty();
   double conditioning_radius = 3.0;
   if (!args.get_double(self(), "conditioning-radius", 3.0, conditioning_radius)) return incontact::app::kExitUsage;
   if (!(conditioning_radius > 0)) return usage_error(self(), "--conditioning-radius must be positive");
@@ -90,6 +94,11 @@ int run(int argc, char** argv) {
   const std::uint64_t sensor_seed = static_cast<std::uint64_t>(sensor_seed_arg);
   std::vector<const ex::Variant*> variants;
   if (!ex::select_variants(args.get("variants"), variants, error)) return usage_error(self(), error);
+  if (!remote.empty() && std::none_of(variants.begin(), variants.end(), [](const ex::Variant* v) {
+        return std::string(v->name) == "default";
+      })) {
+    return usage_error(self(), "--remote runs the variant default (the remote's own defaults): add it to --variants");
+  }
   long fri_period_ms = 10;
   if (!args.get_int(self(), "period-ms", 10, fri_period_ms)) return incontact::app::kExitUsage;
   if (fri_period_ms < 1 || fri_period_ms > 100) return usage_error(self(), "--period-ms must be 1..100 (friOpen)");
@@ -186,7 +195,10 @@ int run(int argc, char** argv) {
         std::fprintf(stderr, "incontact experiment: %s\n", error.c_str());
         return 1;
       }
-      if (fri) {
+      // A remote of its own sends the skill's full command with its defaults: the conditions
+      // that feed all of it, in the variant default.
+      const bool remote_can = cond.feed == ex::Feed::full && std::string(v.name) == "default";
+      if (fri && (remote.empty() || remote_can)) {
         ex::FriSettings fs_settings;
         fs_settings.cli = cli;
         fs_settings.scene = name;
@@ -195,6 +207,13 @@ int run(int argc, char** argv) {
         fs_settings.robot_log = out + "/traces/" + cond.name + "_" + v.name + "_fri_robot.log";
         fs_settings.sensor_seed = static_cast<long>(config.seed);  // the lockstep run's sensor
         fs_settings.scene_options = incontact::sim_cli::scene_option_words(args);
+        if (!remote.empty()) {
+          fs_settings.remote = remote;
+          fs_settings.remote.insert(fs_settings.remote.end(),
+                                    {"--conditioning-radius", std::to_string(options.conditioning_radius)});
+          fs_settings.model = model;
+          fs_settings.remote_log = out + "/traces/" + cond.name + "_" + v.name + "_fri_remote.log";
+        }
         std::vector<ex::TraceRow> fri_rows;
         r.fri_run = true;
         r.fri_completed = ex::run_fri_loop(*skill, settings, fs_settings, fri_rows, r.fri, r.fri_error);
@@ -214,20 +233,21 @@ int run(int argc, char** argv) {
                     r.completed ? "" : (" (stopped: " + r.error + ")").c_str());
         std::fflush(stdout);
       }
-      if (!quiet && fri) {  // after the lockstep line
+      if (!quiet && r.fri_run) {  // after the lockstep line
         const char* outcome = button ? (r.fri_success ? "pressed" : "not pressed")
                                      : (r.fri_success ? "reached the stop" : "no stop");
         std::printf("[experiment %2d/%d] condition %-6s variant %-9s  FRI path: position %.4f m  orientation %.3f deg  "
-                    "force %.3f N  %s (%s)%s\n",
+                    "force %.3f N  %s (%s), answers p50 %.0f us p99 %.0f us max %.0f us%s\n",
                     done, total, cond.name, v.name, r.fri_errors.position, r.fri_errors.orientation, r.fri_errors.force,
                     outcome, r.fri_success == r.success ? "as in lockstep" : "NOT as in lockstep",
-                    r.fri_completed ? "" : (" (stopped: " + r.fri_error + ")").c_str());
+                    r.fri.answer_p50 * 1e6, r.fri.answer_p99 * 1e6, r.fri.answer_max * 1e6, r.fri_completed ? "" : (" (stopped: " + r.fri_error + ")").c_str());
         std::fflush(stdout);
       }
       results.push_back(r);
     }
   }
   ex::write_table_csv(out + "/table.csv", results);
+  if (fri) ex::write_fri_csv(out + "/fri.csv", results, remote.empty() ? "this process" : args.get("remote"));
   bool plots = !args.has("no-plots");
   if (plots) {
     const std::string script = args.get("plots", "toolchain/report/plots.py");
@@ -246,7 +266,7 @@ int run(int argc, char** argv) {
     }
   }
   ex::write_report(out + "/REPORT.md", button, states, static_cast<int>(files.size()), ticks, period, results, plots,
-               static_cast<int>(fri_period_ms), training);
+               static_cast<int>(fri_period_ms), training, args.get("remote"));
   std::printf("\n%-7s %-9s %12s %12s %10s  %s\n", "cond", "variant", "position m", "orient deg", "force N",
               button ? "pressed (paper)" : "stop (paper)");
   for (const ex::Result& r : results) {
@@ -274,6 +294,11 @@ extern const incontact::app::Command incontact_cmd_experiment = {
     "  --fri           also run each condition through the FRI path in real time: `incontact robot`\n"
     "                  as its own process, this one the remote side over loopback UDP; REPORT.md\n"
     "                  compares the outcomes\n"
+    "  --remote CMD    the FRI path's remote side as a process of its own: CMD (words split at\n"
+    "                  spaces) with --model, --port 0, --idle-exit appended, e.g. \"qemu-aarch64\n"
+    "                  build/aarch64/bin/incontact controller\" (the board's binary) or\n"
+    "                  \"build/golden/bin/incontact controller\"; the conditions that send the full\n"
+    "                  command, variant default (implies --fri; fri.csv: outcomes, answer times)\n"
     "  --period-ms T   friOpen period of the FRI path, 1..100 ms (default 10)\n"
     "  --conditioning-radius R  bounded variants: offsets bounded to R standard deviations (default 3)\n"
     "  --covariance-prior NU, --covariance-prior-relative R  passed to `incontact train` (the\n"

@@ -32,7 +32,8 @@ const char* trace_header() {
   return "t,seq,state,power,x,y,z,r00,r01,r02,r10,r11,r12,r20,r21,r22,"
          "est_fx,est_fy,est_fz,est_tz,est_ty,est_tx,fx,fy,fz,tx,ty,tz,applied,"
          "add_fx,add_fy,add_fz,add_tz,add_ty,add_tx,k_x,k_y,k_z,k_rz,k_ry,k_rx,"
-         "cmd_fx,cmd_fy,cmd_fz,cmd_tx,cmd_ty,cmd_tz,cmd_kx,cmd_ky,cmd_kz,cmd_krx,cmd_kry,cmd_krz";
+         "cmd_fx,cmd_fy,cmd_fz,cmd_tx,cmd_ty,cmd_tz,cmd_kx,cmd_ky,cmd_kz,cmd_krx,cmd_kry,cmd_krz,"
+         "cmd_x,cmd_y,cmd_z,cmd_qw,cmd_qx,cmd_qy,cmd_qz";
 }
 
 // One row per cycle: the measurement as sent (TCP frame, wire order), the arm's F/T wrench
@@ -60,6 +61,8 @@ std::string trace_row(const krc::CycleRecord& c) {
   for (float f : c.answer.cart_stiffness) exact(c.applied ? static_cast<double>(f) : 0.0);
   for (int i = 0; i < 6; ++i) exact(c.command.wrench(i));
   for (int i = 0; i < 6; ++i) exact(c.command.stiffness(i));
+  for (int i = 0; i < 3; ++i) exact(c.command.pose.position(i));
+  for (int i = 0; i < 4; ++i) exact(c.command.pose.orientation(i));
   return row;
 }
 

@@ -175,8 +175,26 @@ void write_table_csv(const std::string& path, const std::vector<Result>& results
   }
 }
 
+void write_fri_csv(const std::string& path, const std::vector<Result>& results, const std::string& remote) {
+  std::ofstream f(path);
+  f << "condition,variant,remote,completed,success,lockstep_success,clicks,max_travel_mm,reached_stop,fri_starts,fallbacks,"
+       "link_losses,sent,answered,misses,answer_p50_us,answer_p99_us,answer_p999_us,answer_max_us\n";
+  char line[768];
+  for (const Result& r : results) {
+    if (!r.fri_run) continue;
+    const FriOutcome& o = r.fri;
+    std::snprintf(line, sizeof line, "%s,%s,\"%s\",%d,%d,%d,%d,%.3f,%d,%d,%d,%u,%u,%u,%u,%.0f,%.0f,%.0f,%.0f\n",
+                  r.condition->name, r.variant->name, remote.c_str(), r.fri_completed ? 1 : 0, r.fri_success ? 1 : 0,
+                  r.success ? 1 : 0, o.clicks, o.max_travel * 1e3, o.reached_stop ? 1 : 0, o.fri_starts, o.fallbacks,
+                  o.link_losses, o.sent, o.answered, o.misses, o.answer_p50 * 1e6, o.answer_p99 * 1e6,
+                  o.answer_p999 * 1e6, o.answer_max * 1e6);
+    f << line;
+  }
+}
+
 void write_report(const std::string& path, bool button, int states, int demos, int ticks, double period,
-                  const std::vector<Result>& results, bool plots, int fri_period_ms, const std::string& training) {
+                  const std::vector<Result>& results, bool plots, int fri_period_ms, const std::string& training,
+                  const std::string& fri_remote) {
   std::ofstream f(path);
   char line[1024];
   f << "# " << (button ? "Button" : "Handle") << " experiment (simulation)\n\n";
@@ -270,23 +288,30 @@ void write_report(const std::string& path, bool button, int states, int demos, i
   for (const Result& r : results) any_fri = any_fri || r.fri_run;
   if (any_fri) {
     f << "## The FRI path (real time, two processes over loopback UDP)\n\n";
-    f << "Each run again with `incontact robot` as its own process and this one as the remote side "
-         "(port::Session, port::SkillRate, the same limits), friOpen(" << fri_period_ms << " ms). RMSE from the "
-         "measurement datagrams (float on the wire), one row per skill step.\n\n";
+    if (fri_remote.empty()) {
+      f << "Each run again with `incontact robot` as its own process and this one as the remote side "
+           "(port::Session, port::SkillRate, the same limits), friOpen(" << fri_period_ms << " ms). RMSE from the "
+           "measurement datagrams (float on the wire), one row per skill step.\n\n";
+    } else {
+      f << "The runs that send the full command, in the variant default, again with `incontact robot` and the "
+           "remote side `" << fri_remote << "` as two processes of their own, friOpen(" << fri_period_ms
+        << " ms). RMSE from the robot's trace (the measurements as sent), one row per answered cycle in CMD.\n\n";
+    }
     f << "| condition | variant | lockstep: " << (button ? "pressed" : "stop") << " | FRI: " << (button ? "pressed" : "stop")
       << " | same outcome | FRI position (m) | FRI orientation (deg) | FRI force (N) | FRI " << (button ? "max travel (mm)" : "max angle (deg)")
-      << " | link losses |\n";
-    f << "|---|---|---|---|---|---|---|---|---|---|\n";
+      << " | link losses | answer p50 / p99 / max (us) |\n";
+    f << "|---|---|---|---|---|---|---|---|---|---|---|\n";
     int same = 0, runs = 0;
     for (const Result& r : results) {
       if (!r.fri_run) continue;
       ++runs;
       same += r.fri_success == r.success ? 1 : 0;
-      std::snprintf(line, sizeof line, "| %s | %s | %s | %s%s | %s | %.4f | %.3f | %.3f | %.2f | %u |\n", r.condition->name,
-                    r.variant->name, yes_no(r.success), yes_no(r.fri_success), r.fri_completed ? "" : " (stopped: see below)",
-                    yes_no(r.fri_success == r.success), r.fri_errors.position, r.fri_errors.orientation, r.fri_errors.force,
+      std::snprintf(line, sizeof line, "| %s | %s | %s | %s%s | %s | %.4f | %.3f | %.3f | %.2f | %u | %.0f / %.0f / %.0f |\n",
+                    r.condition->name, r.variant->name, yes_no(r.success), yes_no(r.fri_success),
+                    r.fri_completed ? "" : " (stopped: see below)", yes_no(r.fri_success == r.success),
+                    r.fri_errors.position, r.fri_errors.orientation, r.fri_errors.force,
                     button ? r.fri.max_travel * 1e3 : r.fri.max_lever_angle * 180.0 / 3.14159265358979323846,
-                    r.fri.link_losses);
+                    r.fri.link_losses, r.fri.answer_p50 * 1e6, r.fri.answer_p99 * 1e6, r.fri.answer_max * 1e6);
       f << line;
     }
     f << "\nSame task outcome in " << same << " of " << runs << " runs.\n\n";

@@ -3,6 +3,9 @@
 // port::Session, port::SkillRate and limits as `incontact controller`, with the condition's
 // feed (closed_loop.hpp). One trace row per skill step, from the measurement datagrams (float
 // on the wire) and the replies as sent (docs/experiments.md, "The FRI path").
+// With FriSettings::remote the remote side is a process of its own instead (`incontact
+// controller`, natively or a board's binary under QEMU), the full command at its defaults; the
+// rows then come from the robot's trace (docs/porting.md, "Hardware in the loop").
 #pragma once
 
 #include <string>
@@ -21,6 +24,11 @@ struct FriSettings {
   double ready_timeout = 10; // s
   long sensor_seed = -1;     // >= 0: the demonstrations' wrist sensor, seeded (robot --sensor-seed)
   std::vector<std::string> scene_options;  // robot arguments: --click-force 20 ... (sim::SceneChanges)
+  // The remote side's command line (e.g. {"qemu-aarch64", "build/aarch64/bin/incontact",
+  // "controller"}), run with --model, --port 0 and --idle-exit appended; empty: this process.
+  std::vector<std::string> remote;
+  std::string model;          // the model file the remote loads (with `remote`)
+  std::string remote_log;     // the remote process's output (with `remote`)
 };
 
 // What the robot process reported (its summary line).
@@ -35,7 +43,13 @@ struct FriOutcome {
   unsigned link_losses = 0;    // the remote's watchdog
   unsigned skill_steps = 0;
   unsigned cycles_commanded = 0;
+  // The KRC's round trip, a measurement sent -> its answer received (the robot's timing line), s.
+  double answer_p50 = 0, answer_p99 = 0, answer_p999 = 0, answer_max = 0;
+  unsigned sent = 0, answered = 0, misses = 0;  // the KRC's measurements, answers in time, misses
 };
+
+// Splits a command line at spaces (no quoting): "qemu-aarch64 build/aarch64/bin/incontact controller".
+std::vector<std::string> command_words(const std::string& line);
 
 // Runs settings.ticks skill periods in CMD; false with a message if the robot could not be
 // started or did not complete (rows hold what was recorded).

@@ -73,8 +73,14 @@ void score_run(const std::vector<TraceRow>& rows, bool button, double period, Re
 
 void write_table_csv(const std::string& path, const std::vector<Result>& results);
 
+// fri.csv: one row per run through the FRI path: the outcome beside the lockstep's, the robot's
+// counts and the KRC's answer-time percentiles (us); `remote` names the remote side.
+void write_fri_csv(const std::string& path, const std::vector<Result>& results, const std::string& remote);
+
 // REPORT.md: one table per variant run, the paper's expectations, the FRI path's runs, figures.
+// fri_remote: the remote side's command line (--remote), empty for this process.
 void write_report(const std::string& path, bool button, int states, int demos, int ticks, double period,
-                  const std::vector<Result>& results, bool plots, int fri_period_ms, const std::string& training);
+                  const std::vector<Result>& results, bool plots, int fri_period_ms, const std::string& training,
+                  const std::string& fri_remote);
 
 }  // namespace incontact::experiment
