@@ -2,6 +2,8 @@
 # (bit-identical step from the exported header). The firmware itself is firmware/ (cross
 # presets only); toolchain/target/make-golden.sh feeds it from this build.
 set(target_models_dir ${PROJECT_SOURCE_DIR}/fixtures/golden/target)
+# What `incontact experiment button` trains from fixtures/demos/button: the board firmware's skill.
+set(button_model ${PROJECT_SOURCE_DIR}/fixtures/golden/experiments/button/button.model)
 
 add_executable(target_golden golden_tool.cpp)
 target_include_directories(target_golden PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
@@ -17,11 +19,13 @@ if(TARGET incontact)
                             ${generated}/skill_n15_double.fri
                             ${generated}/skill_n8f6_float.hpp ${generated}/skill_n8f6_double.hpp
                             ${generated}/skill_n8f6_float.bin ${generated}/skill_n8f6_double.bin
+                            ${generated}/skill_button_float.hpp ${generated}/skill_button_double.hpp
+                            ${generated}/skill_button.model
     COMMAND ${PROJECT_SOURCE_DIR}/toolchain/target/make-golden.sh $<TARGET_FILE:target_golden>
-            $<TARGET_FILE:incontact> ${target_models_dir} ${generated}
+            $<TARGET_FILE:incontact> ${target_models_dir} ${generated} ${button_model}
     DEPENDS target_golden incontact ${PROJECT_SOURCE_DIR}/toolchain/target/make-golden.sh
             ${target_models_dir}/skill_n10.model ${target_models_dir}/skill_n15.model
-            ${target_models_dir}/skill_n8f6.model
+            ${target_models_dir}/skill_n8f6.model ${button_model}
     COMMENT "incontact export + golden replays of the fixture models")
   add_custom_target(target_golden_files ALL DEPENDS ${generated}/skill_n15_float.hpp)
 

@@ -25,6 +25,12 @@ void close(int handle);
 bool instructions_available();
 std::uint64_t instructions();
 
+// Wall-clock seconds since an arbitrary origin, for a firmware that keeps time with a real
+// peer (the FRI watchdog): semihosting SYS_ELAPSED / SYS_TICKFREQ on the boards (QEMU answers
+// with the host's clock, whatever -icount does to virtual time), CLOCK_MONOTONIC on Linux;
+// negative where there is no such clock.
+double seconds();
+
 // Bytes of stack ever used since reset (painted stack), 0 where not measured, and the
 // stack's size (the boards' .stack; on Linux the mapped stack firmware_main runs on).
 std::size_t stack_high_water();

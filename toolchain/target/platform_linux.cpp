@@ -4,6 +4,7 @@
 // high-water mark is measured as on the boards. Instructions are not counted here.
 #include <fcntl.h>
 #include <sys/mman.h>
+#include <time.h>
 #include <ucontext.h>
 #include <unistd.h>
 
@@ -94,6 +95,12 @@ bool write_file(int handle, const void* buf, std::size_t bytes) {
 }
 
 void close(int handle) { ::close(handle); }
+
+double seconds() {
+  timespec now{};
+  clock_gettime(CLOCK_MONOTONIC, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
 
 bool instructions_available() { return false; }
 std::uint64_t instructions() { return 0; }

@@ -9,7 +9,7 @@ namespace {
 
 enum Semihost : int {
   kOpen = 0x01, kClose = 0x02, kWrite0 = 0x04, kWrite = 0x05, kRead = 0x06,
-  kGetCmdline = 0x15, kExitExtended = 0x20,
+  kGetCmdline = 0x15, kExitExtended = 0x20, kElapsed = 0x30, kTickFrequency = 0x31,
 };
 
 int semihost(int operation, const void* argument) {
@@ -113,6 +113,18 @@ void close(int handle) {
 // The heap is not linked at all on the boards (target.cmake's --wrap guard): nothing to count.
 bool heap_counted() { return false; }
 std::uint64_t heap_calls() { return 0; }
+
+double seconds() {
+  static double tick = 0;  // s per tick of SYS_ELAPSED
+  if (tick == 0) {
+    const int frequency = semihost(kTickFrequency, nullptr);
+    if (frequency <= 0) return -1;
+    tick = 1.0 / frequency;
+  }
+  std::uint32_t block[2] = {0, 0};  // the 64-bit count, low word first
+  if (semihost(kElapsed, block) != 0) return -1;
+  return static_cast<double>((static_cast<std::uint64_t>(block[1]) << 32) | block[0]) * tick;
+}
 
 bool instructions_available() { return true; }
 

@@ -191,8 +191,10 @@ bool run_remote_fri_loop(const LoopSettings& settings, double period, const FriS
   std::snprintf(limit, sizeof limit, "%.3f", run_time + fri.ready_timeout + 60);
   std::vector<std::string> args = fri.remote;
   args[0] = executable_path(args[0]);
+  // As deployed: the remote under SCHED_FIFO 20, the robot at 30 (the end-to-end tests' pair;
+  // each falls back to the normal scheduler where the system refuses).
   args.insert(args.end(), {"--model", fri.model, "--port", "0", "--bind", "127.0.0.1", "--idle-exit", "1.0",
-                           "--duration", limit, "--status-period", "0"});
+                           "--duration", limit, "--status-period", "0", "--rt-priority", "20"});
   const host::Process remote = host::spawn(args, fri.remote_log);
   if (remote.pid < 0) {
     error = "cannot start the remote " + fri.remote[0];
@@ -207,7 +209,7 @@ bool run_remote_fri_loop(const LoopSettings& settings, double period, const FriS
   }
   const std::string trace = fri.robot_log + ".csv";
   std::vector<std::string> robot_args = robot_arguments(fri, static_cast<std::uint16_t>(port), run_time);
-  robot_args.insert(robot_args.end(), {"--trace", trace});
+  robot_args.insert(robot_args.end(), {"--trace", trace, "--rt-priority", "30"});
   const host::Process robot = host::spawn(robot_args, fri.robot_log);
   if (robot.pid < 0) {
     kill(remote.pid, SIGTERM);
