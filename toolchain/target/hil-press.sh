@@ -8,7 +8,8 @@
 # Exit 0: pressed, one friStart, no fallback. 77: not pressed, but the platform did not hold
 # the period (the robot refused SCHED_FIFO or woke up 2 periods late): a skip, as the real-time
 # tests do. 1: not pressed on a platform that held. Prints both sides' summaries and the KRC's
-# answer-time percentiles.
+# answer-time percentiles; with HIL_RESULT=FILE also one line of key=value for the proof table
+# (toolchain/target/proof_table.py --closed-loop).
 set -uo pipefail
 [ $# -ge 3 ] || { sed -n '2,11p' "$0" >&2; exit 2; }
 cli=$1 model=$2; shift 2
@@ -47,12 +48,31 @@ echo "hil-press.sh: $* -> robot exit $robot_rc, remote exit $remote_rc, clicks $
      "fallbacks ${fallbacks:-?}; answer us p50 $(value "$r" "robot timing:" answer_p50_us)" \
      "p99 $(value "$r" "robot timing:" answer_p99_us) p99.9 $(value "$r" "robot timing:" answer_p999_us)" \
      "max $(value "$r" "robot timing:" answer_max_us)"
+pressed=0
 if [ "$robot_rc" -eq 0 ] && [ "$remote_rc" -eq 0 ] && [ "${completed:-0}" = 1 ] && [ "${clicks:-0}" -ge 1 ] &&
    [ "${starts:-0}" = 1 ] && [ "${fallbacks:-1}" = 0 ]; then
+  pressed=1
+fi
+held=1  # the platform held the period: the robot got SCHED_FIFO and never woke 2 periods late
+if ! grep -q "robot: real-time: SCHED_FIFO" "$r" || [ -z "$wake_max" ] || [ "${wake_max%.*}" -ge $((2 * period_ms * 1000)) ]; then
+  held=0
+fi
+if [ -n "${HIL_RESULT:-}" ]; then
+  mkdir -p "$(dirname "$HIL_RESULT")"
+  line="remote=$(basename "$1") pressed=$pressed platform_held=$held clicks=${clicks:-0}"
+  for k in sent answered late; do line+=" $k=$(value "$r" "robot summary:" $k)"; done
+  for k in answer_p50_us answer_p99_us answer_p999_us answer_max_us wake_max_us; do line+=" $k=$(value "$r" "robot timing:" $k)"; done
+  for k in command_instructions_mean command_instructions_max; do  # a board firmware's (fri_board.cpp)
+    v=$(value "$dir/remote.log" "fri_board summary:" $k)
+    [ -n "$v" ] && line+=" $k=$v"
+  done
+  echo "$line" >"$HIL_RESULT"
+fi
+if [ "$pressed" = 1 ]; then
   echo "hil-press.sh: pressed"
   exit 0
 fi
-if ! grep -q "robot: real-time: SCHED_FIFO" "$r" || [ -z "$wake_max" ] || [ "${wake_max%.*}" -ge $((2 * period_ms * 1000)) ]; then
+if [ "$held" = 0 ]; then
   echo "hil-press.sh: not pressed, and the platform did not hold $period_ms ms (SCHED_FIFO" \
        "$(grep -q "robot: real-time: SCHED_FIFO" "$r" && echo granted || echo refused), the robot woke up to ${wake_max:-?} us late): skipped"
   exit 77

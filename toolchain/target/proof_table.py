@@ -6,6 +6,15 @@ counted during the steps, which must be none), guest instructions per step under
 and the golden replay's verdict. Exits 1 when a budget is exceeded or a replay fails.
 
     proof_table.py BUILD_DIR...      (cross build dirs: build/m4f build/m7 build/aarch64)
+    proof_table.py --closed-loop BUILD_DIR...
+
+--closed-loop prints the hardware-in-the-loop rows instead: per target, the last closed-loop
+press of test hil.press (toolchain/target/hil-press.sh, its HIL_RESULT file): pressed or not,
+the KRC's measurements and answers (late = after the answer window, 0.8 periods), the round
+trip's percentiles (a measurement sent -> its answer received) and, for a board firmware, its
+guest instructions per FRI cycle in CMD (frame in -> reply out, under -icount). Exits 1 when a
+target's press is missing, or did not press on a platform that held the period (a press
+skipped because it did not hold is reported as such).
 
 Budgets: <= 50k instructions per step at N = 15, float, on the M4F; <= 32 KiB static RAM
 (.data + .bss without the stacks) for the float controller firmware on the M4F; step stack
@@ -152,7 +161,42 @@ def main(builds):
     return 1 if failures else 0
 
 
+def closed_loop(builds):
+    header = ("target", "remote", "pressed", "sent", "answered", "late", "answer p50 us", "p99", "p99.9", "max",
+              "cycle instr/CMD mean", "max")
+    table, failures = [], []
+    for build in builds:
+        c = cache(build)
+        machine = c.get("INCONTACT_BOARD") if c.get("INCONTACT_TARGET_KIND") == "baremetal" else "linux-aarch64"
+        path = os.path.join(build, "hil", "hil.press.txt")
+        if not os.path.exists(path):
+            failures.append("%s: no closed-loop press (test hil.press) in %s" % (machine, build))
+            continue
+        with open(path) as fh:
+            r = dict(w.partition("=")[::2] for w in fh.read().split())
+        pressed = r.get("pressed") == "1"
+        if not pressed and r.get("platform_held") != "0":
+            failures.append("%s: the closed-loop press did not press" % machine)
+        table.append((machine, r.get("remote", "?"),
+                      "yes" if pressed else ("NO" if r.get("platform_held") != "0" else "no (platform did not hold)"),
+                      r.get("sent", "?"), r.get("answered", "?"), r.get("late", "?"), r.get("answer_p50_us", "?"),
+                      r.get("answer_p99_us", "?"), r.get("answer_p999_us", "?"), r.get("answer_max_us", "?"),
+                      r.get("command_instructions_mean", "n/a"), r.get("command_instructions_max", "n/a")))
+    widths = [max(len(h), *(len(t[i]) for t in table)) if table else len(h) for i, h in enumerate(header)]
+    print("  ".join(h.ljust(w) for h, w in zip(header, widths)))
+    for t in table:
+        print("  ".join(v.ljust(w) for v, w in zip(t, widths)))
+    print("closed loop: incontact robot (button, condition 3, friOpen(10 ms), SCHED_FIFO 30) against the "
+          "target's remote (SCHED_FIFO 20) for 7 s in CMD; answer times are the KRC's wall-clock round trip, "
+          "instructions the firmware's guest count (QEMU counts instructions, not cycles)")
+    for f in failures:
+        print("FAIL: " + f)
+    return 1 if failures else 0
+
+
 if __name__ == "__main__":
+    if len(sys.argv) >= 2 and sys.argv[1] == "--closed-loop":
+        sys.exit(closed_loop(sys.argv[2:]))
     if len(sys.argv) < 2:
         sys.stderr.write(__doc__)
         sys.exit(2)

@@ -7,9 +7,10 @@
 cross_golden="$ROOT/build/golden/tests/target/golden"
 record_check "golden replays and exported headers from the host build" test -f "$cross_golden/skill_n15_float.bin"
 for preset in m4f m7 aarch64; do
-  timed_build cmake --preset "$preset" -DINCONTACT_TARGET_GOLDEN_DIR="$cross_golden" >/dev/null
+  timed_build cmake --preset "$preset" -DINCONTACT_TARGET_GOLDEN_DIR="$cross_golden" \
+    -DINCONTACT_HOST_CLI="$ROOT/build/golden/bin/incontact" >/dev/null
   if timed_build cmake --build "build/$preset" -j "$JOBS" --target incontact_firmware; then
-    record_ctest "build/$preset"
+    record_ctest "build/$preset" -LE hil  # the closed-loop presses: stage 45
   else
     record_check "build $preset firmware" false
   fi

@@ -16,7 +16,8 @@ function(incontact_add_hil_test name)
   add_test(NAME ${name} COMMAND ${hil_press} ${INCONTACT_HOST_CLI} ${hil_model} ${ARGN})
   # Real time: one at a time, never beside another closed loop; 77 = the platform did not hold.
   set_tests_properties(${name} PROPERTIES LABELS "target;hil" TIMEOUT 180 SKIP_RETURN_CODE 77
-                       RUN_SERIAL TRUE RESOURCE_LOCK realtime_loop)
+                       RUN_SERIAL TRUE RESOURCE_LOCK realtime_loop
+                       ENVIRONMENT HIL_RESULT=${CMAKE_BINARY_DIR}/hil/${name}.txt)  # proof_table.py --closed-loop
 endfunction()
 
 if(NOT EXISTS ${hil_model})
