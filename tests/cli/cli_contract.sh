@@ -53,5 +53,10 @@ if [ "$sim" = ON ]; then  # the robot takes the scene options of teach and exper
 fi
 [ "$sim" = ON ] && expect "experiment prior with a model" 2 "--covariance-prior is a training option: not with --model" \
   "$cli" experiment button --model "$src/fixtures/models/button.model" --covariance-prior 300 --out "$work/x"
+# --remote: a remote side's command line, run in the variant default
+[ "$sim" = ON ] && expect "experiment empty remote" 2 "--remote needs a command line" \
+  "$cli" experiment button --model "$src/fixtures/models/button.model" --remote " " --out "$work/x"
+[ "$sim" = ON ] && expect "experiment remote without default" 2 "--remote runs the variant default" \
+  "$cli" experiment button --model "$src/fixtures/models/button.model" --remote "x controller" --variants paper --out "$work/x"
 echo "$failures failures"
 [ "$failures" -eq 0 ]
