@@ -1,4 +1,5 @@
-# incontact::port tests: codec, wire mapping, limits, session, UDP transport; bench_fri.
+# incontact::port tests: codec, wire mapping, limits, session, UDP transport, the board's
+# Ethernet UDP/IPv4; bench_fri.
 incontact_add_test(test_port_codec SOURCES test_codec.cpp LIBS incontact::port LABELS port)
 incontact_add_test(test_port_wire_map SOURCES test_wire_map.cpp LIBS incontact::port LABELS port)
 incontact_add_test(test_port_limits SOURCES test_limits.cpp LIBS incontact::port LABELS port)
@@ -6,6 +7,7 @@ incontact_add_test(test_port_session SOURCES test_session.cpp LIBS incontact::po
 incontact_add_test(test_port_skill_rate SOURCES test_skill_rate.cpp LIBS incontact::port LABELS port)
 incontact_add_test(test_port_no_heap SOURCES test_no_heap.cpp LIBS incontact::port incontact_heap_counter LABELS "port;heap")
 incontact_add_test(test_port_udp SOURCES test_udp.cpp LIBS incontact::port LABELS port)
+incontact_add_test(test_port_ethernet_udp SOURCES test_ethernet_udp.cpp LIBS incontact::port LABELS port)
 
 if(INCONTACT_BUILD_BENCH)
   find_package(benchmark REQUIRED)
