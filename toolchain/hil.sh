@@ -4,11 +4,14 @@
 # with each remote side in turn: the host's `incontact controller`, the aarch64 board's
 # controller under qemu-aarch64, the M7 and the M4F firmware on their MPS2 boards under
 # qemu-system-arm. Per seed of the wrist sensor (the experiment's --sensor-seed), the outcome
-# of every condition that sends the full command (3, 4a, 4b) must be the same with every remote.
+# of every condition that sends the full command (3, 4a, 4b) must be the same with every remote;
+# then once more with a button that clicks only at 60 N (--click-force 60: the skill pushes it
+# but never clicks it, so the outcome to agree on is "not pressed").
 # Prints one row per seed, condition and remote (pressed, the KRC's measurements and the answers
 # that came after the answer window, answer-time percentiles) and exits 1 if any outcome differs or a run did not complete.
 #
-#   toolchain/hil.sh [SEEDS] [OUT]      (defaults: "1000 1100 1200", out/hil)
+#   toolchain/hil.sh [SEEDS] [OUT]      (defaults: "1000 1100 1200", out/hil; run "stiff" is the
+#                                        60 N button at the first seed)
 # Expects the builds of `toolchain/dev hil`: build/golden (robot, controller, the exported
 # model), build/aarch64/bin/incontact, build/m7/bin/fri-board-button, build/m4f/bin/fri-board-button.
 set -uo pipefail
@@ -27,12 +30,17 @@ declare -A remotes=(
 order=(host aarch64 m7 m4f)
 rc=0
 printf '%-6s %-4s %-8s %-8s %6s %6s %9s %9s %9s\n' seed cond remote pressed sent late p50_us p99_us max_us
-for seed in $seeds; do
+runs=()
+for seed in $seeds; do runs+=("$seed|--sensor-seed $seed"); done
+runs+=("stiff|--sensor-seed ${seeds%% *} --click-force 60")
+for run in "${runs[@]}"; do
+  seed=${run%%|*}
+  read -r -a options <<<"${run#*|}"
   for name in "${order[@]}"; do
     dir="$out/$name/s$seed"
     mkdir -p "$out/$name"
     if ! "$cli" experiment button --model "$model" --variants default --remote "${remotes[$name]}" \
-         --sensor-seed "$seed" --no-plots --quiet --out "$dir" >"$dir.log" 2>&1; then
+         "${options[@]}" --no-plots --quiet --out "$dir" >"$dir.log" 2>&1; then
       echo "hil.sh: the experiment with $name failed: $dir.log"
       rc=1
     fi
