@@ -15,7 +15,7 @@ constexpr std::uintptr_t kBase = 0x40200000;
 #endif
 enum Register : std::uintptr_t {
   kRxData = 0x00, kTxData = 0x20, kRxStatus = 0x40, kTxStatus = 0x48, kIdRev = 0x50, kIntEn = 0x5C,
-  kIrqCfg = 0x54, kIntSts = 0x58, kFifoInt = 0x68, kTxCfg = 0x70, kHwCfg = 0x74, kRxDpCtrl = 0x78, kRxFifoInf = 0x7C, kTxFifoInf = 0x80, kPmtCtrl = 0x84,
+  kIrqCfg = 0x54, kIntSts = 0x58, kFifoInt = 0x68, kTxCfg = 0x70, kGptCfg = 0x8C, kHwCfg = 0x74, kRxDpCtrl = 0x78, kRxFifoInf = 0x7C, kTxFifoInf = 0x80, kPmtCtrl = 0x84,
   kMacCsrCmd = 0xA4, kMacCsrData = 0xA8,
 };
 enum MacCsr : std::uint32_t { kMacCr = 1, kAddrH = 2, kAddrL = 3 };
@@ -54,7 +54,7 @@ void mac_write(std::uint32_t index, std::uint32_t value) {
 
 }  // namespace
 
-bool open(std::uint8_t mac[6]) {
+bool open(std::uint8_t mac[6], std::uint32_t wake_us) {
   if ((reg(kIdRev) >> 16) != 0x0118) return false;
   reg(kHwCfg) = 1;  // soft reset
   if (!wait_clear(kHwCfg, 1)) return false;
@@ -62,7 +62,11 @@ bool open(std::uint8_t mac[6]) {
   }
   reg(kIrqCfg) = (1u << 8) | (1u << 4) | 1u;  // IRQ_EN, active high, push-pull
   reg(kFifoInt) = 0;                          // RX status level 0: a status waiting raises RSFL
-  reg(kIntEn) = 1u << 3;                      // RSFL
+  std::uint32_t ticks = wake_us / 100;        // the timer counts at 10 kHz
+  if (ticks < 1) ticks = 1;
+  if (ticks > 0xFFFF) ticks = 0xFFFF;
+  reg(kGptCfg) = (1u << 29) | ticks;          // TIMER_EN, reload
+  reg(kIntEn) = (1u << 3) | (1u << 19);       // RSFL, GPT_INT
   const std::uint32_t low = mac_read(kAddrL), high = mac_read(kAddrH);
   for (int i = 0; i < 4; ++i) mac[i] = static_cast<std::uint8_t>(low >> (8 * i));
   mac[4] = static_cast<std::uint8_t>(high);

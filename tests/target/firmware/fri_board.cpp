@@ -96,12 +96,15 @@ int incontact::target::firmware_main() {
     t::write("fri_board: no wall clock (semihosting SYS_ELAPSED)\n");
     return 3;
   }
-  if (!t::lan9118::open(self.mac.bytes)) {
+  load_from_flash();
+  const port::SessionConfig<Scalar> config = session_config();
+  // wait() returns at least every quarter period: without datagrams the session's watchdog
+  // looks four times per period (as app::run_controller's receive timeout).
+  if (!t::lan9118::open(self.mac.bytes, static_cast<std::uint32_t>(config.default_period * 1e6 / 4))) {
     t::write("fri_board: no LAN9118 answers\n");
     return 3;
   }
-  load_from_flash();
-  const port::SessionConfig<Scalar> config = session_config();
+  t::instructions();  // SysTick runs from here on (calibrated once)
   static Client client(g_controller, config);
   static Rate rate(client, config.default_period);
   static port::Session<Rate> session(rate, config);
