@@ -12,36 +12,24 @@ namespace eth = incontact::port::ethernet;
 
 namespace {
 
-eth::Interface board() {
-  eth::Interface b;
-  const std::uint8_t mac[6] = {0x52, 0x54, 0x00, 0x12, 0x34, 0x56};
-  std::memcpy(b.mac.bytes, mac, 6);
-  b.address = 0x0A00020F;  // 10.0.2.15
-  b.port = 49938;
-  return b;
+// An Interface or a Peer: a MAC (its last byte), an IPv4 address and a UDP port.
+template <class Node>
+Node node(std::uint8_t mac_last, std::uint32_t address, std::uint16_t port) {
+  Node n;
+  const std::uint8_t mac[6] = {0x52, 0x54, 0x00, 0x12, 0x34, mac_last};
+  std::memcpy(n.mac.bytes, mac, 6);
+  n.address = address;
+  n.port = port;
+  return n;
 }
-
-eth::Peer krc() {
-  eth::Peer k;
-  const std::uint8_t mac[6] = {0x52, 0x55, 0x0A, 0x00, 0x02, 0x02};
-  std::memcpy(k.mac.bytes, mac, 6);
-  k.address = 0x0A000202;  // 10.0.2.2
-  k.port = 6008;
-  return k;
-}
+constexpr std::uint32_t kBoard = 0x0A00020F, kKrc = 0x0A000202;  // 10.0.2.15, 10.0.2.2
+eth::Interface board() { return node<eth::Interface>(0x56, kBoard, 49938); }
+eth::Peer krc() { return node<eth::Peer>(0x02, kKrc, 6008); }
 
 // The KRC's datagram to the board: built as the board builds its replies, roles swapped.
 std::size_t datagram_to_board(std::uint8_t* frame, std::size_t size) {
-  eth::Interface from;
-  from.mac = krc().mac;
-  from.address = krc().address;
-  from.port = krc().port;
-  eth::Peer to;
-  to.mac = board().mac;
-  to.address = board().address;
-  to.port = board().port;
   for (std::size_t i = 0; i < size; ++i) frame[eth::kUdpOffset + i] = static_cast<std::uint8_t>(i * 7 + 3);
-  return eth::udp(from, to, size, 42, frame);
+  return eth::udp(node<eth::Interface>(0x02, kKrc, 6008), node<eth::Peer>(0x56, kBoard, 49938), size, 42, frame);
 }
 
 }  // namespace
