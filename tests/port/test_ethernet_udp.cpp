@@ -35,7 +35,7 @@ std::size_t datagram_to_board(std::uint8_t* frame, std::size_t size) {
 }  // namespace
 
 TEST(EthernetUdp, TheIpv4HeaderChecksumIsRfc1071s) {
-  // The worked example of RFC 1071's usual illustration (Wikipedia's "IPv4 header checksum"):
+  // A commonly worked example of the IPv4 header checksum (RFC 1071's sum):
   // 4500 0073 0000 4000 4011 [b861] c0a8 0001 c0a8 00c7.
   const std::uint8_t header[20] = {0x45, 0x00, 0x00, 0x73, 0x00, 0x00, 0x40, 0x00, 0x40, 0x11,
                                    0x00, 0x00, 0xc0, 0xa8, 0x00, 0x01, 0xc0, 0xa8, 0x00, 0xc7};
