@@ -42,7 +42,8 @@ const char* const kTeachOptions[] = {"count",        "noise",     "variability",
                                      "retries",      "tempo-spread", "ft-offset", "ft-drift",
                                      "ft-drift-time", "force-spread"};
 const char* const kExperimentOptions[] = {"variants",         "conditioning-radius",       "covariance-prior",
-                                          "covariance-prior-relative", "floors", "duration-spread", "period-ms"};
+                                          "covariance-prior-relative", "floors", "duration-spread", "period-ms",
+                                          "remote"};
 
 bool parse_seeds(const std::string& text, long& first, long& last) {
   const std::size_t dots = text.find("..");
@@ -230,7 +231,8 @@ extern const incontact::app::Command incontact_cmd_campaign = {
     "                      --retries, --tempo-spread, --ft-offset, --ft-drift, --ft-drift-time,\n"
     "                      --force-spread\n"
     "  experiment options: --variants, --conditioning-radius, --covariance-prior,\n"
-    "                      --covariance-prior-relative, --floors, --duration-spread, --fri, --period-ms\n"
+    "                      --covariance-prior-relative, --floors, --duration-spread, --fri, --period-ms,\n"
+    "                      --remote\n"
     "The scene options change the reproduction's scene, not the demonstrations'. Exit code 3\n"
     "when a target of CAMPAIGN.md is not met.\n",
     run, incontact::sim_cli::scene_options_help};
