@@ -8,6 +8,8 @@ incontact_add_test(core_model_file_test SOURCES model_file_test.cpp LIBS inconta
 target_include_directories(core_model_file_test PRIVATE ${core_test_includes})
 incontact_add_test(core_skill_controller_test SOURCES skill_controller_test.cpp LIBS incontact::core LABELS core)
 target_include_directories(core_skill_controller_test PRIVATE ${core_test_includes})
+incontact_add_test(core_contact_options_test SOURCES contact_options_test.cpp LIBS incontact::core LABELS core)
+target_include_directories(core_contact_options_test PRIVATE ${core_test_includes})
 incontact_add_test(core_zero_heap_test SOURCES zero_heap_test.cpp LIBS incontact::core incontact_heap_counter LABELS "core;heap")
 target_include_directories(core_zero_heap_test PRIVATE ${core_test_includes})
 if(INCONTACT_BUILD_BENCH)
