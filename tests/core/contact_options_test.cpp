@@ -143,14 +143,18 @@ constexpr double kPositionTolerance = 1e-11;  // m
 constexpr double kForceTolerance = 1e-10;     // N
 
 // hold_contact_axes: along a pushed axis the velocity component into the measured force
-// (v_a f_a > 0) is scaled by 1 - g_a; x* = x + tau xdot*.
+// (v_a f_a > 0) is scaled by 1 - g_a; x* = origin + tau xdot*, the origin the last x* (the
+// default integration; reset() seeds it with the measured position).
 TEST(ContactOptions, HoldScalesTheVelocityIntoAMeasuredPushByOneMinusTouch) {
-  SkillOptions on = plain_options();
+  SkillOptions off = plain_options();
+  off.position_integration = PositionIntegration::commanded;
+  SkillOptions on = off;
   on.hold_contact_axes = true;
-  Twin t(61, on, plain_options(), 90);
+  Twin t(61, on, off, 90);
   const PreparedModel<D4>& p = t.p();
   ASSERT_TRUE(p.pushed_axis(2));
   ASSERT_FALSE(p.pushed_axis(0));  // x slides freely: checked unscaled
+  Vec<double, 3> origin = t.poses[0].head<3>();
   double gap = 0, worst = 0;
   int held = 0, partial = 0;
   t.run(false, [&](std::size_t, const Vec<double, 6>& wrench, const Vec<double, kPoseDim>& z,
@@ -166,8 +170,9 @@ TEST(ContactOptions, HoldScalesTheVelocityIntoAMeasuredPushByOneMinusTouch) {
         if (g > 0 && g < 1) ++partial;
       }
     }
-    const Vec<double, 3> expected = z.head<3>() + p.period * v;
+    const Vec<double, 3> expected = origin + p.period * v;
     worst = std::max(worst, (got.command.pose.position - expected).cwiseAbs().maxCoeff());
+    origin = got.command.pose.position;
     gap = std::max(gap, (got.command.pose.position - base.command.pose.position).norm());
   });
   EXPECT_LT(worst, kPositionTolerance);
