@@ -31,7 +31,7 @@ if grep -q "warning:" <<<"$out"; then
 else
   echo "ok   clean recordings raise no warning"
 fi
-expect "frozen F/T" 0 "warning: .*frozen_ft.csv: columns fx,fy,fz: t = 0.00-3.[0-9]+ s: the magnitude stays at 12.4[0-9]* N .*frozen" \
+expect "frozen F/T" 0 "warning: .*frozen_ft.csv: columns fx,fy,fz: t = 0.00-3.[0-9]+ s: the magnitude stays at 12.7 N for 3.[0-9]+ s \(a frozen" \
   "$cli" train --demos "$rim" "$faults/frozen_ft.csv" --states 3 --out "$work/q.model" --quiet
 expect "stale F/T" 0 "warning: .*stale_ft.csv: columns fx,fy,fz: .*repeats its previous value in [0-9]+ % .*stale" \
   "$cli" train --demos "$rim" "$faults/stale_ft.csv" --states 3 --out "$work/q.model" --quiet

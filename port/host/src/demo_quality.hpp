@@ -105,7 +105,8 @@ std::vector<std::string> demo_quality_warnings(const Set& set, const DemoQuality
                              "F/T channel?)",
                              set.name[d].data(), columns, best_start * tau, (best_start + best_length - 1) * tau,
                              m[best_start], unit, (best_length - 1) * tau));
-      } else if (set.length[d] > 1 && repeats > lim.stale_fraction * (set.length[d] - 1)) {
+      }
+      if (set.length[d] > 1 && repeats > lim.stale_fraction * (set.length[d] - 1)) {
         out.push_back(format("%s: columns %s: t = 0.00-%.2f s: the magnitude repeats its previous value in %.0f %% "
                              "of the samples (a stale or slower F/T stream?)",
                              set.name[d].data(), columns, (set.length[d] - 1) * tau,
