@@ -1,6 +1,7 @@
 #include "incontact/krc/krc_interface.hpp"
 
 #include <cmath>
+#include <cstdarg>
 #include <cstdio>
 
 #include "incontact/port/wire_map.hpp"
@@ -11,7 +12,7 @@ namespace {
 
 bool rigid(const fri::FrameArray& f) {
   const port::Mat3<double> r = port::rotation_of<double>(f);
-  if (!r.allFinite()) return false;
+  if (!r.allFinite() || !port::translation_of<double>(f).allFinite()) return false;
   return (r * r.transpose() - port::Mat3<double>::Identity()).cwiseAbs().maxCoeff() < 1e-3 && r.determinant() > 0;
 }
 
@@ -19,6 +20,15 @@ double rotation_between(const fri::FrameArray& a, const fri::FrameArray& b) {
   const port::Mat3<double> r = port::rotation_of<double>(a).transpose() * port::rotation_of<double>(b);
   const double c = (r.trace() - 1) / 2;
   return std::acos(c > 1 ? 1 : (c < -1 ? -1 : c));
+}
+
+__attribute__((format(printf, 1, 2))) std::string fmt(const char* f, ...) {
+  char buf[160];
+  va_list args;
+  va_start(args, f);
+  std::vsnprintf(buf, sizeof buf, f, args);
+  va_end(args);
+  return buf;
 }
 
 std::string hex(std::uint32_t v) {
@@ -60,6 +70,11 @@ bool KrcInterface::fri_start() {
       if (d.norm() > static_cast<double>(ranges_.start_position_tolerance) ||
           rotation_between(answer_.cmd.cart_pos, current_setpoint) > static_cast<double>(ranges_.start_rotation_tolerance)) {
         why = "commanded cartPos deviates from the current setpoint (would jump)";
+      } else if ((answer_.cmd.cmd_flags & fri::flags::joint_position) != 0) {
+        for (std::size_t i = 0; i < fri::kJoints && why.empty(); ++i) {
+          if (std::fabs(answer_.cmd.jnt_pos[i] - measured_joints_[i]) > ranges_.joint_start_tolerance)
+            why = "commanded jntPos deviates from the measured joints (would jump)";
+        }
       }
     }
   }
@@ -70,6 +85,7 @@ bool KrcInterface::fri_start() {
   }
   state_ = fri::State::cmd;
   start_flags_ = answer_.cmd.cmd_flags;
+  applied_joints_ = measured_joints_;
   cycles_since_applied_ = 0;
   message_ = "friStart: CMD";
   return true;
@@ -97,16 +113,26 @@ void KrcInterface::stamp(fri::MsrDatagram& msr, double now) {
   msr.robot.power = power_;
   msr.data.cmd_cart_pos = krl_setpoint_;
   msr.data.cmd_cart_pos_fri_offset = port::relative_frame(krl_setpoint_, applied_);
+  measured_pose_ = msr.data.msr_cart_pos;
+  measured_joints_ = msr.data.msr_jnt_pos;
   outstanding_ = true;
   answered_ = false;
+  invalid_answer_.clear();
   sent_at_ = now;
   ++events_.sent;
 }
 
 AnswerKind KrcInterface::receive(const std::uint8_t* data, std::size_t size, double now) {
   fri::CmdDatagram c;
-  if (!fri::decode(data, size, c).ok()) {
+  const fri::DecodeResult decoded = fri::decode(data, size, c);
+  if (!decoded.ok()) {
     ++events_.rejected;
+    // An answer to the outstanding measurement whose values are not finite: in CMD a
+    // command the KRC cannot apply (end_cycle falls back with the reason), not a lost one.
+    if (decoded.status == fri::DecodeStatus::non_finite && outstanding_ && !answered_ &&
+        static_cast<std::uint16_t>(data[2] | (data[3] << 8)) == seq_) {
+      invalid_answer_ = "a command value is not finite (byte " + std::to_string(decoded.first_non_finite_at) + ")";
+    }
     return AnswerKind::rejected;
   }
   if (!outstanding_ || answered_ || c.head.refl_seq != seq_) {
@@ -131,25 +157,32 @@ bool KrcInterface::end_cycle() {
     fall_back(stats_.consecutive_misses() >= kPersistentMisses ? "persistent packet loss" : "interface quality UNACCEPTABLE");
     return false;
   }
+  if (!invalid_answer_.empty() && !answered_ && drives_powered()) {
+    fall_back(invalid_answer_, &KrcEvents::invalid_values);
+    return false;
+  }
   if (!answered_) return false;  // a single miss is bridged: the last command is held
   if (answer_.cmd.cmd_flags != start_flags_) {
     fall_back("cmdFlags changed during cmd mode");
     return false;
   }
   if (!drives_powered()) return false;  // the brakes hold the arm
-  const std::string why = check_values(answer_.cmd);
+  std::string why = check_values(answer_.cmd);
   if (!why.empty()) {
-    fall_back(why);
+    fall_back(why, &KrcEvents::invalid_values);
+    return false;
+  }
+  std::uint32_t KrcEvents::*counter = nullptr;
+  why = check_motion(answer_.cmd, cycles_since_applied_, &counter);
+  if (!why.empty()) {
+    fall_back(why, counter);
     return false;
   }
   const double step = (port::translation_of<double>(answer_.cmd.cart_pos) - port::translation_of<double>(applied_)).norm();
-  if (step > static_cast<double>(ranges_.setpoint_speed_max) * period_ + 0.001) {
-    fall_back("commanded cartPos jumps");
-    return false;
-  }
   const double per_cycle = step / static_cast<double>(cycles_since_applied_);
   if (per_cycle > events_.max_command_step) events_.max_command_step = per_cycle;
   applied_ = answer_.cmd.cart_pos;
+  if ((answer_.cmd.cmd_flags & fri::flags::joint_position) != 0) applied_joints_ = answer_.cmd.jnt_pos;
   cycles_since_applied_ = 0;
   ++events_.applied;
   return true;
@@ -170,12 +203,47 @@ std::string KrcInterface::check_values(const fri::CommandData& c) const {
     const float fmax = i < 3 ? ranges_.force_max : ranges_.torque_max;
     if (!(std::fabs(c.add_tcp_ft[k]) <= fmax)) return "addTcpFT out of range";
   }
+  if ((c.cmd_flags & fri::flags::joint_position) != 0) {
+    for (const float q : c.jnt_pos)
+      if (!std::isfinite(q)) return "jntPos is not finite";
+  }
   return "";
 }
 
-void KrcInterface::fall_back(const std::string& why) {
+std::string KrcInterface::check_motion(const fri::CommandData& c, long cycles, std::uint32_t KrcEvents::** counter) const {
+  const double time = period_ * static_cast<double>(cycles < 1 ? 1 : cycles);
+  const double step = (port::translation_of<double>(c.cart_pos) - port::translation_of<double>(applied_)).norm();
+  if (step > static_cast<double>(ranges_.setpoint_speed_max) * time + static_cast<double>(ranges_.setpoint_step_slack)) {
+    *counter = &KrcEvents::translation_jumps;
+    return fmt("commanded cartPos jumps: translation %.4g m in %.3g s", step, time);
+  }
+  const double turn = rotation_between(c.cart_pos, applied_);
+  if (turn > static_cast<double>(ranges_.setpoint_rotation_speed_max) * time + static_cast<double>(ranges_.rotation_step_slack)) {
+    *counter = &KrcEvents::rotation_jumps;
+    return fmt("commanded cartPos jumps: rotation %.4g rad in %.3g s", turn, time);
+  }
+  if ((c.cmd_flags & fri::flags::joint_position) != 0) {
+    for (std::size_t i = 0; i < fri::kJoints; ++i) {
+      const double d = std::fabs(static_cast<double>(c.jnt_pos[i]) - static_cast<double>(applied_joints_[i]));
+      if (d > static_cast<double>(ranges_.joint_speed_max) * time + static_cast<double>(ranges_.joint_step_slack)) {
+        *counter = &KrcEvents::joint_jumps;
+        return fmt("commanded jntPos jumps: joint %d by %.4g rad", static_cast<int>(i + 1), d);
+      }
+    }
+  }
+  const double off = (port::translation_of<double>(c.cart_pos) - port::translation_of<double>(measured_pose_)).norm();
+  const double off_turn = rotation_between(c.cart_pos, measured_pose_);
+  if (off > static_cast<double>(ranges_.cart_deviation_max) || off_turn > static_cast<double>(ranges_.rotation_deviation_max)) {
+    *counter = &KrcEvents::deviations;
+    return fmt("commanded cartPos too far from the measured pose: %.4g m, %.4g rad", off, off_turn);
+  }
+  return "";
+}
+
+void KrcInterface::fall_back(const std::string& why, std::uint32_t KrcEvents::*counter) {
   state_ = fri::State::mon;
   ++events_.fallbacks;
+  if (counter != nullptr) ++(events_.*counter);
   fallback_flag_ = true;
   message_ = "FRI fell back to MON: " + why;
 }

@@ -9,57 +9,7 @@
 
 namespace incontact::krc {
 
-namespace {
-
 using port::Mat3;
-
-fri::FrameArray frame_of(const Pose<double>& p) { return port::frame_from_pose(p); }
-
-template <int N>
-void put(std::array<float, N>& out, const sim::Vec7& v) {
-  for (int i = 0; i < 7; ++i) out[static_cast<std::size_t>(i)] = static_cast<float>(v(i));
-}
-
-}  // namespace
-
-sim::Command to_sim_command(const ImpedanceCommand<double>& c) {
-  sim::Command s;
-  s.pose = c.pose;
-  s.wrench = c.wrench;
-  s.stiffness = c.stiffness;
-  s.damping = c.damping;
-  return s;
-}
-
-void fill_measurement(const sim::Simulation& s, fri::MsrDatagram& msr) {
-  msr.krl = fri::KrlData{};
-  msr.intf.timestamp = static_cast<float>(s.time());
-  msr.robot.control = fri::Control::cart_impedance;
-  msr.robot.error = s.ok() ? 0 : 1;
-  msr.robot.warning = 0;
-  msr.robot.temperature.fill(30.0f);
-  const Pose<double> tcp = s.tcp_pose();
-  const Mat3<double> r_tcp = port::rotation_of(tcp);
-  fri::RobotData& d = msr.data;
-  put<7>(d.msr_jnt_pos, s.q());
-  d.msr_cart_pos = frame_of(tcp);
-  put<7>(d.cmd_jnt_pos, s.q());  // Cartesian impedance: no joint setpoint beyond the measured posture
-  d.cmd_jnt_pos_fri_offset.fill(0.0f);
-  put<7>(d.msr_jnt_trq, s.measured_torque());
-  put<7>(d.est_ext_jnt_trq, s.external_torque());
-  d.est_ext_tcp_ft = port::est_ext_tcp_ft_from_wrench<double>(s.tool_wrench(), r_tcp);
-  // The geometric Jacobian in the task frame (the TCP): both halves of each column rotated by R^T.
-  sim::Mat67 j = s.jacobian();
-  j.topRows<3>() = r_tcp.transpose() * j.topRows<3>();
-  j.bottomRows<3>() = r_tcp.transpose() * j.bottomRows<3>();
-  const int wire_row[6] = {0, 1, 2, 5, 4, 3};  // X Y Z RZ RY RX from [linear; angular]
-  for (int r = 0; r < 6; ++r)
-    for (int c = 0; c < 7; ++c) d.jacobian[static_cast<std::size_t>(7 * r + c)] = static_cast<float>(j(wire_row[r], c));
-  const sim::Mat7 m = s.mass_matrix();
-  for (int r = 0; r < 7; ++r)
-    for (int c = 0; c < 7; ++c) d.mass_matrix[static_cast<std::size_t>(7 * r + c)] = static_cast<float>(m(r, c));
-  put<7>(d.gravity, s.gravity_torque());
-}
 
 namespace {
 
@@ -77,29 +27,16 @@ RobotReport run_simulated_robot(const RobotConfig& config, port::UdpTransport& l
                                 const std::function<void(const std::string&)>& log,
                                 const std::function<void(const CycleRecord&)>& trace) {
   RobotReport report;
-  sim::Simulation simulation(config.sim);
-  KrcInterface krc;
+  KrcCell cell(config);
+  KrcInterface& krc = cell.krc();
+  const sim::Simulation& simulation = cell.simulation();
   FaultInjector faults(config.faults);
   // The physics advances exactly one period per cycle (the arm's time is the wall clock's).
-  const double ratio = config.period / simulation.dt();
-  const int steps_per_period = static_cast<int>(std::lround(ratio));
-  if (steps_per_period < 1 || std::abs(ratio - steps_per_period) > 1e-9) {
-    report.sim_error = "the period is not a whole number of physics steps";
+  if (!cell.ok()) {
+    report.sim_error = cell.error();
     return report;
   }
-  report.timing.physics_steps = steps_per_period;
-
-  // KRL: the robot holds its start pose under KRL's own impedance, then friOpen(T). The KRL
-  // setpoint stays there; FRI's commands are the offset from it (KrcInterface).
-  const Pose<double> start = simulation.tcp_pose();
-  simulation.set_command(start, sim::Vec6::Zero(), config.hold_stiffness, config.hold_damping);
-  krc.fri_open(config.period, frame_of(start));
-  // The robot stops where it is: KRL's impedance at the current pose, no feed-forward.
-  const auto hold_here = [&] {
-    const Pose<double> here = simulation.tcp_pose();
-    krc.hold_at(frame_of(here));
-    simulation.set_command(here, sim::Vec6::Zero(), config.hold_stiffness, config.hold_damping);
-  };
+  report.timing.physics_steps = cell.steps_per_period();
   log("KRL: friOpen(" + std::to_string(static_cast<int>(std::lround(config.period * 1000))) + " ms): " + krc.message());
 
   enum class Krl { wait_ready, commanding, done };
@@ -124,10 +61,8 @@ RobotReport run_simulated_robot(const RobotConfig& config, port::UdpTransport& l
     // 0. Drive power: switching off engages the brakes where the arm is.
     const bool drives_on = !(config.drives_off_at >= 0 && t_cycle >= config.drives_off_at &&
                              t_cycle < config.drives_off_at + config.drives_off_duration);
-    if (drives_on != krc.drives_powered()) {
-      krc.set_drives_powered(drives_on);
+    if (cell.set_drives_powered(drives_on)) {
       log(std::string("KRC: drives ") + (drives_on ? "on" : "off (brakes hold the arm)"));
-      if (!drives_on) hold_here();
     }
     // 1. KRL program step.
     if (krl == Krl::wait_ready) {
@@ -167,8 +102,7 @@ RobotReport run_simulated_robot(const RobotConfig& config, port::UdpTransport& l
     // 2. Measurement out (through the fault injector).
     const double work_start = port::monotonic_seconds();
     fri::MsrDatagram msr;
-    fill_measurement(simulation, msr);
-    krc.stamp(msr, since_open());
+    cell.measure(msr, since_open());
     std::array<std::uint8_t, fri::kMsrSize> bytes{};
     fri::encode(msr, bytes.data(), bytes.size());
     const double sent_at = since_open();
@@ -192,35 +126,24 @@ RobotReport run_simulated_robot(const RobotConfig& config, port::UdpTransport& l
       answered = krc.receive(rx.data(), r.size, since_open()) == AnswerKind::on_time;
     }
 
-    // 4. The cycle's outcome: apply the command (eq. 14 in the simulator) or hold.
+    // 4. The cycle's outcome (apply the command, eq. 14 in the simulator, or hold), then
+    // 5. physics for the period.
     const double outcome_start = port::monotonic_seconds();
-    const bool apply = krc.end_cycle();
+    bool stepped = cell.conclude();
     if (krc.answered()) answer.push_back(krc.latency());
-    const Mat3<double> r_tcp = port::rotation_of(simulation.tcp_pose());
-    if (krc.take_fallback()) {
-      log("KRC: " + krc.message());
-      hold_here();
-    } else if (apply) {
-      if (!simulation.set_command(to_sim_command(port::command_from_wire<double>(krc.last_answer().cmd, r_tcp)))) {
-        report.sim_error = simulation.error();
-        break;
-      }
-    }
+    if (cell.last_outcome() == CycleOutcome::fell_back) log("KRC: " + krc.message());
     if (trace) {
       record.t = t_cycle;
       record.msr = msr;
-      record.applied = apply;
+      record.applied = cell.last_outcome() == CycleOutcome::applied;
       record.answer = krc.last_answer().cmd;
       record.tool_wrench = simulation.tool_wrench();
       record.command = simulation.command();
       trace(record);
     }
-
-    // 5. Physics for the period.
-    for (int i = 0; i < steps_per_period && simulation.step(); ++i) {
-    }
-    if (!simulation.ok()) {
-      report.sim_error = simulation.error();
+    stepped = stepped && cell.advance(1);
+    if (!stepped) {
+      report.sim_error = cell.error();
       break;
     }
     report.max_tcp_speed = std::max(report.max_tcp_speed, simulation.tcp_twist().head<3>().norm());
@@ -268,8 +191,7 @@ RobotReport run_simulated_robot(const RobotConfig& config, port::UdpTransport& l
       const long skip = static_cast<long>(late / config.period);
       report.timing.skipped += static_cast<std::uint32_t>(skip);
       k += skip;
-      for (long i = 0; i < skip * steps_per_period && simulation.step(); ++i) {
-      }
+      cell.advance(static_cast<int>(skip));
     }
   }
   krc.fri_close();

@@ -29,7 +29,20 @@ struct CommandRanges {
   float torque_max = static_cast<float>(port::lwr4::kTorqueMax);  // Nm per axis
   float start_position_tolerance = 0.005f;      // m: friStart's cartPos vs the current setpoint
   float start_rotation_tolerance = 0.05f;       // rad
-  float setpoint_speed_max = 1.0f;              // m/s: a larger step per cycle in CMD is a jump
+  // In CMD, per cycle since the last applied command (a bridged miss allows two steps): a
+  // larger step is a jump and falls back to MON (docs/fri-port.md, "Command checks").
+  float setpoint_speed_max = 1.0f;              // m/s, cartPos translation
+  float setpoint_rotation_speed_max = 2.0f;     // rad/s, cartPos rotation
+  float joint_speed_max = 2.0f;                 // rad/s, jntPos per joint (flag 0x0001)
+  // Slack on top of speed x time, for the float rounding of a command that stands still.
+  float setpoint_step_slack = 0.001f;           // m
+  float rotation_step_slack = 0.01f;            // rad
+  float joint_step_slack = 0.005f;              // rad
+  // The commanded pose may lie at most this far from the measured one (the KRC's maximum
+  // Cartesian deviation): farther falls back to MON, an arm cannot be dragged away or wound up.
+  float cart_deviation_max = 0.1f;              // m
+  float rotation_deviation_max = 0.5f;          // rad
+  float joint_start_tolerance = 0.02f;          // rad: friStart's jntPos vs the measured joints
 };
 
 struct KrcEvents {
@@ -40,6 +53,12 @@ struct KrcEvents {
   std::uint32_t fri_start_refused = 0;
   std::uint32_t fallbacks = 0;      // CMD -> MON not asked for by KRL
   std::uint32_t applied = 0;        // commands applied in CMD
+  // Fallbacks by reason (each also counted in `fallbacks`): the command checks in CMD.
+  std::uint32_t invalid_values = 0;     // not finite, not rigid, out of range
+  std::uint32_t translation_jumps = 0;  // cartPos translation step per cycle
+  std::uint32_t rotation_jumps = 0;     // cartPos rotation step per cycle
+  std::uint32_t joint_jumps = 0;        // jntPos step per cycle
+  std::uint32_t deviations = 0;         // commanded pose too far from the measured one
   // Largest move of the applied setpoint from one command to the next in CMD, per cycle
   // between them (m): what the remote's step limit bounds. Holds by the KRC itself (a
   // fallback, drives off) are not commands and not counted.
@@ -64,7 +83,8 @@ class KrcInterface {
   void fri_close();
 
   // Stamps head, intf, robot.power and the setpoint (cmdCartPos, cmdCartPosFriOffset) of the
-  // next measurement; the caller fills the rest from the arm.
+  // next measurement; the caller has filled the arm's values (msrCartPos and msrJntPos are
+  // kept: the commands are checked against them).
   void stamp(fri::MsrDatagram& msr, double now);
   // A datagram from the remote: an answer to the outstanding measurement or not.
   AnswerKind receive(const std::uint8_t* data, std::size_t size, double now);
@@ -100,9 +120,13 @@ class KrcInterface {
 
   // Value checks shared by friStart and CMD (empty string when valid).
   std::string check_values(const fri::CommandData& c) const;
+  // The CMD checks of a valid command against the applied one and the measured arm: the
+  // steps per cycle (`cycles` since the last applied command) and the deviation. Empty when
+  // it may be applied, else the reason; `counter` then names the KrcEvents count.
+  std::string check_motion(const fri::CommandData& c, long cycles, std::uint32_t KrcEvents::** counter) const;
 
  private:
-  void fall_back(const std::string& why);
+  void fall_back(const std::string& why, std::uint32_t KrcEvents::*counter = nullptr);
 
   CommandRanges ranges_;
   LinkStatistics stats_;
@@ -113,12 +137,16 @@ class KrcInterface {
   bool outstanding_ = false;
   double sent_at_ = 0;
   bool answered_ = false;
+  std::string invalid_answer_;  // why the answer to the outstanding measurement was refused
   double latency_ = 0;
   fri::CmdDatagram answer_{};
   bool has_answer_ = false;
   std::uint32_t start_flags_ = 0;
   fri::FrameArray krl_setpoint_{};
   fri::FrameArray applied_{};
+  fri::JointArray applied_joints_{};  // the last applied jntPos (flag 0x0001)
+  fri::FrameArray measured_pose_{};   // msrCartPos of the outstanding measurement
+  fri::JointArray measured_joints_{}; // msrJntPos of it
   long cycles_since_applied_ = 0;  // in CMD, since the last applied command or the hold
   std::uint16_t power_ = fri::kAllDrivesPowered;
   bool fallback_flag_ = false;

@@ -10,6 +10,7 @@
 
 #include "incontact/impedance_command.hpp"
 #include "incontact/krc/fault_injector.hpp"
+#include "incontact/krc/krc_cell.hpp"
 #include "incontact/krc/krc_interface.hpp"
 #include "incontact/port/transport.hpp"
 #include "incontact/port/udp_transport.hpp"
@@ -17,21 +18,14 @@
 
 namespace incontact::krc {
 
-// A command in the project's conventions (port::command_from_wire for a received one) as the
-// simulator's eq. 14 inputs: the same fields, base frame.
-sim::Command to_sim_command(const ImpedanceCommand<double>& c);
-
-struct RobotConfig {
-  sim::SimulationConfig sim;
-  double period = 0.01;         // s, friOpen(T): 0.001..0.1
+// The cell (the arm, the period friOpen(T): 0.001..0.1 s, KRL's hold impedance, the command
+// ranges) and the KRL program's and the link's settings.
+struct RobotConfig : CellConfig {
   port::Endpoint remote{port::kLoopback, port::fri::kDefaultRemotePort};
   double ready_timeout = 10.0;  // s to wait for quality PERFECT and the remote's ready flag
   double run_time = 10.0;       // s in CMD before friStop (the task's time budget)
   int max_starts = 3;           // friStart attempts (the first and restarts after fallbacks)
   double answer_window = 0.8;   // fraction of the period an answer may take to count
-  // KRL's own Cartesian impedance (MON and after a fallback): the robot holds its pose.
-  sim::Vec6 hold_stiffness = (sim::Vec6() << 2000, 2000, 2000, 200, 200, 200).finished();
-  sim::Vec6 hold_damping = sim::Vec6::Constant(0.7);
   FaultConfig faults;
   // From drives_off_at s after friOpen (negative: never), every drive is off for
   // drives_off_duration s: robot.power reports it, the brakes hold the arm where it was,
@@ -89,11 +83,5 @@ struct RobotReport {
 RobotReport run_simulated_robot(const RobotConfig& config, port::UdpTransport& link,
                                 const std::function<void(const std::string&)>& log,
                                 const std::function<void(const CycleRecord&)>& trace = nullptr);
-
-// The measurement's arm data (the KRC stamps the rest, KrcInterface::stamp): joint and
-// Cartesian positions, torques, the estimated external TCP wrench and the Jacobian (rows X Y Z
-// RZ RY RX) in the task frame ($stiffness.taskframe = the TCP, port/krl/), mass matrix,
-// gravity, robot state.
-void fill_measurement(const sim::Simulation& s, fri::MsrDatagram& msr);
 
 }  // namespace incontact::krc

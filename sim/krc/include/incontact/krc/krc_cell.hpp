@@ -1,0 +1,77 @@
+// One simulated KRC cycle without the network: the ODE arm under the KRC's controller and the
+// KRC's FRI state machine. measure() fills and stamps the next measurement; the caller hands
+// the answer (if any) to krc().receive(); finish() decides the cycle's outcome (apply the
+// command, hold after a fallback) and advances the physics one period. run_simulated_robot
+// drives it in real time over UDP, the KRC fuzz target (tests/fuzz/fuzz_krc.cpp) with
+// arbitrary datagrams.
+#pragma once
+
+#include <string>
+
+#include "incontact/impedance_command.hpp"
+#include "incontact/krc/krc_interface.hpp"
+#include "incontact/sim/simulation.hpp"
+
+namespace incontact::krc {
+
+// A command in the project's conventions (port::command_from_wire for a received one) as the
+// simulator's eq. 14 inputs: the same fields, base frame.
+sim::Command to_sim_command(const ImpedanceCommand<double>& c);
+
+// The measurement's arm data (the KRC stamps the rest, KrcInterface::stamp): joint and
+// Cartesian positions, torques, the estimated external TCP wrench and the Jacobian (rows X Y Z
+// RZ RY RX) in the task frame ($stiffness.taskframe = the TCP, port/krl/), mass matrix,
+// gravity, robot state.
+void fill_measurement(const sim::Simulation& s, fri::MsrDatagram& msr);
+
+struct CellConfig {
+  sim::SimulationConfig sim;
+  double period = 0.01;  // s, friOpen(T): a whole number of physics steps
+  // KRL's own Cartesian impedance (MON and after a fallback): the robot holds its pose.
+  sim::Vec6 hold_stiffness = (sim::Vec6() << 2000, 2000, 2000, 200, 200, 200).finished();
+  sim::Vec6 hold_damping = sim::Vec6::Constant(0.7);
+  CommandRanges ranges;
+};
+
+// What finish() did with the cycle.
+enum class CycleOutcome : std::uint8_t { none, applied, fell_back };
+
+class KrcCell {
+ public:
+  // The arm at its start pose held by KRL's impedance, then friOpen(period): MON. error() is
+  // set when the period is not a whole number of physics steps.
+  explicit KrcCell(const CellConfig& config);
+
+  // The next measurement, filled from the arm and stamped by the KRC (sent at `now`).
+  void measure(fri::MsrDatagram& msr, double now);
+  // The cycle's deadline passed: the KRC's checks, the command applied or the arm held where
+  // it is, then `periods` periods of physics. False once the simulation is in error.
+  bool finish(int periods = 1);
+  // finish() in two halves: the outcome (false if the command could not be set) ...
+  bool conclude();
+  // ... and the physics, alone for periods the loop skipped (the arm lives through them).
+  bool advance(int periods);
+  // Drive power: off engages the brakes where the arm is. True when it changed.
+  bool set_drives_powered(bool on);
+  // The robot stops where it is: KRL's impedance at the current pose, no feed-forward.
+  void hold_here();
+
+  CycleOutcome last_outcome() const { return outcome_; }
+  bool ok() const { return error_.empty(); }
+  const std::string& error() const { return error_; }
+  int steps_per_period() const { return steps_per_period_; }
+  KrcInterface& krc() { return krc_; }
+  const KrcInterface& krc() const { return krc_; }
+  sim::Simulation& simulation() { return simulation_; }
+  const sim::Simulation& simulation() const { return simulation_; }
+
+ private:
+  CellConfig config_;
+  sim::Simulation simulation_;
+  KrcInterface krc_;
+  int steps_per_period_ = 0;
+  CycleOutcome outcome_ = CycleOutcome::none;
+  std::string error_;
+};
+
+}  // namespace incontact::krc

@@ -1,0 +1,123 @@
+#include "incontact/krc/krc_cell.hpp"
+
+#include <cmath>
+
+#include "incontact/port/wire_map.hpp"
+
+namespace incontact::krc {
+
+namespace {
+
+using port::Mat3;
+
+fri::FrameArray frame_of(const Pose<double>& p) { return port::frame_from_pose(p); }
+
+template <int N>
+void put(std::array<float, N>& out, const sim::Vec7& v) {
+  for (int i = 0; i < 7; ++i) out[static_cast<std::size_t>(i)] = static_cast<float>(v(i));
+}
+
+}  // namespace
+
+sim::Command to_sim_command(const ImpedanceCommand<double>& c) {
+  sim::Command s;
+  s.pose = c.pose;
+  s.wrench = c.wrench;
+  s.stiffness = c.stiffness;
+  s.damping = c.damping;
+  return s;
+}
+
+void fill_measurement(const sim::Simulation& s, fri::MsrDatagram& msr) {
+  msr.krl = fri::KrlData{};
+  msr.intf.timestamp = static_cast<float>(s.time());
+  msr.robot.control = fri::Control::cart_impedance;
+  msr.robot.error = s.ok() ? 0 : 1;
+  msr.robot.warning = 0;
+  msr.robot.temperature.fill(30.0f);
+  const Pose<double> tcp = s.tcp_pose();
+  const Mat3<double> r_tcp = port::rotation_of(tcp);
+  fri::RobotData& d = msr.data;
+  put<7>(d.msr_jnt_pos, s.q());
+  d.msr_cart_pos = frame_of(tcp);
+  put<7>(d.cmd_jnt_pos, s.q());  // Cartesian impedance: no joint setpoint beyond the measured posture
+  d.cmd_jnt_pos_fri_offset.fill(0.0f);
+  put<7>(d.msr_jnt_trq, s.measured_torque());
+  put<7>(d.est_ext_jnt_trq, s.external_torque());
+  d.est_ext_tcp_ft = port::est_ext_tcp_ft_from_wrench<double>(s.tool_wrench(), r_tcp);
+  // The geometric Jacobian in the task frame (the TCP): both halves of each column rotated by R^T.
+  sim::Mat67 j = s.jacobian();
+  j.topRows<3>() = r_tcp.transpose() * j.topRows<3>();
+  j.bottomRows<3>() = r_tcp.transpose() * j.bottomRows<3>();
+  const int wire_row[6] = {0, 1, 2, 5, 4, 3};  // X Y Z RZ RY RX from [linear; angular]
+  for (int r = 0; r < 6; ++r)
+    for (int c = 0; c < 7; ++c) d.jacobian[static_cast<std::size_t>(7 * r + c)] = static_cast<float>(j(wire_row[r], c));
+  const sim::Mat7 m = s.mass_matrix();
+  for (int r = 0; r < 7; ++r)
+    for (int c = 0; c < 7; ++c) d.mass_matrix[static_cast<std::size_t>(7 * r + c)] = static_cast<float>(m(r, c));
+  put<7>(d.gravity, s.gravity_torque());
+}
+
+KrcCell::KrcCell(const CellConfig& config)
+    : config_(config), simulation_(config.sim), krc_(config.ranges) {
+  const double ratio = config.period / simulation_.dt();
+  steps_per_period_ = static_cast<int>(std::lround(ratio));
+  if (steps_per_period_ < 1 || std::abs(ratio - steps_per_period_) > 1e-9) {
+    error_ = "the period is not a whole number of physics steps";
+    return;
+  }
+  // KRL: the robot holds its start pose under KRL's own impedance, then friOpen(T). The KRL
+  // setpoint stays there; FRI's commands are the offset from it (KrcInterface).
+  const Pose<double> start = simulation_.tcp_pose();
+  simulation_.set_command(start, sim::Vec6::Zero(), config.hold_stiffness, config.hold_damping);
+  krc_.fri_open(config.period, frame_of(start));
+}
+
+void KrcCell::hold_here() {
+  const Pose<double> here = simulation_.tcp_pose();
+  krc_.hold_at(frame_of(here));
+  simulation_.set_command(here, sim::Vec6::Zero(), config_.hold_stiffness, config_.hold_damping);
+}
+
+bool KrcCell::set_drives_powered(bool on) {
+  if (on == krc_.drives_powered()) return false;
+  krc_.set_drives_powered(on);
+  if (!on) hold_here();
+  return true;
+}
+
+void KrcCell::measure(fri::MsrDatagram& msr, double now) {
+  fill_measurement(simulation_, msr);
+  krc_.stamp(msr, now);
+}
+
+bool KrcCell::finish(int periods) { return conclude() && advance(periods); }
+
+bool KrcCell::conclude() {
+  if (!ok()) return false;
+  const bool apply = krc_.end_cycle();
+  outcome_ = CycleOutcome::none;
+  if (krc_.take_fallback()) {
+    hold_here();
+    outcome_ = CycleOutcome::fell_back;
+  } else if (apply) {
+    const Mat3<double> r_tcp = port::rotation_of(simulation_.tcp_pose());
+    if (!simulation_.set_command(to_sim_command(port::command_from_wire<double>(krc_.last_answer().cmd, r_tcp)))) {
+      error_ = simulation_.error();
+      return false;
+    }
+    outcome_ = CycleOutcome::applied;
+  }
+  return true;
+}
+
+bool KrcCell::advance(int periods) {
+  if (!ok()) return false;
+  const long steps = static_cast<long>(periods) * steps_per_period_;
+  for (long i = 0; i < steps && simulation_.step(); ++i) {
+  }
+  if (!simulation_.ok()) error_ = simulation_.error();
+  return ok();
+}
+
+}  // namespace incontact::krc

@@ -1,0 +1,167 @@
+// The simulated KRC checks every command as a KRC does, on the real ODE arm: a step per cycle
+// in translation, rotation or joints beyond the KRC's speeds, a pose too far from the measured
+// one, and values that are not finite fall back to MON with the reason and its count; the arm
+// never blows up.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "incontact/krc/krc_cell.hpp"
+#include "incontact/port/codec.hpp"
+#include "incontact/port/wire_map.hpp"
+
+namespace incontact::krc {
+namespace {
+
+// The cell in the button scene with a remote that mirrors the applied setpoint (flags 0x3500,
+// ready 1), cycle by cycle; `edit` changes the answer before it is sent.
+class KrcCommands : public ::testing::Test {
+ protected:
+  KrcCommands() {
+    config.sim.scene = sim::SceneConfig::button_scene();
+  }
+  template <typename Edit>
+  CycleOutcome cycle(Edit edit) {
+    fri::MsrDatagram msr;
+    cell->measure(msr, now);
+    fri::CmdDatagram c;
+    c.head.send_seq = ++seq;
+    c.head.refl_seq = msr.head.send_seq;
+    c.krl.integer[0] = 1;
+    c.cmd.cmd_flags = flags;
+    c.cmd.cart_pos = cell->krc().applied_setpoint();
+    c.cmd.jnt_pos = msr.data.msr_jnt_pos;
+    c.cmd.cart_stiffness = {2000, 2000, 2000, 200, 200, 200};
+    c.cmd.cart_damping = {0.7f, 0.7f, 0.7f, 0.7f, 0.7f, 0.7f};
+    edit(c.cmd);
+    std::array<std::uint8_t, fri::kCmdSize> bytes{};
+    fri::encode(c, bytes.data(), bytes.size());
+    cell->krc().receive(bytes.data(), bytes.size(), now + 1e-4);
+    EXPECT_TRUE(cell->finish()) << cell->error();
+    now += config.period;
+    return cell->last_outcome();
+  }
+  CycleOutcome cycle() {
+    return cycle([](fri::CommandData&) {});
+  }
+  void start() {
+    cell = std::make_unique<KrcCell>(config);
+    for (int i = 0; i < 12; ++i) cycle();
+    ASSERT_TRUE(cell->krc().fri_start()) << cell->krc().message();
+    for (int i = 0; i < 5; ++i) ASSERT_EQ(cycle(), CycleOutcome::applied);
+  }
+  // After the fallback the KRL's impedance holds the arm: 200 cycles (2 s) without a blow-up,
+  // the TCP within 1 mm of where it stopped.
+  void expect_held() {
+    const Eigen::Vector3d at = cell->simulation().tcp_pose().position;
+    for (int i = 0; i < 200; ++i) cycle();
+    EXPECT_TRUE(cell->ok()) << cell->error();
+    EXPECT_LT((cell->simulation().tcp_pose().position - at).norm(), 1e-3);
+  }
+  // The applied setpoint turned by `angle` about the TCP's z axis.
+  static void turn(fri::CommandData& c, double angle) {
+    const port::Mat3<double> r = port::rotation_of<double>(c.cart_pos) * Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    c.cart_pos = port::frame_of<double>(r, port::translation_of<double>(c.cart_pos));
+  }
+
+  CellConfig config;
+  std::unique_ptr<KrcCell> cell;
+  std::uint32_t flags = fri::flags::cart_impedance;
+  std::uint16_t seq = 0;
+  double now = 0;
+};
+
+TEST_F(KrcCommands, RotationJumpsFallBackInsteadOfBlowingUp) {
+  for (const double degrees : {5.0, 20.0, 30.0, 45.0, 90.0, 180.0}) {
+    SCOPED_TRACE(degrees);
+    start();
+    EXPECT_EQ(cycle([&](fri::CommandData& c) { turn(c, degrees * M_PI / 180); }), CycleOutcome::fell_back);
+    EXPECT_EQ(cell->krc().state(), fri::State::mon);
+    EXPECT_EQ(cell->krc().events().rotation_jumps, 1u);
+    EXPECT_EQ(cell->krc().events().fallbacks, 1u);
+    EXPECT_NE(cell->krc().message().find("rotation"), std::string::npos) << cell->krc().message();
+    expect_held();
+  }
+}
+
+// 2 rad/s x 10 ms + 0.01 rad = 0.03 rad per cycle: a turn of 0.025 rad per cycle is applied,
+// 0.035 is not; after a bridged miss twice as much is allowed.
+TEST_F(KrcCommands, RotationStepLimitIsPerCycleSinceTheLastAppliedCommand) {
+  start();
+  for (int i = 0; i < 5; ++i) EXPECT_EQ(cycle([&](fri::CommandData& c) { turn(c, 0.025); }), CycleOutcome::applied);
+  EXPECT_EQ(cycle([&](fri::CommandData& c) { turn(c, 0.035); }), CycleOutcome::fell_back);
+  EXPECT_EQ(cell->krc().events().rotation_jumps, 1u);
+
+  start();
+  fri::MsrDatagram msr;
+  cell->measure(msr, now);  // not answered: bridged
+  ASSERT_TRUE(cell->finish());
+  EXPECT_EQ(cycle([&](fri::CommandData& c) { turn(c, 0.045); }), CycleOutcome::applied);
+  EXPECT_EQ(cell->krc().events().fallbacks, 0u);
+}
+
+TEST_F(KrcCommands, TranslationJumpsAndHugeValuesFallBack) {
+  start();
+  EXPECT_EQ(cycle([](fri::CommandData& c) { c.cart_pos[11] -= 0.05f; }), CycleOutcome::fell_back);
+  EXPECT_EQ(cell->krc().events().translation_jumps, 1u);
+  EXPECT_NE(cell->krc().message().find("translation"), std::string::npos) << cell->krc().message();
+  expect_held();
+  start();
+  EXPECT_EQ(cycle([](fri::CommandData& c) { c.cart_pos[3] = 1e30f; }), CycleOutcome::fell_back);
+  EXPECT_EQ(cell->krc().events().translation_jumps, 1u);
+  expect_held();
+}
+
+TEST_F(KrcCommands, NonFiniteValuesFallBack) {
+  const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+  const std::function<void(fri::CommandData&)> edits[] = {
+      [&](fri::CommandData& c) { c.cart_pos[7] = nan; },   // the translation
+      [&](fri::CommandData& c) { c.cart_pos[11] = inf; },
+      [&](fri::CommandData& c) { c.cart_pos[0] = nan; },   // the rotation
+      [&](fri::CommandData& c) { c.cart_stiffness[2] = nan; },
+      [&](fri::CommandData& c) { c.cart_damping[4] = inf; },
+      [&](fri::CommandData& c) { c.add_tcp_ft[0] = -inf; },
+  };
+  for (const auto& edit : edits) {
+    start();
+    EXPECT_EQ(cycle(edit), CycleOutcome::fell_back);
+    EXPECT_EQ(cell->krc().events().invalid_values, 1u) << cell->krc().message();
+    expect_held();
+  }
+}
+
+// With flag 0x0001 the joints are checked too: 2 rad/s x 10 ms + 0.005 rad per cycle.
+TEST_F(KrcCommands, JointJumpsFallBack) {
+  flags = fri::flags::cart_impedance | fri::flags::joint_position;
+  start();
+  EXPECT_EQ(cycle([](fri::CommandData& c) { c.jnt_pos[2] += 0.02f; }), CycleOutcome::applied);
+  EXPECT_EQ(cycle([](fri::CommandData& c) { c.jnt_pos[2] += 0.5f; }), CycleOutcome::fell_back);
+  EXPECT_EQ(cell->krc().events().joint_jumps, 1u);
+  EXPECT_NE(cell->krc().message().find("joint 3"), std::string::npos) << cell->krc().message();
+  expect_held();
+  start();
+  EXPECT_EQ(cycle([](fri::CommandData& c) { c.jnt_pos[6] = std::numeric_limits<float>::quiet_NaN(); }), CycleOutcome::fell_back);
+  EXPECT_EQ(cell->krc().events().invalid_values, 1u);
+}
+
+// Steps each within the speed limit, but the setpoint walks away from an arm that does not
+// follow (zero stiffness): at 0.1 m from the measured pose the KRC falls back.
+TEST_F(KrcCommands, ASetpointWalkingAwayFromTheArmFallsBack) {
+  start();
+  int applied = 0;
+  for (int i = 0; i < 30 && cycle([](fri::CommandData& c) {
+                              c.cart_pos[3] += 0.009f;
+                              c.cart_stiffness = {0, 0, 0, 200, 200, 200};
+                            }) == CycleOutcome::applied;
+       ++i) {
+    ++applied;
+  }
+  EXPECT_EQ(cell->krc().events().deviations, 1u) << cell->krc().message();
+  EXPECT_GE(applied, 10);
+  EXPECT_LE(applied, 12);
+  expect_held();
+}
+
+}  // namespace
+}  // namespace incontact::krc
