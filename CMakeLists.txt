@@ -14,7 +14,9 @@ option(INCONTACT_BUILD_BENCH "Build the benchmarks" ON)
 # INCONTACT_SIM=OFF: core, learn, port, the host runtime and the application (controller,
 # export, train, replay) without ODE: no find of ODE, no simulator test (preset nosim).
 option(INCONTACT_SIM "Build the ODE simulator, the experiments and their subcommands" ON)
-# INCONTACT_APP=OFF: not even the host runtime (the sanitizer presets: core, learn, port only).
+# INCONTACT_APP=OFF: not even the host runtime (the sanitizer presets: core, learn, port only;
+# with INCONTACT_SIM the simulator and the simulated KRC without the experiments and their
+# subcommands: preset fuzz, for the KRC's fuzz target).
 option(INCONTACT_APP "Build the host runtime and the incontact executable (port/host, port/app)" ON)
 option(INCONTACT_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 
@@ -23,9 +25,6 @@ include(toolchain/cmake/warnings.cmake)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_subdirectory(core)
-if(INCONTACT_SIM AND NOT INCONTACT_APP)
-  message(FATAL_ERROR "INCONTACT_SIM needs INCONTACT_APP (the experiments run the host runtime)")
-endif()
 if(INCONTACT_HOST)
   add_subdirectory(port)
   if(INCONTACT_SIM)

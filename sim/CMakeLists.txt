@@ -30,15 +30,24 @@ endif()
 install(TARGETS incontact_sim EXPORT incontactTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/incontact/sim DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/incontact)
+# The fuzz build runs the physics uninstrumented, as ODE itself is: the KRC fuzz target's
+# coverage and sanitizers are on the KRC and the codec, the arm at full speed (docs/fri-port.md,
+# "Fuzzing").
+if(INCONTACT_FUZZ)
+  target_compile_options(incontact_sim PRIVATE -fno-sanitize=all)
+endif()
 # Tells toolchain/cmake/incontactConfig.cmake.in to look for ODE (the root configures it).
 set(INCONTACT_WITH_SIM ON PARENT_SCOPE)
 
 # (the simulator library goes above this line)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/experiment/CMakeLists.txt)
+# The experiments and the subcommands run the host runtime (INCONTACT_APP).
+if(INCONTACT_APP AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/experiment/CMakeLists.txt)
   add_subdirectory(experiment)
 endif()
 # The KRC side of FRI (the simulated robot controller) has its own folder.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/krc/CMakeLists.txt)
   add_subdirectory(krc)
 endif()
-add_subdirectory(cli)
+if(INCONTACT_APP)
+  add_subdirectory(cli)
+endif()

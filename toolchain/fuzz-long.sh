@@ -2,10 +2,10 @@
 # The long fuzzing runs (docs/fri-port.md, "Fuzzing"): every libFuzzer target (or the named
 # ones) for SECONDS (default one hour) from its committed corpus, then the grown corpus
 # minimised with libFuzzer's -merge=1 into out/fuzz-long/<target>/minimised. Prints each run's
-# executions (and fuzz_fri's datagrams) and the corpus sizes; commits nothing: review, then
-# copy a minimised corpus over tests/fuzz/corpus/<name>/ in a commit of its own.
+# executions (and fuzz_fri's and fuzz_krc's datagrams) and the corpus sizes; commits nothing:
+# review, then copy a minimised corpus over tests/fuzz/corpus/<name>/ in a commit of its own.
 #
-#   toolchain/fuzz-long.sh [--seconds S] [fuzz_fri fuzz_model_file fuzz_demo_csv ...]
+#   toolchain/fuzz-long.sh [--seconds S] [fuzz_fri fuzz_krc fuzz_model_file fuzz_demo_csv ...]
 # Use a quiet machine: one run takes one core for the whole time.
 set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -37,13 +37,14 @@ for name in "${targets[@]}"; do
   set -e
   tail -n 15 "$out/run.log"
   execs=$(grep -o 'stat::number_of_executed_units: [0-9]*' "$out/run.log" | tail -n 1 | awk '{print $2}')
-  datagrams=$(grep -o 'datagrams through the session: [0-9]*' "$out/run.log" | tail -n 1 | awk '{print $5}' || true)  # fuzz_fri only
+  datagrams=$(grep -oE 'datagrams through the (session|KRC): [0-9]+' "$out/run.log" | tail -n 1 | awk '{print $5}' || true)  # fuzz_fri and fuzz_krc only
   grown=$(find "$out/grown" -type f | wc -l)
   # -merge=1: the smallest subset of the seeds and the grown corpus with the same coverage.
   "$fuzzer" -merge=1 "$out/minimised" "$seeds" "$out/grown" >"$out/merge.log" 2>&1
   minimised=$(find "$out/minimised" -type f | wc -l)
   line="$name: exit $rc, ${execs:-?} executions in $seconds s${datagrams:+, $datagrams datagrams}; corpus $before -> $grown grown -> $minimised minimised ($out/minimised)"
-  # issue 16: an hour of fuzz_fri is to pass at least 10 million datagrams through the session.
+  # issues 16 and 28: an hour of fuzz_fri (fuzz_krc) is to pass at least 10 million datagrams
+  # through the session (the KRC).
   if [ -n "$datagrams" ]; then
     if [ "$datagrams" -ge 10000000 ]; then line+="; >= 10 million datagrams"; else line+="; FEWER than 10 million datagrams"; fi
   fi

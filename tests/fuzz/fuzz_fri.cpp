@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "fuzz_input.hpp"
 #include "incontact/port/codec.hpp"
 #include "incontact/port/session.hpp"
 #include "incontact/port/wire_map.hpp"
@@ -19,37 +20,8 @@ namespace {
 
 using namespace incontact;
 using namespace incontact::port;
-
-class Input {
- public:
-  Input(const std::uint8_t* data, std::size_t size) : data_(data), size_(size) {}
-  bool empty() const { return at_ >= size_; }
-  std::uint8_t byte() { return at_ < size_ ? data_[at_++] : 0; }
-  std::uint16_t u16() { return static_cast<std::uint16_t>(byte() | (byte() << 8)); }
-  float f32() {
-    std::uint32_t bits = 0;
-    for (int i = 0; i < 4; ++i) bits |= static_cast<std::uint32_t>(byte()) << (8 * i);
-    float v;
-    std::memcpy(&v, &bits, 4);
-    return v;
-  }
-  // Copies up to n bytes; returns how many.
-  std::size_t take(std::uint8_t* out, std::size_t n) {
-    const std::size_t k = (size_ - at_) < n ? (size_ - at_) : n;
-    if (k > 0) std::memcpy(out, data_ + at_, k);
-    at_ += k;
-    return k;
-  }
-
- private:
-  const std::uint8_t* data_;
-  std::size_t size_;
-  std::size_t at_ = 0;
-};
-
-void require(bool ok) {
-  if (!ok) std::abort();
-}
+using incontact::fuzz::Input;
+using incontact::fuzz::require;
 
 // Datagrams handed to the session over the whole run (libFuzzer counts inputs, each a
 // sequence of up to 256 datagrams), printed when the fuzzer exits (toolchain/test.d/30-fuzz.sh).

@@ -163,5 +163,30 @@ TEST_F(KrcCommands, ASetpointWalkingAwayFromTheArmFallsBack) {
   expect_held();
 }
 
+// The KRC's speed monitoring (every physics step): a joint above its limit stops the arm, CMD
+// falls back to MON once per excursion. Here the limit is 0.05 rad/s and a valid walk of 5 mm
+// per cycle exceeds it.
+TEST_F(KrcCommands, SpeedMonitoringStopsTheArm) {
+  config.joint_speed_limit = sim::Vec7::Constant(0.05);
+  start();
+  int applied = 0;
+  while (applied < 50 && cycle([](fri::CommandData& c) { c.cart_pos[7] += 0.005f; }) == CycleOutcome::applied) ++applied;
+  EXPECT_LT(applied, 50);
+  EXPECT_EQ(cell->krc().state(), fri::State::mon);
+  EXPECT_EQ(cell->krc().events().speed_stops, 1u);
+  EXPECT_EQ(cell->krc().events().fallbacks, 1u);
+  EXPECT_NE(cell->krc().message().find("speed monitoring: joint"), std::string::npos) << cell->krc().message();
+  EXPECT_TRUE(cell->ok()) << cell->error();
+}
+
+// The KRC checks addTcpFT per axis of the TCP frame: 30 Nm about each TCP axis of a tilted
+// tool is up to 52 Nm along a base axis, which the simulator must take (found by fuzz_krc).
+TEST_F(KrcCommands, AWrenchAtTheTaskFrameLimitsIsAppliedWhateverTheToolsTilt) {
+  config.sim.scene.tool_yaw = 0.5;
+  start();
+  EXPECT_EQ(cycle([](fri::CommandData& c) { c.add_tcp_ft = {8.5f, 0, 0, 29.9f, -29.9f, 29.9f}; }), CycleOutcome::applied);
+  EXPECT_TRUE(cell->ok()) << cell->error();
+}
+
 }  // namespace
 }  // namespace incontact::krc

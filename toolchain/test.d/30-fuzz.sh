@@ -1,7 +1,7 @@
 # Every libFuzzer target for a bounded time from its committed seed corpus, all at once (they
 # share the cores). Fails on any crash, leak or undefined behaviour (the targets abort on UB:
-# -fno-sanitize-recover). Each run's executions (libFuzzer's final stats, and fuzz_fri's
-# datagrams through the session) are printed after the run and together at the end. The
+# -fno-sanitize-recover). Each run's executions (libFuzzer's final stats, and fuzz_fri's and
+# fuzz_krc's datagrams) are printed after the run and together at the end. The
 # hour-long runs and the corpus minimisation are toolchain/fuzz-long.sh (docs/fri-port.md,
 # "Fuzzing").
 FUZZ_SECONDS=${FUZZ_SECONDS:-60}
@@ -13,7 +13,7 @@ fuzz_result() {  # fuzz_result NAME: the run's output, its executions, its exit 
   tail -n 25 "$log"
   local execs datagrams
   execs=$(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" | tail -n 1 | awk '{print $2}')
-  datagrams=$(grep -o 'datagrams through the session: [0-9]*' "$log" | tail -n 1 | awk '{print $5}')
+  datagrams=$(grep -oE 'datagrams through the (session|KRC): [0-9]+' "$log" | tail -n 1 | awk '{print $5}')
   local line="$name: ${execs:-?} executions in ${FUZZ_SECONDS} s${datagrams:+, $datagrams datagrams}"
   echo "$line"
   fuzz_executions+=("$line")

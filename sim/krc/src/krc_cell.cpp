@@ -1,6 +1,8 @@
 #include "incontact/krc/krc_cell.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "incontact/port/wire_map.hpp"
 
@@ -58,8 +60,21 @@ void fill_measurement(const sim::Simulation& s, fri::MsrDatagram& msr) {
   put<7>(d.gravity, s.gravity_torque());
 }
 
+namespace {
+
+// The KRC checks the wrench per axis of the task frame (the TCP); turned into the base frame
+// a component can be up to sqrt(3) times that: the simulator's per-axis limits (its own
+// safety stop) must not refuse what the KRC accepted.
+sim::SimulationConfig with_base_frame_wrench_limits(sim::SimulationConfig s, const CommandRanges& r) {
+  s.limits.max_force = std::max(s.limits.max_force, std::sqrt(3.0) * static_cast<double>(r.force_max));
+  s.limits.max_torque = std::max(s.limits.max_torque, std::sqrt(3.0) * static_cast<double>(r.torque_max));
+  return s;
+}
+
+}  // namespace
+
 KrcCell::KrcCell(const CellConfig& config)
-    : config_(config), simulation_(config.sim), krc_(config.ranges) {
+    : config_(config), simulation_(with_base_frame_wrench_limits(config.sim, config.ranges)), krc_(config.ranges) {
   const double ratio = config.period / simulation_.dt();
   steps_per_period_ = static_cast<int>(std::lround(ratio));
   if (steps_per_period_ < 1 || std::abs(ratio - steps_per_period_) > 1e-9) {
@@ -115,6 +130,20 @@ bool KrcCell::advance(int periods) {
   if (!ok()) return false;
   const long steps = static_cast<long>(periods) * steps_per_period_;
   for (long i = 0; i < steps && simulation_.step(); ++i) {
+    // Once per excursion: the stop holds until every joint is back within its limit.
+    const sim::Vec7& qd = simulation_.qd();
+    int fast = -1;
+    for (int j = 0; j < sim::kJoints && fast < 0; ++j) {
+      if (std::fabs(qd[j]) > config_.joint_speed_limit[j]) fast = j;
+    }
+    if (fast >= 0 && (!speed_stopped_ || krc_.state() == fri::State::cmd)) {
+      char why[120];
+      std::snprintf(why, sizeof why, "speed monitoring: joint %d at %.3g rad/s exceeds %.3g rad/s, the arm stopped", fast + 1,
+                    qd[fast], config_.joint_speed_limit[fast]);
+      krc_.speed_stop(why);
+      hold_here();
+    }
+    speed_stopped_ = fast >= 0;
   }
   if (!simulation_.ok()) error_ = simulation_.error();
   return ok();

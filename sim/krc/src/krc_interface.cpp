@@ -248,6 +248,15 @@ void KrcInterface::fall_back(const std::string& why, std::uint32_t KrcEvents::*c
   message_ = "FRI fell back to MON: " + why;
 }
 
+void KrcInterface::speed_stop(const std::string& why) {
+  ++events_.speed_stops;
+  if (state_ == fri::State::cmd) {
+    fall_back(why);
+  } else {
+    message_ = why;
+  }
+}
+
 bool KrcInterface::take_fallback() {
   const bool f = fallback_flag_;
   fallback_flag_ = false;

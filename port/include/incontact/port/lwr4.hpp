@@ -26,4 +26,8 @@ inline constexpr double kDampingMax = 1.0;
 inline constexpr double kForceMax = 150;  // N
 inline constexpr double kTorqueMax = 30;  // Nm
 
+// Joint speed maxima A1..A7 (deg/s), KUKA's LWR 4+ specification; the emulated KRC's speed
+// monitoring stops the arm above them (sim/krc/krc_cell.hpp).
+inline constexpr double kJointSpeedMaxDeg[7] = {110, 110, 128, 128, 204, 184, 184};
+
 }  // namespace incontact::port::lwr4

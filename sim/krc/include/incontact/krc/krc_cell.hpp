@@ -9,6 +9,7 @@
 #include <string>
 
 #include "incontact/impedance_command.hpp"
+#include "incontact/port/lwr4.hpp"
 #include "incontact/krc/krc_interface.hpp"
 #include "incontact/sim/simulation.hpp"
 
@@ -31,6 +32,9 @@ struct CellConfig {
   sim::Vec6 hold_stiffness = (sim::Vec6() << 2000, 2000, 2000, 200, 200, 200).finished();
   sim::Vec6 hold_damping = sim::Vec6::Constant(0.7);
   CommandRanges ranges;
+  // The KRC's speed monitoring, checked every physics step: a joint faster than this (the LWR
+  // 4+'s maxima, port/lwr4.hpp) stops the arm: CMD falls back to MON, KRL's impedance holds it.
+  sim::Vec7 joint_speed_limit = sim::Vec7::Map(port::lwr4::kJointSpeedMaxDeg) * (M_PI / 180.0);
 };
 
 // What finish() did with the cycle.
@@ -49,7 +53,8 @@ class KrcCell {
   bool finish(int periods = 1);
   // finish() in two halves: the outcome (false if the command could not be set) ...
   bool conclude();
-  // ... and the physics, alone for periods the loop skipped (the arm lives through them).
+  // ... and the physics, alone for periods the loop skipped (the arm lives through them),
+  // under the speed monitoring.
   bool advance(int periods);
   // Drive power: off engages the brakes where the arm is. True when it changed.
   bool set_drives_powered(bool on);
@@ -71,6 +76,7 @@ class KrcCell {
   KrcInterface krc_;
   int steps_per_period_ = 0;
   CycleOutcome outcome_ = CycleOutcome::none;
+  bool speed_stopped_ = false;  // a joint is above its limit: stopped, not yet released
   std::string error_;
 };
 

@@ -59,6 +59,7 @@ struct KrcEvents {
   std::uint32_t rotation_jumps = 0;     // cartPos rotation step per cycle
   std::uint32_t joint_jumps = 0;        // jntPos step per cycle
   std::uint32_t deviations = 0;         // commanded pose too far from the measured one
+  std::uint32_t speed_stops = 0;        // the KRC's speed monitoring stopped the arm (any state)
   // Largest move of the applied setpoint from one command to the next in CMD, per cycle
   // between them (m): what the remote's step limit bounds. Holds by the KRC itself (a
   // fallback, drives off) are not commands and not counted.
@@ -115,6 +116,8 @@ class KrcInterface {
   bool answered() const { return answered_; }
   double latency() const { return latency_; }
   std::int32_t remote_status() const { return has_answer_ ? answer_.krl.integer[0] : 0; }
+  // The KRC's speed monitoring stopped the arm (the caller holds it): CMD falls back to MON.
+  void speed_stop(const std::string& why);
   // Set when CMD fell back to MON since the last call (then cleared).
   bool take_fallback();
 
