@@ -15,6 +15,7 @@ namespace incontact::sim {
 namespace {
 
 constexpr int kMaxContactJoints = 16;
+constexpr double kBrakeTorque = 1000.0;  // Nm per joint, far above the arm's gravity load
 constexpr double kMaxJointSpeed = 10.0;  // rad/s; the LWR 4+ is far slower, beyond is a blow-up
 constexpr double kMaxBodyDistance = 5.0;  // m from the base
 
@@ -294,6 +295,14 @@ void Simulation::set_gravity_compensation() {
   cmd_.damping.setZero();
 }
 
+void Simulation::set_brakes(bool engaged) {
+  brakes_ = engaged;
+  for (int i = 0; i < kJoints; ++i) {
+    dJointSetHingeParam(ode_->hinge[i], dParamVel, 0);
+    dJointSetHingeParam(ode_->hinge[i], dParamFMax, engaged ? kBrakeTorque : 0);
+  }
+}
+
 void Simulation::set_hand_wrench(const Vec6& wrench_at_tcp) { hand_wrench_ = wrench_at_tcp; }
 
 Pose<double> Simulation::tcp_pose() const {
@@ -427,7 +436,11 @@ Vec6 Simulation::tool_wrench() const {
 bool Simulation::step() {
   if (!ok()) return false;  // the state was checked after the last step (and is valid after build)
   Ode& o = *ode_;
-  apply_controller();
+  if (brakes_) {
+    tau_cmd_.setZero();
+  } else {
+    apply_controller();
+  }
   if (!tau_cmd_.allFinite()) {
     fail("blow-up: the controller torque is not finite");
     return false;

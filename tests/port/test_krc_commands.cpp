@@ -179,6 +179,25 @@ TEST_F(KrcCommands, SpeedMonitoringStopsTheArm) {
   EXPECT_TRUE(cell->ok()) << cell->error();
 }
 
+// Drives off in CMD while the arm moves (0.3 m/s): the brakes stop every joint and hold it
+// there for 2 s; before they were the simulator's, KRL's impedance let the TCP coast on
+// (0.28 mm at rest in a run of `incontact robot`).
+TEST_F(KrcCommands, BrakesHoldTheJointsWhileTheDrivesAreOff) {
+  start();
+  for (int i = 0; i < 30; ++i) ASSERT_EQ(cycle([](fri::CommandData& c) { c.cart_pos[3] += 0.003f; }), CycleOutcome::applied);
+  ASSERT_TRUE(cell->set_drives_powered(false));
+  cycle();
+  const sim::Vec7 q = cell->simulation().q();
+  const Eigen::Vector3d at = cell->simulation().tcp_pose().position;
+  for (int i = 0; i < 200; ++i) EXPECT_EQ(cycle(), CycleOutcome::none);
+  EXPECT_LT((cell->simulation().q() - q).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_LT((cell->simulation().tcp_pose().position - at).norm(), 1e-6);
+  EXPECT_EQ(cell->krc().state(), fri::State::cmd);
+  ASSERT_TRUE(cell->set_drives_powered(true));
+  for (int i = 0; i < 10; ++i) EXPECT_EQ(cycle(), CycleOutcome::applied);
+  EXPECT_LT((cell->simulation().tcp_pose().position - at).norm(), 1e-3);
+}
+
 // The KRC checks addTcpFT per axis of the TCP frame: 30 Nm about each TCP axis of a tilted
 // tool is up to 52 Nm along a base axis, which the simulator must take (found by fuzz_krc).
 TEST_F(KrcCommands, AWrenchAtTheTaskFrameLimitsIsAppliedWhateverTheToolsTilt) {

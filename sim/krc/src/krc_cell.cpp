@@ -97,7 +97,8 @@ void KrcCell::hold_here() {
 bool KrcCell::set_drives_powered(bool on) {
   if (on == krc_.drives_powered()) return false;
   krc_.set_drives_powered(on);
-  if (!on) hold_here();
+  simulation_.set_brakes(!on);
+  hold_here();  // KRL's impedance where the brakes held the arm
   return true;
 }
 

@@ -96,6 +96,10 @@ class Simulation {
   bool set_command(const Command& c) { return set_command(c.pose, c.wrench, c.stiffness, c.damping); }
   // Gravity-compensation mode (teaching): zero stiffness and damping, no feed-forward.
   void set_gravity_compensation();
+  // Drives off: every joint's brake holds it at rest (an ODE hinge motor at zero speed, up to
+  // kBrakeTorque), the controller applies no torque; off again: the controller drives.
+  void set_brakes(bool engaged);
+  bool brakes() const { return brakes_; }
   // An external wrench applied by a (simulated) hand on the flange body, given as force and
   // torque about the TCP, base frame. Held until changed. Used by the demonstrator.
   void set_hand_wrench(const Vec6& wrench_at_tcp);
@@ -161,6 +165,7 @@ class Simulation {
   Vec3 flange_from_tool_com_ = Vec3::Zero(), tcp_from_tool_com_ = Vec3::Zero();  // q = 0 offsets
   Command cmd_;
   Vec6 hand_wrench_ = Vec6::Zero();
+  bool brakes_ = false;
   Vec7 tau_cmd_ = Vec7::Zero();
   Vec6 ft_raw_ = Vec6::Zero();
   Vec6 contact_wrench_on_tool_ = Vec6::Zero();

@@ -56,7 +56,8 @@ class KrcCell {
   // ... and the physics, alone for periods the loop skipped (the arm lives through them),
   // under the speed monitoring.
   bool advance(int periods);
-  // Drive power: off engages the brakes where the arm is. True when it changed.
+  // Drive power: off engages the brakes where the arm is (sim::Simulation::set_brakes); on
+  // releases them under KRL's impedance there. True when it changed.
   bool set_drives_powered(bool on);
   // The robot stops where it is: KRL's impedance at the current pose, no feed-forward.
   void hold_here();
