@@ -8,6 +8,7 @@ add_library(incontact_krc STATIC
   src/krc_interface.cpp
   src/fault_injector.cpp
   src/krc_cell.cpp
+  src/krl_program.cpp
   src/simulated_robot.cpp)
 add_library(incontact::krc ALIAS incontact_krc)
 set_target_properties(incontact_krc PROPERTIES EXPORT_NAME krc)

@@ -44,6 +44,8 @@ void KrcInterface::fri_open(double period_s, const fri::FrameArray& krl_setpoint
   krl_setpoint_ = krl_setpoint;
   applied_ = krl_setpoint;
   stats_.reset();
+  to_remote_ = fri::KrlData{};
+  last_received_seq_ = 0;
   state_ = fri::State::mon;
   outstanding_ = false;
   has_answer_ = false;
@@ -104,7 +106,8 @@ void KrcInterface::fri_close() {
 void KrcInterface::stamp(fri::MsrDatagram& msr, double now) {
   seq_ = static_cast<std::uint16_t>(seq_ + 1u);
   msr.head.send_seq = seq_;
-  msr.head.refl_seq = has_answer_ ? answer_.head.send_seq : 0;
+  msr.head.refl_seq = last_received_seq_;  // friComm.h: mirrored from the last received packet
+  msr.krl = to_remote_;
   msr.intf.state = state_;
   msr.intf.quality = quality();
   msr.intf.desired_msr_sample_time = static_cast<float>(period_);
@@ -135,6 +138,7 @@ AnswerKind KrcInterface::receive(const std::uint8_t* data, std::size_t size, dou
     }
     return AnswerKind::rejected;
   }
+  last_received_seq_ = c.head.send_seq;
   if (!outstanding_ || answered_ || c.head.refl_seq != seq_) {
     ++events_.late;
     return AnswerKind::late;

@@ -39,10 +39,7 @@ RobotReport run_simulated_robot(const RobotConfig& config, port::UdpTransport& l
   report.timing.physics_steps = cell.steps_per_period();
   log("KRL: friOpen(" + std::to_string(static_cast<int>(std::lround(config.period * 1000))) + " ms): " + krc.message());
 
-  enum class Krl { wait_ready, commanding, done };
-  Krl krl = Krl::wait_ready;
-  double wait_since = 0, cmd_since = 0;
-  int starts = 0;
+  KrlProgram krl(config);
   const double t0 = port::monotonic_seconds();
   const auto since_open = [t0] { return port::monotonic_seconds() - t0; };
   double next_status = config.status_period;
@@ -55,7 +52,7 @@ RobotReport run_simulated_robot(const RobotConfig& config, port::UdpTransport& l
   work.reserve(expected);
   answer.reserve(expected);
 
-  for (long k = 0; krl != Krl::done;) {
+  for (long k = 0; !krl.done();) {
     const double t_cycle = static_cast<double>(k) * config.period;  // this period's deadline, since friOpen
     ++report.timing.cycles;
     // 0. Drive power: switching off engages the brakes where the arm is.
@@ -65,39 +62,8 @@ RobotReport run_simulated_robot(const RobotConfig& config, port::UdpTransport& l
       log(std::string("KRC: drives ") + (drives_on ? "on" : "off (brakes hold the arm)"));
     }
     // 1. KRL program step.
-    if (krl == Krl::wait_ready) {
-      const bool ready = krc.quality() == fri::Quality::perfect && krc.remote_status() >= 1;
-      if (ready) {
-        ++starts;
-        if (krc.fri_start()) {
-          ++report.fri_starts;
-          const double offset =
-              port::translation_of<double>(port::relative_frame(krc.krl_setpoint(), krc.applied_setpoint())).norm();
-          report.max_start_offset = std::max(report.max_start_offset, offset);
-          cmd_since = t_cycle;
-          krl = Krl::commanding;
-        }
-        log("KRL: friStart(): " + krc.message());
-        if (krl != Krl::commanding && starts >= config.max_starts) krl = Krl::done;
-        wait_since = t_cycle;
-      } else if (t_cycle - wait_since > config.ready_timeout) {
-        log("KRL: timeout waiting for quality PERFECT and the remote's ready flag");
-        krl = Krl::done;
-      }
-    } else if (krl == Krl::commanding) {
-      if (krc.state() != fri::State::cmd) {  // fell back to MON
-        report.cmd_time += t_cycle - cmd_since;
-        krl = starts < config.max_starts ? Krl::wait_ready : Krl::done;
-        wait_since = t_cycle;
-      } else if (t_cycle - cmd_since >= config.run_time) {
-        report.cmd_time += t_cycle - cmd_since;
-        krc.fri_stop();
-        log("KRL: friStop(): " + krc.message());
-        krl = Krl::done;
-        report.completed = true;
-      }
-    }
-    if (krl == Krl::done) break;
+    krl.step(cell, t_cycle, log);
+    if (krl.done()) break;
 
     // 2. Measurement out (through the fault injector).
     const double work_start = port::monotonic_seconds();
@@ -194,6 +160,14 @@ RobotReport run_simulated_robot(const RobotConfig& config, port::UdpTransport& l
       cell.advance(static_cast<int>(skip));
     }
   }
+  if (!krl.done()) {  // a simulation error ended the loop: friStop before friClose all the same
+    krc.fri_stop();
+    log("KRL: friStop(): " + krc.message());
+  }
+  report.fri_starts = krl.fri_starts();
+  report.completed = krl.completed();
+  report.cmd_time = krl.cmd_time();
+  report.max_start_offset = krl.max_start_offset();
   krc.fri_close();
   log("KRL: friClose(): " + krc.message());
   report.events = krc.events();

@@ -116,6 +116,13 @@ class KrcInterface {
   bool answered() const { return answered_; }
   double latency() const { return latency_; }
   std::int32_t remote_status() const { return has_answer_ ? answer_.krl.integer[0] : 0; }
+  // The remote's ready flag as the KRL program waits for it: $FRI_FRM_INT[1] > 0 (the
+  // project's controller sends 1, KUKA's samples 10; docs/fri-port.md, "Handshake").
+  bool remote_ready() const { return remote_status() > 0; }
+  // $FRI_TO_INT[i + 1], the KRL's integers to the remote, sent in every measurement from the
+  // next one on; $FRI_TO_INT[1] = kStopRequest asks the remote to stop.
+  void set_to_remote_int(std::size_t i, std::int32_t v) { to_remote_.integer[i] = v; }
+  static constexpr std::int32_t kStopRequest = -1;
   // The KRC's speed monitoring stopped the arm (the caller holds it): CMD falls back to MON.
   void speed_stop(const std::string& why);
   // Set when CMD fell back to MON since the last call (then cleared).
@@ -137,6 +144,8 @@ class KrcInterface {
   fri::State state_ = fri::State::off;
   double period_ = 0.01;
   std::uint16_t seq_ = 0;
+  std::uint16_t last_received_seq_ = 0;  // sendSeqCount of the last datagram decoded (reflSeqCount)
+  fri::KrlData to_remote_{};
   bool outstanding_ = false;
   double sent_at_ = 0;
   bool answered_ = false;

@@ -12,6 +12,7 @@
 #include "incontact/krc/fault_injector.hpp"
 #include "incontact/krc/krc_cell.hpp"
 #include "incontact/krc/krc_interface.hpp"
+#include "incontact/krc/krl_program.hpp"
 #include "incontact/port/transport.hpp"
 #include "incontact/port/udp_transport.hpp"
 #include "incontact/sim/simulation.hpp"
@@ -20,11 +21,8 @@ namespace incontact::krc {
 
 // The cell (the arm, the period friOpen(T): 0.001..0.1 s, KRL's hold impedance, the command
 // ranges) and the KRL program's and the link's settings.
-struct RobotConfig : CellConfig {
+struct RobotConfig : CellConfig, KrlConfig {
   port::Endpoint remote{port::kLoopback, port::fri::kDefaultRemotePort};
-  double ready_timeout = 10.0;  // s to wait for quality PERFECT and the remote's ready flag
-  double run_time = 10.0;       // s in CMD before friStop (the task's time budget)
-  int max_starts = 3;           // friStart attempts (the first and restarts after fallbacks)
   double answer_window = 0.8;   // fraction of the period an answer may take to count
   FaultConfig faults;
   // From drives_off_at s after friOpen (negative: never), every drive is off for
