@@ -80,7 +80,7 @@ int run(int argc, char** argv) {
       {"drop", true}, {"delay", true}, {"delay-ms", true}, {"duplicate", true}, {"reorder", true},
       {"drop-answers", true}, {"outage-at", true}, {"outage-ms", true}, {"seed", true},
       {"status-period", true}, {"rt-priority", true}, {"tool-yaw", true}, {"drives-off-at", true},
-      {"drives-off-ms", true}, {"trace", true}, {"sensor-seed", true}};
+      {"drives-off-ms", true}, {"trace", true}, {"sensor-seed", true}, {"strategy", true}};
   incontact::sim_cli::add_scene_option_specs(specs);
   if (!args.parse(self(), argc, argv, specs)) return incontact::app::kExitUsage;
   if (args.help()) return 0;
@@ -140,6 +140,11 @@ int run(int argc, char** argv) {
       !get_probability(args, "drop-answers", config.faults.drop_answers)) {
     return incontact::app::kExitUsage;
   }
+  long strategy = 20;
+  if (!args.get_int(self(), "strategy", 20, strategy)) return incontact::app::kExitUsage;
+  if (!krc::parse_strategy(strategy, config.strategy)) {
+    return usage_error(self(), "--strategy must be 10 (joint position), 20 (Cartesian impedance) or 30 (joint impedance)");
+  }
   config.period = static_cast<double>(period_ms) * 1e-3;
   config.max_starts = static_cast<int>(max_starts);
   config.faults.outage_duration = outage_ms * 1e-3;
@@ -158,8 +163,8 @@ int run(int argc, char** argv) {
     std::fprintf(stderr, "incontact robot: cannot open the UDP socket\n");
     return 1;
   }
-  std::printf("robot: scene %s, friOpen(%ld ms), remote %s:%ld\n", scene.c_str(), period_ms, remote.c_str(),
-              port_number);
+  std::printf("robot: scene %s, $stiffness.strategy %s, friOpen(%ld ms), remote %s:%ld\n", scene.c_str(),
+              krc::to_string(config.strategy), period_ms, remote.c_str(), port_number);
   if (rt_priority > 0) {
     if (port::request_realtime(static_cast<int>(rt_priority))) {
       std::printf("robot: real-time: SCHED_FIFO priority %ld, memory locked\n", rt_priority);
@@ -224,6 +229,8 @@ extern const Command incontact_cmd_robot = {
     "  --run-time S       seconds in CMD before friStop (default 10)\n"
     "  --ready-timeout S  seconds to wait for quality PERFECT and the remote's ready flag (default 10)\n"
     "  --max-starts N     friStart attempts incl. restarts after a fallback (default 3)\n"
+    "  --strategy N       $stiffness.strategy: 10 joint position, 20 Cartesian impedance (default),\n"
+    "                     30 joint impedance; friStart accepts the flag sets it permits\n"
     "  fault injection (seeded, per datagram):\n"
     "  --drop P --delay P --duplicate P --reorder P   on measurements (probabilities)\n"
     "  --delay-ms D       delay of a delayed measurement (default 5)\n"

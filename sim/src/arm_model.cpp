@@ -1,5 +1,7 @@
 #include "incontact/sim/arm_model.hpp"
 
+#include "incontact/port/lwr4.hpp"
+
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <cmath>
@@ -47,12 +49,10 @@ ArmParams ArmParams::lwr4() {
     p.links[i].com = Vec3(0, 0, com_z[i]);
     p.links[i].inertia = cylinder_inertia(mass[i], radius[i], len[i], 2);
   }
-  const double lim[kJoints] = {170, 120, 170, 120, 170, 120, 170};
-  const double tau[kJoints] = {176, 176, 100, 100, 100, 38, 38};
   for (int i = 0; i < kJoints; ++i) {
-    p.q_max[i] = lim[i] * kDeg;
-    p.q_min[i] = -lim[i] * kDeg;
-    p.tau_max[i] = tau[i];
+    p.q_max[i] = port::lwr4::kJointLimitDeg[i] * kDeg;
+    p.q_min[i] = -port::lwr4::kJointLimitDeg[i] * kDeg;
+    p.tau_max[i] = port::lwr4::kJointTorqueMax[i];
   }
   // docs/simulator.md: ~0.05 kg m^2 per joint keeps the explicit controller stable on the wrist.
   p.rotor_inertia << 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05;

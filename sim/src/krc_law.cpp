@@ -47,6 +47,25 @@ KrcLawResult no_torque(const char* why) {
   return r;
 }
 
+// The compensations of `params.settings` (gravity, Coriolis) added to tau, then the joint
+// torque limits.
+void add_compensation_and_saturate(const ArmModel& model, const KrcLawParams& params, const ArmState& arm, Vec7& tau) {
+  const ControllerSettings& cs = params.settings;
+  const Kinematics& kin = arm.kin;
+  const Vec3& g = params.gravity;
+  if (cs.compensate_gravity && cs.compensate_coriolis) {
+    tau += model.inverse_dynamics(kin, arm.qd, Vec7::Zero(), g);
+  } else if (cs.compensate_gravity) {
+    tau += model.gravity_torque(kin, g);
+  } else if (cs.compensate_coriolis) {
+    tau += model.inverse_dynamics(kin, arm.qd, Vec7::Zero(), Vec3::Zero());
+  }
+  if (cs.saturate) {
+    const Vec7& lim = model.arm().tau_max;
+    for (int i = 0; i < kJoints; ++i) tau[i] = std::min(lim[i], std::max(-lim[i], tau[i]));
+  }
+}
+
 }  // namespace
 
 KrcLawResult krc_law(const ArmModel& model, const KrcLawParams& params, const ArmState& arm,
@@ -91,18 +110,19 @@ KrcLawResult krc_law(const ArmModel& model, const KrcLawParams& params, const Ar
   forward_solve(L, l_inv, z);
   const Vec6 lambda_j_minv_tau0 = Ginv.transpose() * (Ginv * (Y.transpose() * z));
   tau += tau0 - J.transpose() * lambda_j_minv_tau0;
-  const Vec3& g = params.gravity;
-  if (cs.compensate_gravity && cs.compensate_coriolis) {
-    tau += model.inverse_dynamics(kin, arm.qd, Vec7::Zero(), g);
-  } else if (cs.compensate_gravity) {
-    tau += model.gravity_torque(kin, g);
-  } else if (cs.compensate_coriolis) {
-    tau += model.inverse_dynamics(kin, arm.qd, Vec7::Zero(), Vec3::Zero());
+  add_compensation_and_saturate(model, params, arm, tau);
+  return r;
+}
+
+KrcLawResult joint_impedance_law(const ArmModel& model, const KrcLawParams& params, const ArmState& arm,
+                                 const Vec7& q_cmd, const Vec7& tau_ff, const Vec7& stiffness, const Vec7& damping) {
+  const Mat7 m = model.mass_matrix(arm.kin);
+  KrcLawResult r;
+  for (int i = 0; i < kJoints; ++i) {
+    const double d = 2.0 * damping[i] * std::sqrt(stiffness[i] * m(i, i));
+    r.tau[i] = stiffness[i] * (q_cmd[i] - arm.q[i]) - d * arm.qd[i] + tau_ff[i];
   }
-  if (cs.saturate) {
-    const Vec7& lim = model.arm().tau_max;
-    for (int i = 0; i < kJoints; ++i) tau[i] = std::min(lim[i], std::max(-lim[i], tau[i]));
-  }
+  add_compensation_and_saturate(model, params, arm, r.tau);
   return r;
 }
 

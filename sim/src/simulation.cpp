@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "incontact/quaternion.hpp"
 #include "incontact/random.hpp"
 #include "scene_bodies.hpp"
 
@@ -15,6 +16,7 @@ namespace incontact::sim {
 namespace {
 
 constexpr int kMaxContactJoints = 16;
+constexpr double kPositionServoTime = 0.005;  // s, joint position mode: the error closed per second / this
 constexpr double kBrakeTorque = 1000.0;  // Nm per joint, far above the arm's gravity load
 constexpr double kMaxJointSpeed = 10.0;  // rad/s; the LWR 4+ is far slower, beyond is a blow-up
 constexpr double kMaxBodyDistance = 5.0;  // m from the base
@@ -244,9 +246,38 @@ bool Simulation::check_state() {
   return true;
 }
 
+bool Simulation::set_joint_command(ControlMode mode, const JointCommand& c) {
+  if (!ok()) return false;
+  if (!c.q.allFinite() || !c.torque.allFinite() || !c.stiffness.allFinite() || !c.damping.allFinite()) {
+    fail("bad joint command: a value is not finite (NaN or infinity)");
+    return false;
+  }
+  const ArmParams& arm = model_.arm();
+  for (int i = 0; i < kJoints; ++i) {
+    if (c.q[i] < arm.q_min[i] || c.q[i] > arm.q_max[i] || c.stiffness[i] < 0 ||
+        c.stiffness[i] > port::lwr4::kJointStiffnessMax || c.damping[i] < 0 ||
+        c.damping[i] > config_.limits.max_damping || std::abs(c.torque[i]) > arm.tau_max[i]) {
+      fail(fmt("bad joint command: joint %d q %.6g, stiffness %.6g, damping %.6g, torque %.6g out of range", i + 1, c.q[i],
+               c.stiffness[i], c.damping[i], c.torque[i]));
+      return false;
+    }
+  }
+  if (mode == ControlMode::cart_impedance) {
+    fail("bad joint command: not a joint mode");
+    return false;
+  }
+  mode_ = mode;
+  joint_cmd_ = c;
+  return true;
+}
+
 bool Simulation::set_command(const Pose<double>& pose, const Vec6& wrench, const Vec6& stiffness,
                              const Vec6& damping) {
   if (!ok()) return false;
+  if (mode_ == ControlMode::joint_position && !brakes_) {
+    for (int i = 0; i < kJoints; ++i) dJointSetHingeParam(ode_->hinge[i], dParamFMax, 0);  // the servo off
+  }
+  mode_ = ControlMode::cart_impedance;
   const CommandLimits& L = config_.limits;
   if (!pose.position.allFinite() || !pose.orientation.allFinite() || !finite(wrench) ||
       !finite(stiffness) || !finite(damping)) {
@@ -336,9 +367,26 @@ Vec7 Simulation::external_torque() const {
 }
 
 void Simulation::apply_controller() {
-  const KrcLawResult r = krc_law(model_, law_, arm_, cmd_.pose, cmd_.wrench, cmd_.stiffness, cmd_.damping);
-  tau_cmd_ = r.tau;
-  if (r.error) fail(r.error);
+  if (mode_ == ControlMode::cart_impedance) {
+    const KrcLawResult r = krc_law(model_, law_, arm_, cmd_.pose, cmd_.wrench, cmd_.stiffness, cmd_.damping);
+    tau_cmd_ = r.tau;
+    if (r.error) fail(r.error);
+    return;
+  }
+  const JointCommand& c = joint_cmd_;
+  if (mode_ == ControlMode::joint_impedance) {
+    tau_cmd_ = joint_impedance_law(model_, law_, arm_, c.q, c.torque, c.stiffness, c.damping).tau;
+    return;
+  }
+  // Joint position: the compensation as torque, the servo as a velocity-level motor.
+  tau_cmd_ = joint_impedance_law(model_, law_, arm_, arm_.q, Vec7::Zero(), Vec7::Zero(), Vec7::Zero()).tau;
+  const ArmParams& arm = model_.arm();
+  for (int i = 0; i < kJoints; ++i) {
+    const double v = (c.q[i] - arm_.q[i]) / kPositionServoTime;
+    const double v_max = port::lwr4::kJointSpeedMaxDeg[i] * kRadiansPerDegree;
+    dJointSetHingeParam(ode_->hinge[i], dParamVel, std::min(v_max, std::max(-v_max, v)));
+    dJointSetHingeParam(ode_->hinge[i], dParamFMax, arm.tau_max[i]);
+  }
 }
 
 void Simulation::collide() {

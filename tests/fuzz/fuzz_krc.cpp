@@ -1,7 +1,7 @@
-// libFuzzer target for the simulated KRC: command datagrams from the fuzz input (the right
-// size; raw bytes, a correct header over any body, or a mirror of the applied setpoint with
-// fuzzed fields: NaN, infinities, huge values, steps, turns, flags, a walk of valid commands)
-// answer the KRC's measurements, one per period, while the KRC cell steps the real ODE arm
+// libFuzzer target for the simulated KRC in each strategy (10, 20, 30): command datagrams from
+// the fuzz input (the right size; raw bytes, a correct header over any body, or a mirror of
+// the applied setpoint with fuzzed fields: NaN, infinities, huge values, steps, turns, flags,
+// a walk of valid commands) answer the KRC's measurements, one per period, while the KRC cell steps the real ODE arm
 // in the button scene; the KRL program's calls (friStart when the remote is ready, friStop)
 // and drive power come from the input too. Invariants (abort on violation): the simulation
 // never leaves its valid state (no blow-up, no rejected command) and the arm's joint state
@@ -36,14 +36,28 @@ DatagramCount g_datagrams;
 // A byte as a value in [-1, 1].
 double signed_unit(std::uint8_t b) { return (static_cast<double>(b) - 127.5) / 127.5; }
 
-// The remote's mirror of the applied setpoint (flags 0x3500, ready), then fuzzed.
+// The remote's mirror of the applied setpoint (the strategy's flags: 0x3500, 0x0001, 0x0035;
+// ready), then fuzzed.
 void plausible_command(Input& in, const krc::KrcCell& cell, const fri::MsrDatagram& msr, fri::CmdDatagram& c) {
-  c.cmd.cmd_flags = fri::flags::cart_impedance;
+  const krc::Strategy strategy = cell.krc().strategy();
+  c.cmd.cmd_flags = strategy == krc::Strategy::cart_impedance    ? fri::flags::cart_impedance
+                    : strategy == krc::Strategy::joint_impedance ? 0x0035u
+                                                                 : fri::flags::joint_position;
   c.cmd.cart_pos = cell.krc().applied_setpoint();
-  c.cmd.jnt_pos = msr.data.msr_jnt_pos;
+  for (std::size_t i = 0; i < fri::kJoints; ++i) c.cmd.jnt_pos[i] = msr.data.cmd_jnt_pos[i] + msr.data.cmd_jnt_pos_fri_offset[i];
   c.cmd.cart_stiffness = {2000, 2000, 2000, 200, 200, 200};
   c.cmd.cart_damping = {0.7f, 0.7f, 0.7f, 0.7f, 0.7f, 0.7f};
+  c.cmd.jnt_stiffness.fill(1000);
+  c.cmd.jnt_damping.fill(0.7f);
   const std::uint8_t mode = in.byte();
+  if ((mode & 1) && strategy != krc::Strategy::cart_impedance) {  // a joint walk the KRC may accept
+    for (std::size_t i = 0; i < fri::kJoints; ++i) {
+      c.cmd.jnt_pos[i] += static_cast<float>(0.025 * cell.krc().period() / 0.01 * signed_unit(in.byte()));
+      c.cmd.jnt_stiffness[i] = static_cast<float>(5100.0 * in.byte() / 255.0);
+      c.cmd.jnt_damping[i] = static_cast<float>(1.02 * in.byte() / 255.0);
+      c.cmd.add_jnt_trq[i] = static_cast<float>(40.0 * signed_unit(in.byte()));
+    }
+  }
   if (mode & 1) {  // a step and a turn the KRC may accept: a walk through the workspace
     const double step = 0.011 * cell.krc().period() / 0.01, turn = 0.03 * cell.krc().period() / 0.01;
     Eigen::Vector3d dp, axis;
@@ -77,7 +91,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   krc::CellConfig config;
   config.sim.scene = sim::SceneConfig::button_scene();
   const double periods[4] = {0.001, 0.002, 0.005, 0.01};
-  config.period = periods[in.byte() % 4];
+  const std::uint8_t setup = in.byte();
+  config.period = periods[setup % 4];
+  const krc::Strategy strategies[4] = {krc::Strategy::cart_impedance, krc::Strategy::cart_impedance,
+                                       krc::Strategy::joint_position, krc::Strategy::joint_impedance};
+  config.strategy = strategies[(setup >> 2) % 4];
   krc::KrcCell cell(config);
   require(cell.ok());
   double now = 0;

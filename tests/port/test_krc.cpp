@@ -210,6 +210,7 @@ TEST_F(KrcLoop, DrivesOffInCommandModeMirrorThenResumeWithoutAJump) {
 TEST(KrcValues, OutOfRangeValuesAreNamed) {
   KrcInterface krc;
   fri::CommandData c;
+  c.cmd_flags = fri::flags::cart_impedance;  // only the commanded fields are checked
   c.cart_pos = port::test::frame_at(0.5f, 0, 0.4f);
   c.cart_stiffness = {1000, 1000, 1000, 100, 100, 100};
   c.cart_damping = {0.7f, 0.7f, 0.7f, 0.7f, 0.7f, 0.7f};

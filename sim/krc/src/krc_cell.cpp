@@ -30,10 +30,12 @@ sim::Command to_sim_command(const ImpedanceCommand<double>& c) {
   return s;
 }
 
-void fill_measurement(const sim::Simulation& s, fri::MsrDatagram& msr) {
+void fill_measurement(const sim::Simulation& s, fri::MsrDatagram& msr, Strategy strategy) {
   msr.krl = fri::KrlData{};
   msr.intf.timestamp = static_cast<float>(s.time());
-  msr.robot.control = fri::Control::cart_impedance;
+  msr.robot.control = strategy == Strategy::joint_position    ? fri::Control::position
+                      : strategy == Strategy::joint_impedance ? fri::Control::joint_impedance
+                                                              : fri::Control::cart_impedance;
   msr.robot.error = s.ok() ? 0 : 1;
   msr.robot.warning = 0;
   msr.robot.temperature.fill(30.0f);
@@ -43,6 +45,7 @@ void fill_measurement(const sim::Simulation& s, fri::MsrDatagram& msr) {
   put<7>(d.msr_jnt_pos, s.q());
   d.msr_cart_pos = frame_of(tcp);
   put<7>(d.cmd_jnt_pos, s.q());  // Cartesian impedance: no joint setpoint beyond the measured posture
+                                 // (the joint strategies': KrcInterface::stamp)
   d.cmd_jnt_pos_fri_offset.fill(0.0f);
   put<7>(d.msr_jnt_trq, s.measured_torque());
   put<7>(d.est_ext_jnt_trq, s.external_torque());
@@ -74,7 +77,9 @@ sim::SimulationConfig with_base_frame_wrench_limits(sim::SimulationConfig s, con
 }  // namespace
 
 KrcCell::KrcCell(const CellConfig& config)
-    : config_(config), simulation_(with_base_frame_wrench_limits(config.sim, config.ranges)), krc_(config.ranges) {
+    : config_(config),
+      simulation_(with_base_frame_wrench_limits(config.sim, config.ranges)),
+      krc_(config.ranges, config.strategy) {
   const double ratio = config.period / simulation_.dt();
   steps_per_period_ = static_cast<int>(std::lround(ratio));
   if (steps_per_period_ < 1 || std::abs(ratio - steps_per_period_) > 1e-9) {
@@ -83,15 +88,57 @@ KrcCell::KrcCell(const CellConfig& config)
   }
   // KRL: the robot holds its start pose under KRL's own impedance, then friOpen(T). The KRL
   // setpoint stays there; FRI's commands are the offset from it (KrcInterface).
-  const Pose<double> start = simulation_.tcp_pose();
-  simulation_.set_command(start, sim::Vec6::Zero(), config.hold_stiffness, config.hold_damping);
-  krc_.fri_open(config.period, frame_of(start));
+  krc_.fri_open(config.period, frame_of(simulation_.tcp_pose()));
+  fri::JointArray q{};
+  put<7>(q, simulation_.q());
+  krc_.hold_joints_at(q, true);
+  hold_here();
 }
 
 void KrcCell::hold_here() {
   const Pose<double> here = simulation_.tcp_pose();
   krc_.hold_at(frame_of(here));
-  simulation_.set_command(here, sim::Vec6::Zero(), config_.hold_stiffness, config_.hold_damping);
+  fri::JointArray q{};
+  put<7>(q, simulation_.q());
+  krc_.hold_joints_at(q);
+  if (config_.strategy == Strategy::cart_impedance) {
+    simulation_.set_command(here, sim::Vec6::Zero(), config_.hold_stiffness, config_.hold_damping);
+    return;
+  }
+  sim::JointCommand j;
+  j.q = simulation_.q();
+  j.stiffness = config_.hold_joint_stiffness;
+  j.damping = config_.hold_joint_damping;
+  simulation_.set_joint_command(config_.strategy == Strategy::joint_position ? sim::ControlMode::joint_position
+                                                                             : sim::ControlMode::joint_impedance,
+                                j);
+}
+
+bool KrcCell::apply(const fri::CommandData& c) {
+  const auto has = [&c](std::uint32_t f) { return (c.cmd_flags & f) != 0; };
+  bool ok = false;
+  if (config_.strategy == Strategy::cart_impedance) {
+    const Mat3<double> r_tcp = port::rotation_of(simulation_.tcp_pose());
+    sim::Command s = to_sim_command(port::command_from_wire<double>(c, r_tcp));
+    if (!has(fri::flags::tcp_wrench)) s.wrench.setZero();
+    if (!has(fri::flags::cart_stiffness)) s.stiffness = config_.hold_stiffness;
+    if (!has(fri::flags::cart_damping)) s.damping = config_.hold_damping;
+    ok = simulation_.set_command(s);
+  } else {
+    sim::JointCommand j;
+    for (int i = 0; i < sim::kJoints; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      j.q[i] = static_cast<double>(c.jnt_pos[k]);
+      j.torque[i] = has(fri::flags::joint_torque) ? static_cast<double>(c.add_jnt_trq[k]) : 0.0;
+      j.stiffness[i] = has(fri::flags::joint_stiffness) ? static_cast<double>(c.jnt_stiffness[k]) : config_.hold_joint_stiffness[i];
+      j.damping[i] = has(fri::flags::joint_damping) ? static_cast<double>(c.jnt_damping[k]) : config_.hold_joint_damping[i];
+    }
+    ok = simulation_.set_joint_command(config_.strategy == Strategy::joint_position ? sim::ControlMode::joint_position
+                                                                                    : sim::ControlMode::joint_impedance,
+                                       j);
+  }
+  if (!ok) error_ = simulation_.error();
+  return ok;
 }
 
 bool KrcCell::set_drives_powered(bool on) {
@@ -103,7 +150,7 @@ bool KrcCell::set_drives_powered(bool on) {
 }
 
 void KrcCell::measure(fri::MsrDatagram& msr, double now) {
-  fill_measurement(simulation_, msr);
+  fill_measurement(simulation_, msr, config_.strategy);
   krc_.stamp(msr, now);
 }
 
@@ -111,17 +158,13 @@ bool KrcCell::finish(int periods) { return conclude() && advance(periods); }
 
 bool KrcCell::conclude() {
   if (!ok()) return false;
-  const bool apply = krc_.end_cycle();
+  const bool applies = krc_.end_cycle();
   outcome_ = CycleOutcome::none;
   if (krc_.take_fallback()) {
     hold_here();
     outcome_ = CycleOutcome::fell_back;
-  } else if (apply) {
-    const Mat3<double> r_tcp = port::rotation_of(simulation_.tcp_pose());
-    if (!simulation_.set_command(to_sim_command(port::command_from_wire<double>(krc_.last_answer().cmd, r_tcp)))) {
-      error_ = simulation_.error();
-      return false;
-    }
+  } else if (applies) {
+    if (!apply(krc_.last_answer().cmd)) return false;
     outcome_ = CycleOutcome::applied;
   }
   return true;

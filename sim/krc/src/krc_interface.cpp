@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "incontact/port/wire_map.hpp"
+#include "incontact/quaternion.hpp"
 
 namespace incontact::krc {
 
@@ -61,22 +62,22 @@ bool KrcInterface::fri_start() {
     why = std::string("interface quality ") + fri::to_string(quality()) + ", OK or better required";
   } else if (!has_answer_ || !answered_) {
     why = "no valid command from the remote in the last cycle";
-  } else if ((answer_.cmd.cmd_flags & fri::flags::cart_impedance) != fri::flags::cart_impedance ||
-             (answer_.cmd.cmd_flags & ~(fri::flags::cart_impedance | fri::flags::joint_position)) != 0) {
-    why = "cmdFlags " + hex(answer_.cmd.cmd_flags) + " do not match $stiffness.strategy 20 (Cartesian impedance, 0x3500)";
   } else {
-    why = check_values(answer_.cmd);
-    if (why.empty()) {
+    why = check_flags(strategy_, answer_.cmd.cmd_flags);
+    if (why.empty()) why = check_values(answer_.cmd);
+    const bool cart = (answer_.cmd.cmd_flags & fri::flags::cart_position) != 0;
+    if (why.empty() && cart) {
       const port::Vec3<double> d =
           port::translation_of<double>(answer_.cmd.cart_pos) - port::translation_of<double>(current_setpoint);
       if (d.norm() > static_cast<double>(ranges_.start_position_tolerance) ||
           rotation_between(answer_.cmd.cart_pos, current_setpoint) > static_cast<double>(ranges_.start_rotation_tolerance)) {
         why = "commanded cartPos deviates from the current setpoint (would jump)";
-      } else if ((answer_.cmd.cmd_flags & fri::flags::joint_position) != 0) {
-        for (std::size_t i = 0; i < fri::kJoints && why.empty(); ++i) {
-          if (std::fabs(answer_.cmd.jnt_pos[i] - measured_joints_[i]) > ranges_.joint_start_tolerance)
-            why = "commanded jntPos deviates from the measured joints (would jump)";
-        }
+      }
+    }
+    if (why.empty() && (answer_.cmd.cmd_flags & fri::flags::joint_position) != 0) {
+      for (std::size_t i = 0; i < fri::kJoints && why.empty(); ++i) {
+        if (std::fabs(answer_.cmd.jnt_pos[i] - measured_joints_[i]) > ranges_.joint_start_tolerance)
+          why = "commanded jntPos deviates from the measured joints (would jump)";
       }
     }
   }
@@ -87,7 +88,7 @@ bool KrcInterface::fri_start() {
   }
   state_ = fri::State::cmd;
   start_flags_ = answer_.cmd.cmd_flags;
-  applied_joints_ = measured_joints_;
+  if (strategy_ == Strategy::cart_impedance) applied_joints_ = measured_joints_;
   cycles_since_applied_ = 0;
   message_ = "friStart: CMD";
   return true;
@@ -116,6 +117,10 @@ void KrcInterface::stamp(fri::MsrDatagram& msr, double now) {
   msr.robot.power = power_;
   msr.data.cmd_cart_pos = krl_setpoint_;
   msr.data.cmd_cart_pos_fri_offset = port::relative_frame(krl_setpoint_, applied_);
+  if (strategy_ != Strategy::cart_impedance) {
+    msr.data.cmd_jnt_pos = krl_joints_;
+    for (std::size_t i = 0; i < fri::kJoints; ++i) msr.data.cmd_jnt_pos_fri_offset[i] = applied_joints_[i] - krl_joints_[i];
+  }
   measured_pose_ = msr.data.msr_cart_pos;
   measured_joints_ = msr.data.msr_jnt_pos;
   outstanding_ = true;
@@ -197,31 +202,78 @@ void KrcInterface::hold_at(const fri::FrameArray& pose) {
   cycles_since_applied_ = 0;
 }
 
+void KrcInterface::hold_joints_at(const fri::JointArray& q, bool krl) {
+  applied_joints_ = q;
+  if (krl) krl_joints_ = q;
+  cycles_since_applied_ = 0;
+}
+
+bool parse_strategy(long number, Strategy& out) {
+  if (number != 10 && number != 20 && number != 30) return false;
+  out = static_cast<Strategy>(number);
+  return true;
+}
+
+const char* to_string(Strategy s) {
+  switch (s) {
+    case Strategy::joint_position: return "10 (joint position)";
+    case Strategy::cart_impedance: return "20 (Cartesian impedance)";
+    case Strategy::joint_impedance: return "30 (joint impedance)";
+  }
+  return "?";
+}
+
+std::string check_flags(Strategy s, std::uint32_t flags) {
+  namespace f = fri::flags;
+  std::uint32_t required = f::joint_position, permitted = f::joint_position;
+  if (s == Strategy::cart_impedance) {
+    required = f::cart_position;
+    permitted = f::cart_impedance | f::joint_position;
+  } else if (s == Strategy::joint_impedance) {
+    permitted = f::joint_position | f::joint_torque | f::joint_stiffness | f::joint_damping;
+  }
+  if ((flags & required) == required && (flags & ~permitted) == 0) return "";
+  return "cmdFlags " + hex(flags) + " not permitted by $stiffness.strategy " + to_string(s) + ": it needs " + hex(required) +
+         " and permits " + hex(permitted);
+}
+
 std::string KrcInterface::check_values(const fri::CommandData& c) const {
-  if (!rigid(c.cart_pos)) return "cartPos is not a rigid transform";
+  const auto has = [&c](std::uint32_t f) { return (c.cmd_flags & f) != 0; };
+  if (has(fri::flags::cart_position) && !rigid(c.cart_pos)) return "cartPos is not a rigid transform";
   for (int i = 0; i < 6; ++i) {
     const auto k = static_cast<std::size_t>(i);
     const float kmax = i < 3 ? ranges_.translational_stiffness_max : ranges_.rotational_stiffness_max;
-    if (!(c.cart_stiffness[k] >= 0.0f && c.cart_stiffness[k] <= kmax)) return "cartStiffness out of range";
-    if (!(c.cart_damping[k] >= 0.0f && c.cart_damping[k] <= ranges_.damping_max)) return "cartDamping out of range";
+    if (has(fri::flags::cart_stiffness) && !(c.cart_stiffness[k] >= 0.0f && c.cart_stiffness[k] <= kmax))
+      return "cartStiffness out of range";
+    if (has(fri::flags::cart_damping) && !(c.cart_damping[k] >= 0.0f && c.cart_damping[k] <= ranges_.damping_max))
+      return "cartDamping out of range";
     const float fmax = i < 3 ? ranges_.force_max : ranges_.torque_max;
-    if (!(std::fabs(c.add_tcp_ft[k]) <= fmax)) return "addTcpFT out of range";
+    if (has(fri::flags::tcp_wrench) && !(std::fabs(c.add_tcp_ft[k]) <= fmax)) return "addTcpFT out of range";
   }
-  if ((c.cmd_flags & fri::flags::joint_position) != 0) {
-    for (const float q : c.jnt_pos)
-      if (!std::isfinite(q)) return "jntPos is not finite";
+  for (std::size_t i = 0; i < fri::kJoints; ++i) {
+    const double limit = port::lwr4::kJointLimitDeg[i] * kRadiansPerDegree;
+    if (has(fri::flags::joint_position) && !(std::fabs(static_cast<double>(c.jnt_pos[i])) <= limit))
+      return "jntPos beyond the joint limits";
+    if (has(fri::flags::joint_stiffness) &&
+        !(c.jnt_stiffness[i] >= 0.0f && static_cast<double>(c.jnt_stiffness[i]) <= port::lwr4::kJointStiffnessMax))
+      return "jntStiffness out of range";
+    if (has(fri::flags::joint_damping) && !(c.jnt_damping[i] >= 0.0f && c.jnt_damping[i] <= ranges_.damping_max))
+      return "jntDamping out of range";
+    if (has(fri::flags::joint_torque) && !(std::fabs(static_cast<double>(c.add_jnt_trq[i])) <= port::lwr4::kJointTorqueMax[i]))
+      return "addJntTrq out of range";
   }
   return "";
 }
 
 std::string KrcInterface::check_motion(const fri::CommandData& c, long cycles, std::uint32_t KrcEvents::** counter) const {
   const double time = period_ * static_cast<double>(cycles < 1 ? 1 : cycles);
-  const double step = (port::translation_of<double>(c.cart_pos) - port::translation_of<double>(applied_)).norm();
+  const bool cart = (c.cmd_flags & fri::flags::cart_position) != 0;
+  const double step = !cart ? 0 : (port::translation_of<double>(c.cart_pos) - port::translation_of<double>(applied_)).norm();
   if (step > static_cast<double>(ranges_.setpoint_speed_max) * time + static_cast<double>(ranges_.setpoint_step_slack)) {
     *counter = &KrcEvents::translation_jumps;
     return fmt("commanded cartPos jumps: translation %.4g m in %.3g s", step, time);
   }
-  const double turn = rotation_between(c.cart_pos, applied_);
+  const double turn = cart ? rotation_between(c.cart_pos, applied_) : 0;
   if (turn > static_cast<double>(ranges_.setpoint_rotation_speed_max) * time + static_cast<double>(ranges_.rotation_step_slack)) {
     *counter = &KrcEvents::rotation_jumps;
     return fmt("commanded cartPos jumps: rotation %.4g rad in %.3g s", turn, time);
@@ -233,8 +285,14 @@ std::string KrcInterface::check_motion(const fri::CommandData& c, long cycles, s
         *counter = &KrcEvents::joint_jumps;
         return fmt("commanded jntPos jumps: joint %d by %.4g rad", static_cast<int>(i + 1), d);
       }
+      const double off = std::fabs(static_cast<double>(c.jnt_pos[i]) - static_cast<double>(measured_joints_[i]));
+      if (off > static_cast<double>(ranges_.joint_deviation_max)) {
+        *counter = &KrcEvents::deviations;
+        return fmt("commanded jntPos too far from the measured joints: joint %d by %.4g rad", static_cast<int>(i + 1), off);
+      }
     }
   }
+  if (!cart) return "";
   const double off = (port::translation_of<double>(c.cart_pos) - port::translation_of<double>(measured_pose_)).norm();
   const double off_turn = rotation_between(c.cart_pos, measured_pose_);
   if (off > static_cast<double>(ranges_.cart_deviation_max) || off_turn > static_cast<double>(ranges_.rotation_deviation_max)) {

@@ -26,6 +26,14 @@ inline constexpr double kDampingMax = 1.0;
 inline constexpr double kForceMax = 150;  // N
 inline constexpr double kTorqueMax = 30;  // Nm
 
+// Joint impedance (strategy 30) per joint, the same source as the Cartesian ranges (0.01 ..
+// 5000 Nm/rad, damping ratio 0.1 .. 1.0); the feed-forward joint torque is bounded by the
+// joint torque maxima A1..A7 (Nm, KUKA's LWR 4+ specification).
+inline constexpr double kJointStiffnessMax = 5000;  // Nm/rad
+inline constexpr double kJointTorqueMax[7] = {176, 176, 100, 100, 100, 38, 38};
+// Joint limits A1..A7, +- deg (the same specification).
+inline constexpr double kJointLimitDeg[7] = {170, 120, 170, 120, 170, 120, 170};
+
 // Joint speed maxima A1..A7 (deg/s), KUKA's LWR 4+ specification; the emulated KRC's speed
 // monitoring stops the arm above them (sim/krc/krc_cell.hpp).
 inline constexpr double kJointSpeedMaxDeg[7] = {110, 110, 128, 128, 204, 184, 184};

@@ -43,4 +43,9 @@ KrcLawResult krc_law(const ArmModel& model, const KrcLawParams& params, const Ar
                      const Pose<double>& x_cmd, const Vec6& f_cmd, const Vec6& stiffness,
                      const Vec6& damping);
 
+// The KRC's joint impedance ($stiffness.strategy 30): tau = K (q_cmd - q) - D qd + tau_ff +
+// the compensations of `params.settings`, D_i = 2 zeta_i sqrt(K_i M_ii), saturated like eq. 14.
+KrcLawResult joint_impedance_law(const ArmModel& model, const KrcLawParams& params, const ArmState& arm,
+                                 const Vec7& q_cmd, const Vec7& tau_ff, const Vec7& stiffness, const Vec7& damping);
+
 }  // namespace incontact::sim

@@ -66,6 +66,19 @@ struct SimulationConfig {
   std::uint64_t seed = 1;  // sensor noise
 };
 
+// The KRC's joint control modes beside Cartesian impedance (eq. 14): joint impedance
+// (strategy 30, krc_law.hpp) and joint position (strategy 10: a stiff servo, ODE's hinge motor
+// driving each joint towards q within kPositionServoTime, up to its torque limit, over the
+// gravity compensation).
+enum class ControlMode : std::uint8_t { cart_impedance, joint_impedance, joint_position };
+
+struct JointCommand {
+  Vec7 q = Vec7::Zero();          // rad
+  Vec7 torque = Vec7::Zero();     // Nm, feed-forward (joint impedance)
+  Vec7 stiffness = Vec7::Zero();  // Nm/rad (joint impedance)
+  Vec7 damping = Vec7::Zero();    // normalised ratios (joint impedance)
+};
+
 struct Command {
   Pose<double> pose;        // TCP pose, base frame, quaternion w first
   Vec6 wrench = Vec6::Zero();     // feed-forward F_cmd [force; torque], base frame (tool on env)
@@ -94,6 +107,11 @@ class Simulation {
   bool set_command(const Pose<double>& pose, const Vec6& wrench, const Vec6& stiffness,
                    const Vec6& damping);
   bool set_command(const Command& c) { return set_command(c.pose, c.wrench, c.stiffness, c.damping); }
+  // A joint mode's command, held until the next set_command or set_joint_command; false
+  // (error state) if not finite, q outside the joint limits, or a gain or torque out of range.
+  bool set_joint_command(ControlMode mode, const JointCommand& c);
+  ControlMode control_mode() const { return mode_; }
+  const JointCommand& joint_command() const { return joint_cmd_; }
   // Gravity-compensation mode (teaching): zero stiffness and damping, no feed-forward.
   void set_gravity_compensation();
   // Drives off: every joint's brake holds it at rest (an ODE hinge motor at zero speed, up to
@@ -166,6 +184,8 @@ class Simulation {
   Command cmd_;
   Vec6 hand_wrench_ = Vec6::Zero();
   bool brakes_ = false;
+  ControlMode mode_ = ControlMode::cart_impedance;
+  JointCommand joint_cmd_;
   Vec7 tau_cmd_ = Vec7::Zero();
   Vec6 ft_raw_ = Vec6::Zero();
   Vec6 contact_wrench_on_tool_ = Vec6::Zero();

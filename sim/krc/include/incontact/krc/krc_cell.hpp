@@ -9,6 +9,7 @@
 #include <string>
 
 #include "incontact/impedance_command.hpp"
+#include "incontact/quaternion.hpp"
 #include "incontact/port/lwr4.hpp"
 #include "incontact/krc/krc_interface.hpp"
 #include "incontact/sim/simulation.hpp"
@@ -23,18 +24,24 @@ sim::Command to_sim_command(const ImpedanceCommand<double>& c);
 // Cartesian positions, torques, the estimated external TCP wrench and the Jacobian (rows X Y Z
 // RZ RY RX) in the task frame ($stiffness.taskframe = the TCP, port/krl/), mass matrix,
 // gravity, robot state.
-void fill_measurement(const sim::Simulation& s, fri::MsrDatagram& msr);
+void fill_measurement(const sim::Simulation& s, fri::MsrDatagram& msr, Strategy strategy = Strategy::cart_impedance);
 
 struct CellConfig {
   sim::SimulationConfig sim;
   double period = 0.01;  // s, friOpen(T): a whole number of physics steps
-  // KRL's own Cartesian impedance (MON and after a fallback): the robot holds its pose.
+  // $stiffness.strategy, the KRL's controller: the hold in MON and after a fallback, and the
+  // law the remote's commands drive in CMD (10 joint position, 20 eq. 14, 30 joint impedance).
+  Strategy strategy = Strategy::cart_impedance;
+  // KRL's own values ($stiffness), which the hold uses and every field the remote does not
+  // command keeps: Cartesian (strategy 20) and joint (30) stiffness and damping.
   sim::Vec6 hold_stiffness = (sim::Vec6() << 2000, 2000, 2000, 200, 200, 200).finished();
   sim::Vec6 hold_damping = sim::Vec6::Constant(0.7);
+  sim::Vec7 hold_joint_stiffness = sim::Vec7::Constant(1000);  // Nm/rad
+  sim::Vec7 hold_joint_damping = sim::Vec7::Constant(0.7);
   CommandRanges ranges;
   // The KRC's speed monitoring, checked every physics step: a joint faster than this (the LWR
   // 4+'s maxima, port/lwr4.hpp) stops the arm: CMD falls back to MON, KRL's impedance holds it.
-  sim::Vec7 joint_speed_limit = sim::Vec7::Map(port::lwr4::kJointSpeedMaxDeg) * (M_PI / 180.0);
+  sim::Vec7 joint_speed_limit = sim::Vec7::Map(port::lwr4::kJointSpeedMaxDeg) * kRadiansPerDegree;
 };
 
 // What finish() did with the cycle.
@@ -59,8 +66,14 @@ class KrcCell {
   // Drive power: off engages the brakes where the arm is (sim::Simulation::set_brakes); on
   // releases them under KRL's impedance there. True when it changed.
   bool set_drives_powered(bool on);
-  // The robot stops where it is: KRL's impedance at the current pose, no feed-forward.
+  // The robot stops where it is: the strategy's hold (KRL's values) at the current pose and
+  // joints, no feed-forward.
   void hold_here();
+
+  // The command the remote's datagram drives under the strategy, every field it does not
+  // command at the KRL's value: Cartesian (base frame, eq. 14) for strategy 20, joint for 10
+  // and 30. False if the simulator refused it (then error()).
+  bool apply(const fri::CommandData& c);
 
   CycleOutcome last_outcome() const { return outcome_; }
   bool ok() const { return error_.empty(); }

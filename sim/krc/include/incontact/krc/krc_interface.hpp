@@ -43,7 +43,19 @@ struct CommandRanges {
   float cart_deviation_max = 0.1f;              // m
   float rotation_deviation_max = 0.5f;          // rad
   float joint_start_tolerance = 0.02f;          // rad: friStart's jntPos vs the measured joints
+  float joint_deviation_max = 0.3f;             // rad: jntPos vs the measured joints in CMD
 };
+
+// $stiffness.strategy: the KRC's controller, set by KRL before friOpen.
+enum class Strategy : int { joint_position = 10, cart_impedance = 20, joint_impedance = 30 };
+// The strategy's number (10, 20, 30) as a Strategy; false if none.
+bool parse_strategy(long number, Strategy& out);
+const char* to_string(Strategy s);
+// Whether friStart accepts `flags` under `s`: empty when it does, else the reason. Each
+// strategy permits a set of fields and requires its setpoint (10: jntPos only; 20: cartPos,
+// and addTcpFT, cartStiffness, cartDamping, jntPos; 30: jntPos, and addJntTrq, jntStiffness,
+// jntDamping); the fields not commanded keep the KRL's values.
+std::string check_flags(Strategy s, std::uint32_t flags);
 
 struct KrcEvents {
   std::uint32_t sent = 0;
@@ -70,7 +82,9 @@ enum class AnswerKind : std::uint8_t { on_time, late, rejected };
 
 class KrcInterface {
  public:
-  explicit KrcInterface(const CommandRanges& ranges = {}) : ranges_(ranges) {}
+  explicit KrcInterface(const CommandRanges& ranges = {}, Strategy strategy = Strategy::cart_impedance)
+      : ranges_(ranges), strategy_(strategy) {}
+  Strategy strategy() const { return strategy_; }
 
   // KRL friOpen(T) with the robot held at `krl_setpoint`: OFF -> MON, statistics restart,
   // no FRI offset yet.
@@ -97,6 +111,9 @@ class KrcInterface {
   // The robot stops where it is (a fallback, drives switched off): `pose` becomes the applied
   // setpoint; the KRL setpoint stays, so the FRI offset is what moved the robot there.
   void hold_at(const fri::FrameArray& pose);
+  // The same for the joints (the joint strategies' setpoint, cmdJntPos + its FRI offset); at
+  // friOpen `krl` too is the KRL's joint setpoint.
+  void hold_joints_at(const fri::JointArray& q, bool krl = false);
   // Drive power (robot.power): with a drive off nothing is applied, in CMD neither.
   void set_drives_powered(bool on) { power_ = on ? fri::kAllDrivesPowered : 0; }
   bool drives_powered() const { return power_ == fri::kAllDrivesPowered; }
@@ -139,6 +156,8 @@ class KrcInterface {
   void fall_back(const std::string& why, std::uint32_t KrcEvents::*counter = nullptr);
 
   CommandRanges ranges_;
+  Strategy strategy_;
+  fri::JointArray krl_joints_{};      // the KRL's joint setpoint (cmdJntPos)
   LinkStatistics stats_;
   KrcEvents events_;
   fri::State state_ = fri::State::off;

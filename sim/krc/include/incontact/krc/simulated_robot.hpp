@@ -1,7 +1,8 @@
-// The simulated KRC in real time: the ODE arm (incontact::sim) under the KRC's Cartesian
-// impedance controller (eq. 14), a KRL program emulation (friOpen, wait for quality and the
-// remote's ready flag, friStart with strategy 20, run, friStop, friClose: port/krl/), and
-// the FRI link with fault injection. One measurement per period, filled from the arm.
+// The simulated KRC in real time: the ODE arm (incontact::sim) under the KRC's controller of
+// the strategy (joint position, Cartesian impedance: eq. 14, joint impedance; KrcCell), the KRL
+// program (KrlProgram: friOpen, wait for quality and the remote's ready flag, friStart, run,
+// friStop, the stop request, friClose: port/krl/), and the FRI link with fault injection. One
+// measurement per period, filled from the arm.
 #pragma once
 
 #include <cstdint>
