@@ -203,6 +203,11 @@ int run(int argc, char** argv) {
               r.max_setpoint_step * 1e3, r.max_start_offset * 1e3, r.max_tcp_speed, r.cmd_time, r.events.sent,
               r.events.answered, r.events.applied, r.events.late, r.misses, r.faults.dropped, r.faults.delayed, r.faults.duplicated,
               r.faults.reordered, r.faults.outage, r.sim_error.c_str());
+  // The KRC's command checks and speed monitoring, per reason (docs/fri-port.md).
+  std::printf("robot checks: invalid_values=%u translation_jumps=%u rotation_jumps=%u joint_jumps=%u deviations=%u "
+              "speed_stops=%u rejected=%u\n",
+              r.events.invalid_values, r.events.translation_jumps, r.events.rotation_jumps, r.events.joint_jumps,
+              r.events.deviations, r.events.speed_stops, r.events.rejected);
   const krc::LoopTiming& t = r.timing;
   std::printf("robot timing: period_ms=%ld physics_steps=%d cycles=%u skipped=%u overruns=%u wake_p50_us=%.0f "
               "wake_p99_us=%.0f wake_p999_us=%.0f wake_max_us=%.0f work_p99_us=%.0f work_max_us=%.0f "

@@ -36,3 +36,15 @@ endif()
 if(TARGET incontact_krc)
   incontact_add_test(test_port_krc_strategies SOURCES test_krc_strategies.cpp LIBS incontact_krc LABELS port)
 endif()
+if(TARGET incontact_krc AND TARGET incontact)
+  # The project's KUKA-like remotes against `incontact robot`, two processes over loopback UDP;
+  # one end-to-end pair at a time (RESOURCE_LOCK fri_udp, shared with the other pairs).
+  add_executable(sample_remote sample_remote.cpp)
+  target_link_libraries(sample_remote PRIVATE incontact::port incontact_warnings)
+  add_executable(test_port_sample_remotes test_sample_remotes.cpp)
+  target_link_libraries(test_port_sample_remotes PRIVATE incontact_host GTest::gtest GTest::gtest_main incontact_warnings)
+  target_compile_definitions(test_port_sample_remotes PRIVATE
+    INCONTACT_CLI="$<TARGET_FILE:incontact>" INCONTACT_SAMPLE_REMOTE="$<TARGET_FILE:sample_remote>")
+  add_dependencies(test_port_sample_remotes incontact sample_remote)
+  gtest_discover_tests(test_port_sample_remotes DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "port+slow" RESOURCE_LOCK fri_udp)
+endif()

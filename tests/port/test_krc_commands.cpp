@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "incontact/krc/krc_cell.hpp"
+#include "krc_test_util.hpp"
 #include "incontact/port/codec.hpp"
 #include "incontact/port/wire_map.hpp"
 
@@ -25,19 +26,9 @@ class KrcCommands : public ::testing::Test {
   CycleOutcome cycle(Edit edit) {
     fri::MsrDatagram msr;
     cell->measure(msr, now);
-    fri::CmdDatagram c;
-    c.head.send_seq = ++seq;
-    c.head.refl_seq = msr.head.send_seq;
-    c.krl.integer[0] = 1;
-    c.cmd.cmd_flags = flags;
-    c.cmd.cart_pos = cell->krc().applied_setpoint();
-    c.cmd.jnt_pos = msr.data.msr_jnt_pos;
-    c.cmd.cart_stiffness = {2000, 2000, 2000, 200, 200, 200};
-    c.cmd.cart_damping = {0.7f, 0.7f, 0.7f, 0.7f, 0.7f, 0.7f};
+    fri::CmdDatagram c = test::mirror_answer(msr, ++seq, flags, 1);
     edit(c.cmd);
-    std::array<std::uint8_t, fri::kCmdSize> bytes{};
-    fri::encode(c, bytes.data(), bytes.size());
-    cell->krc().receive(bytes.data(), bytes.size(), now + 1e-4);
+    test::deliver(cell->krc(), c, now + 1e-4);
     EXPECT_TRUE(cell->finish()) << cell->error();
     now += config.period;
     return cell->last_outcome();

@@ -9,6 +9,7 @@
 
 #include "incontact/krc/krc_cell.hpp"
 #include "incontact/krc/krl_program.hpp"
+#include "krc_test_util.hpp"
 #include "incontact/port/codec.hpp"
 #include "incontact/port/wire_map.hpp"
 
@@ -26,16 +27,7 @@ struct MirrorRemote {
   std::uint16_t seq = 0;
   fri::CmdDatagram answer(const fri::MsrDatagram& m) {
     if (m.intf.quality == fri::Quality::perfect && m.intf.state == fri::State::mon) seen_perfect = true;
-    fri::CmdDatagram c;
-    c.head.send_seq = ++seq;
-    c.head.refl_seq = m.head.send_seq;
-    c.krl.integer[0] = (!wait_for_perfect || seen_perfect) ? ready : 0;
-    c.cmd.cmd_flags = flags;
-    c.cmd.cart_pos = port::applied_setpoint(m.data);
-    c.cmd.jnt_pos = m.data.msr_jnt_pos;
-    c.cmd.cart_stiffness = {2000, 2000, 2000, 200, 200, 200};
-    c.cmd.cart_damping = {0.7f, 0.7f, 0.7f, 0.7f, 0.7f, 0.7f};
-    return c;
+    return test::mirror_answer(m, ++seq, flags, (!wait_for_perfect || seen_perfect) ? ready : 0);
   }
 };
 
@@ -53,10 +45,7 @@ class KrlHandshake : public ::testing::Test {
       fri::MsrDatagram msr;
       cell->measure(msr, t);
       sent.push_back(msr);
-      const fri::CmdDatagram c = remote.answer(msr);
-      std::array<std::uint8_t, fri::kCmdSize> bytes{};
-      fri::encode(c, bytes.data(), bytes.size());
-      cell->krc().receive(bytes.data(), bytes.size(), t + 1e-4);
+      test::deliver(cell->krc(), remote.answer(msr), t + 1e-4);
       ASSERT_TRUE(cell->finish()) << cell->error();
     }
     done = krl.done();
@@ -157,16 +146,10 @@ TEST(KrcReflSeq, MirrorsTheLastReceivedPacket) {
   fri::MsrDatagram m;
   krc.stamp(m, 0);
   EXPECT_EQ(m.head.refl_seq, 0);
-  fri::CmdDatagram c;
-  c.head.send_seq = 41;
-  c.head.refl_seq = m.head.send_seq;
-  c.cmd.cart_pos = port::kIdentityFrame;
-  std::array<std::uint8_t, fri::kCmdSize> bytes{};
-  fri::encode(c, bytes.data(), bytes.size());
-  EXPECT_EQ(krc.receive(bytes.data(), bytes.size(), 1e-4), AnswerKind::on_time);
+  fri::CmdDatagram c = test::mirror_answer(m, 41, fri::flags::cart_impedance, 1);
+  EXPECT_EQ(test::deliver(krc, c, 1e-4), AnswerKind::on_time);
   c.head.send_seq = 42;  // a second answer to the same measurement: late, but received
-  fri::encode(c, bytes.data(), bytes.size());
-  EXPECT_EQ(krc.receive(bytes.data(), bytes.size(), 2e-4), AnswerKind::late);
+  EXPECT_EQ(test::deliver(krc, c, 2e-4), AnswerKind::late);
   krc.end_cycle();
   krc.stamp(m, 0.01);
   EXPECT_EQ(m.head.refl_seq, 42);

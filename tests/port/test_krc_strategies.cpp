@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "incontact/krc/krc_cell.hpp"
+#include "krc_test_util.hpp"
 #include "incontact/port/codec.hpp"
 #include "incontact/port/wire_map.hpp"
 
@@ -45,17 +46,9 @@ class KrcStrategy : public ::testing::Test {
   template <typename Edit>
   CycleOutcome cycle(Edit edit) {
     cell->measure(msr, now);
-    fri::CmdDatagram c;
-    c.head.send_seq = ++seq;
-    c.head.refl_seq = msr.head.send_seq;
-    c.krl.integer[0] = 10;
-    c.cmd.cmd_flags = flags;
-    c.cmd.cart_pos = port::applied_setpoint(msr.data);
-    for (std::size_t i = 0; i < fri::kJoints; ++i) c.cmd.jnt_pos[i] = msr.data.cmd_jnt_pos[i] + msr.data.cmd_jnt_pos_fri_offset[i];
+    fri::CmdDatagram c = test::mirror_answer(msr, ++seq, flags, 10);
     edit(c.cmd);
-    std::array<std::uint8_t, fri::kCmdSize> bytes{};
-    fri::encode(c, bytes.data(), bytes.size());
-    cell->krc().receive(bytes.data(), bytes.size(), now + 1e-4);
+    test::deliver(cell->krc(), c, now + 1e-4);
     EXPECT_TRUE(cell->finish()) << cell->error();
     now += config.period;
     return cell->last_outcome();
