@@ -198,5 +198,20 @@ TEST_F(KrcCommands, AWrenchAtTheTaskFrameLimitsIsAppliedWhateverTheToolsTilt) {
   EXPECT_TRUE(cell->ok()) << cell->error();
 }
 
+// The maximum stiffness on every axis of a tilted tool: turned into the base frame, float
+// rounding put a gain a hair above 5000 N/m and the simulator refused it (found by fuzz_krc).
+TEST_F(KrcCommands, MaximumGainsAreAppliedWhateverTheToolsTilt) {
+  for (const double yaw : {0.3, 0.5, 1.1, 2.0}) {
+    config.sim.scene.tool_yaw = yaw;
+    start();
+    EXPECT_EQ(cycle([](fri::CommandData& c) {
+                c.cart_stiffness = {5000, 5000, 5000, 300, 300, 300};
+                c.cart_damping = {1, 1, 1, 1, 1, 1};
+              }),
+              CycleOutcome::applied);
+    EXPECT_TRUE(cell->ok()) << cell->error();
+  }
+}
+
 }  // namespace
 }  // namespace incontact::krc

@@ -123,6 +123,13 @@ bool KrcCell::apply(const fri::CommandData& c) {
     if (!has(fri::flags::tcp_wrench)) s.wrench.setZero();
     if (!has(fri::flags::cart_stiffness)) s.stiffness = config_.hold_stiffness;
     if (!has(fri::flags::cart_damping)) s.damping = config_.hold_damping;
+    // The task-frame gains the KRC accepted, turned into the base frame, are convex
+    // combinations of them: clamp the float rounding that can put one a hair above the maximum.
+    const sim::CommandLimits& l = simulation_.config().limits;
+    for (int i = 0; i < 6; ++i) {
+      s.stiffness[i] = std::min(s.stiffness[i], i < 3 ? l.max_translational_stiffness : l.max_rotational_stiffness);
+      s.damping[i] = std::min(s.damping[i], l.max_damping);
+    }
     ok = simulation_.set_command(s);
   } else {
     sim::JointCommand j;
