@@ -16,5 +16,7 @@ target_include_directories(incontact_krc PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(incontact_krc PUBLIC incontact::port incontact::sim PRIVATE incontact_warnings)
+# host::format (header only: also where the host runtime is not built, preset fuzz).
+target_include_directories(incontact_krc PRIVATE ${PROJECT_SOURCE_DIR}/port/host/include)
 install(TARGETS incontact_krc EXPORT incontactTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/incontact/krc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/incontact)

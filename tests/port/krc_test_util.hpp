@@ -1,10 +1,14 @@
 // Helpers shared by the simulated KRC's tests: the answer of a remote that mirrors what it
-// reads, and its delivery to the KRC as bytes.
+// reads, its delivery to the KRC as bytes, and a fixture cycling a KrcCell with that remote.
 #pragma once
+
+#include <gtest/gtest.h>
 
 #include <array>
 #include <cstdint>
+#include <memory>
 
+#include "incontact/krc/krc_cell.hpp"
 #include "incontact/krc/krc_interface.hpp"
 #include "incontact/port/codec.hpp"
 #include "incontact/port/wire_map.hpp"
@@ -31,5 +35,39 @@ inline AnswerKind deliver(KrcInterface& krc, const fri::CmdDatagram& c, double n
   fri::encode(c, bytes.data(), bytes.size());
   return krc.receive(bytes.data(), bytes.size(), now);
 }
+
+// The cell in the button scene with the mirroring remote (`flags`, `ready`), cycle by cycle;
+// `edit` changes the answer before it is sent.
+class CellTest : public ::testing::Test {
+ protected:
+  CellTest() { config.sim.scene = sim::SceneConfig::button_scene(); }
+  template <typename Edit>
+  CycleOutcome cycle(Edit edit) {
+    cell->measure(msr, now);
+    fri::CmdDatagram c = mirror_answer(msr, ++seq, flags, ready);
+    edit(c.cmd);
+    deliver(cell->krc(), c, now + 1e-4);
+    EXPECT_TRUE(cell->finish()) << cell->error();
+    now += config.period;
+    return cell->last_outcome();
+  }
+  CycleOutcome cycle() {
+    return cycle([](fri::CommandData&) {});
+  }
+  // A new cell, 12 mirrored cycles (quality PERFECT), friStart.
+  bool open_and_start() {
+    cell = std::make_unique<KrcCell>(config);
+    for (int i = 0; i < 12; ++i) cycle();
+    return cell->krc().fri_start();
+  }
+
+  CellConfig config;
+  std::unique_ptr<KrcCell> cell;
+  fri::MsrDatagram msr{};
+  std::uint32_t flags = fri::flags::cart_impedance;
+  std::int32_t ready = 1;
+  std::uint16_t seq = 0;
+  double now = 0;
+};
 
 }  // namespace incontact::krc::test

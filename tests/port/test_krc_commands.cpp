@@ -15,31 +15,11 @@
 namespace incontact::krc {
 namespace {
 
-// The cell in the button scene with a remote that mirrors the applied setpoint (flags 0x3500,
-// ready 1), cycle by cycle; `edit` changes the answer before it is sent.
-class KrcCommands : public ::testing::Test {
+// The cell with a remote that mirrors the applied setpoint (flags 0x3500, ready 1).
+class KrcCommands : public test::CellTest {
  protected:
-  KrcCommands() {
-    config.sim.scene = sim::SceneConfig::button_scene();
-  }
-  template <typename Edit>
-  CycleOutcome cycle(Edit edit) {
-    fri::MsrDatagram msr;
-    cell->measure(msr, now);
-    fri::CmdDatagram c = test::mirror_answer(msr, ++seq, flags, 1);
-    edit(c.cmd);
-    test::deliver(cell->krc(), c, now + 1e-4);
-    EXPECT_TRUE(cell->finish()) << cell->error();
-    now += config.period;
-    return cell->last_outcome();
-  }
-  CycleOutcome cycle() {
-    return cycle([](fri::CommandData&) {});
-  }
   void start() {
-    cell = std::make_unique<KrcCell>(config);
-    for (int i = 0; i < 12; ++i) cycle();
-    ASSERT_TRUE(cell->krc().fri_start()) << cell->krc().message();
+    ASSERT_TRUE(open_and_start()) << cell->krc().message();
     for (int i = 0; i < 5; ++i) ASSERT_EQ(cycle(), CycleOutcome::applied);
   }
   // After the fallback the KRL's impedance holds the arm: 200 cycles (2 s) without a blow-up,
@@ -56,11 +36,6 @@ class KrcCommands : public ::testing::Test {
     c.cart_pos = port::frame_of<double>(r, port::translation_of<double>(c.cart_pos));
   }
 
-  CellConfig config;
-  std::unique_ptr<KrcCell> cell;
-  std::uint32_t flags = fri::flags::cart_impedance;
-  std::uint16_t seq = 0;
-  double now = 0;
 };
 
 TEST_F(KrcCommands, RotationJumpsFallBackInsteadOfBlowingUp) {
@@ -85,7 +60,6 @@ TEST_F(KrcCommands, RotationStepLimitIsPerCycleSinceTheLastAppliedCommand) {
   EXPECT_EQ(cell->krc().events().rotation_jumps, 1u);
 
   start();
-  fri::MsrDatagram msr;
   cell->measure(msr, now);  // not answered: bridged
   ASSERT_TRUE(cell->finish());
   EXPECT_EQ(cycle([&](fri::CommandData& c) { turn(c, 0.045); }), CycleOutcome::applied);

@@ -38,35 +38,15 @@ TEST(KrcStrategies, FlagSetsEachStrategyPermits) {
             "cmdFlags 0x3500 not permitted by $stiffness.strategy 30 (joint impedance): it needs 0x0001 and permits 0x0035");
 }
 
-// A remote mirroring what it reads (the applied Cartesian setpoint, cmdJntPos + its offset),
-// ready, with `flags`; `edit` changes the command.
-class KrcStrategy : public ::testing::Test {
+// The cell with a remote mirroring what it reads (the applied Cartesian setpoint, cmdJntPos +
+// its offset), ready 10, with `flags`.
+class KrcStrategy : public test::CellTest {
  protected:
-  KrcStrategy() { config.sim.scene = sim::SceneConfig::button_scene(); }
-  template <typename Edit>
-  CycleOutcome cycle(Edit edit) {
-    cell->measure(msr, now);
-    fri::CmdDatagram c = test::mirror_answer(msr, ++seq, flags, 10);
-    edit(c.cmd);
-    test::deliver(cell->krc(), c, now + 1e-4);
-    EXPECT_TRUE(cell->finish()) << cell->error();
-    now += config.period;
-    return cell->last_outcome();
+  KrcStrategy() {
+    flags = fri::flags::joint_position;
+    ready = 10;
   }
-  CycleOutcome cycle() {
-    return cycle([](fri::CommandData&) {});
-  }
-  bool start() {
-    cell = std::make_unique<KrcCell>(config);
-    for (int i = 0; i < 12; ++i) cycle();
-    return cell->krc().fri_start();
-  }
-  CellConfig config;
-  std::unique_ptr<KrcCell> cell;
-  fri::MsrDatagram msr{};
-  std::uint32_t flags = fri::flags::joint_position;
-  std::uint16_t seq = 0;
-  double now = 0;
+  bool start() { return open_and_start(); }
 };
 
 // 0x0500 (pose and wrench, as KUKA's Cartesian sample sends): the KRL's 2000 N/m, 200 Nm/rad

@@ -1,9 +1,9 @@
 #include "incontact/krc/krc_interface.hpp"
 
 #include <cmath>
-#include <cstdarg>
 #include <cstdio>
 
+#include "incontact/host/format.hpp"
 #include "incontact/port/wire_map.hpp"
 #include "incontact/quaternion.hpp"
 
@@ -21,15 +21,6 @@ double rotation_between(const fri::FrameArray& a, const fri::FrameArray& b) {
   const port::Mat3<double> r = port::rotation_of<double>(a).transpose() * port::rotation_of<double>(b);
   const double c = (r.trace() - 1) / 2;
   return std::acos(c > 1 ? 1 : (c < -1 ? -1 : c));
-}
-
-__attribute__((format(printf, 1, 2))) std::string fmt(const char* f, ...) {
-  char buf[160];
-  va_list args;
-  va_start(args, f);
-  std::vsnprintf(buf, sizeof buf, f, args);
-  va_end(args);
-  return buf;
 }
 
 std::string hex(std::uint32_t v) {
@@ -271,24 +262,24 @@ std::string KrcInterface::check_motion(const fri::CommandData& c, long cycles, s
   const double step = !cart ? 0 : (port::translation_of<double>(c.cart_pos) - port::translation_of<double>(applied_)).norm();
   if (step > static_cast<double>(ranges_.setpoint_speed_max) * time + static_cast<double>(ranges_.setpoint_step_slack)) {
     *counter = &KrcEvents::translation_jumps;
-    return fmt("commanded cartPos jumps: translation %.4g m in %.3g s", step, time);
+    return host::format("commanded cartPos jumps: translation %.4g m in %.3g s", step, time);
   }
   const double turn = cart ? rotation_between(c.cart_pos, applied_) : 0;
   if (turn > static_cast<double>(ranges_.setpoint_rotation_speed_max) * time + static_cast<double>(ranges_.rotation_step_slack)) {
     *counter = &KrcEvents::rotation_jumps;
-    return fmt("commanded cartPos jumps: rotation %.4g rad in %.3g s", turn, time);
+    return host::format("commanded cartPos jumps: rotation %.4g rad in %.3g s", turn, time);
   }
   if ((c.cmd_flags & fri::flags::joint_position) != 0) {
     for (std::size_t i = 0; i < fri::kJoints; ++i) {
       const double d = std::fabs(static_cast<double>(c.jnt_pos[i]) - static_cast<double>(applied_joints_[i]));
       if (d > static_cast<double>(ranges_.joint_speed_max) * time + static_cast<double>(ranges_.joint_step_slack)) {
         *counter = &KrcEvents::joint_jumps;
-        return fmt("commanded jntPos jumps: joint %d by %.4g rad", static_cast<int>(i + 1), d);
+        return host::format("commanded jntPos jumps: joint %d by %.4g rad", static_cast<int>(i + 1), d);
       }
       const double off = std::fabs(static_cast<double>(c.jnt_pos[i]) - static_cast<double>(measured_joints_[i]));
       if (off > static_cast<double>(ranges_.joint_deviation_max)) {
         *counter = &KrcEvents::deviations;
-        return fmt("commanded jntPos too far from the measured joints: joint %d by %.4g rad", static_cast<int>(i + 1), off);
+        return host::format("commanded jntPos too far from the measured joints: joint %d by %.4g rad", static_cast<int>(i + 1), off);
       }
     }
   }
@@ -297,7 +288,7 @@ std::string KrcInterface::check_motion(const fri::CommandData& c, long cycles, s
   const double off_turn = rotation_between(c.cart_pos, measured_pose_);
   if (off > static_cast<double>(ranges_.cart_deviation_max) || off_turn > static_cast<double>(ranges_.rotation_deviation_max)) {
     *counter = &KrcEvents::deviations;
-    return fmt("commanded cartPos too far from the measured pose: %.4g m, %.4g rad", off, off_turn);
+    return host::format("commanded cartPos too far from the measured pose: %.4g m, %.4g rad", off, off_turn);
   }
   return "";
 }
