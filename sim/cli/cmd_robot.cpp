@@ -82,7 +82,7 @@ int run(int argc, char** argv) {
       {"drop", true}, {"delay", true}, {"delay-ms", true}, {"duplicate", true}, {"reorder", true},
       {"drop-answers", true}, {"outage-at", true}, {"outage-ms", true}, {"seed", true},
       {"status-period", true}, {"rt-priority", true}, {"tool-yaw", true}, {"drives-off-at", true},
-      {"drives-off-ms", true}, {"trace", true}, {"sensor-seed", true}};
+      {"drives-off-ms", true}, {"trace", true}, {"sensor-seed", true}, {"strategy", true}};
   incontact::sim_cli::add_scene_option_specs(specs);
   if (!args.parse(self(), argc, argv, specs)) return incontact::app::kExitUsage;
   if (args.help()) return 0;
@@ -142,6 +142,11 @@ int run(int argc, char** argv) {
       !get_probability(args, "drop-answers", config.faults.drop_answers)) {
     return incontact::app::kExitUsage;
   }
+  long strategy = 20;
+  if (!args.get_int(self(), "strategy", 20, strategy)) return incontact::app::kExitUsage;
+  if (!krc::parse_strategy(strategy, config.strategy)) {
+    return usage_error(self(), "--strategy must be 10 (joint position), 20 (Cartesian impedance) or 30 (joint impedance)");
+  }
   config.period = static_cast<double>(period_ms) * 1e-3;
   config.max_starts = static_cast<int>(max_starts);
   config.faults.outage_duration = outage_ms * 1e-3;
@@ -160,8 +165,8 @@ int run(int argc, char** argv) {
     std::fprintf(stderr, "incontact robot: cannot open the UDP socket\n");
     return 1;
   }
-  std::printf("robot: scene %s, friOpen(%ld ms), remote %s:%ld\n", scene.c_str(), period_ms, remote.c_str(),
-              port_number);
+  std::printf("robot: scene %s, $stiffness.strategy %s, friOpen(%ld ms), remote %s:%ld\n", scene.c_str(),
+              krc::to_string(config.strategy), period_ms, remote.c_str(), port_number);
   if (rt_priority > 0) {
     if (port::request_realtime(static_cast<int>(rt_priority))) {
       std::printf("robot: real-time: SCHED_FIFO priority %ld, memory locked\n", rt_priority);
@@ -200,6 +205,11 @@ int run(int argc, char** argv) {
               r.max_setpoint_step * 1e3, r.max_start_offset * 1e3, r.max_tcp_speed, r.cmd_time, r.events.sent,
               r.events.answered, r.events.applied, r.events.late, r.misses, r.faults.dropped, r.faults.delayed, r.faults.duplicated,
               r.faults.reordered, r.faults.outage, r.sim_error.c_str());
+  // The KRC's command checks and speed monitoring, per reason (docs/fri-port.md).
+  std::printf("robot checks: invalid_values=%u translation_jumps=%u rotation_jumps=%u joint_jumps=%u deviations=%u "
+              "speed_stops=%u rejected=%u\n",
+              r.events.invalid_values, r.events.translation_jumps, r.events.rotation_jumps, r.events.joint_jumps,
+              r.events.deviations, r.events.speed_stops, r.events.rejected);
   const krc::LoopTiming& t = r.timing;
   std::printf("robot timing: period_ms=%ld physics_steps=%d cycles=%u skipped=%u overruns=%u wake_p50_us=%.0f "
               "wake_p99_us=%.0f wake_p999_us=%.0f wake_max_us=%.0f work_p99_us=%.0f work_max_us=%.0f "
@@ -226,6 +236,8 @@ extern const Command incontact_cmd_robot = {
     "  --run-time S       seconds in CMD before friStop (default 10)\n"
     "  --ready-timeout S  seconds to wait for quality PERFECT and the remote's ready flag (default 10)\n"
     "  --max-starts N     friStart attempts incl. restarts after a fallback (default 3)\n"
+    "  --strategy N       $stiffness.strategy: 10 joint position, 20 Cartesian impedance (default),\n"
+    "                     30 joint impedance; friStart accepts the flag sets it permits\n"
     "  fault injection (seeded, per datagram):\n"
     "  --drop P --delay P --duplicate P --reorder P   on measurements (probabilities)\n"
     "  --delay-ms D       delay of a delayed measurement (default 5)\n"

@@ -3,7 +3,9 @@
 #include <cmath>
 #include <cstdio>
 
+#include "incontact/host/format.hpp"
 #include "incontact/port/wire_map.hpp"
+#include "incontact/quaternion.hpp"
 
 namespace incontact::krc {
 
@@ -11,7 +13,7 @@ namespace {
 
 bool rigid(const fri::FrameArray& f) {
   const port::Mat3<double> r = port::rotation_of<double>(f);
-  if (!r.allFinite()) return false;
+  if (!r.allFinite() || !port::translation_of<double>(f).allFinite()) return false;
   return (r * r.transpose() - port::Mat3<double>::Identity()).cwiseAbs().maxCoeff() < 1e-3 && r.determinant() > 0;
 }
 
@@ -34,6 +36,8 @@ void KrcInterface::fri_open(double period_s, const fri::FrameArray& krl_setpoint
   krl_setpoint_ = krl_setpoint;
   applied_ = krl_setpoint;
   stats_.reset();
+  to_remote_ = fri::KrlData{};
+  last_received_seq_ = 0;
   state_ = fri::State::mon;
   outstanding_ = false;
   has_answer_ = false;
@@ -49,17 +53,22 @@ bool KrcInterface::fri_start() {
     why = std::string("interface quality ") + fri::to_string(quality()) + ", OK or better required";
   } else if (!has_answer_ || !answered_) {
     why = "no valid command from the remote in the last cycle";
-  } else if ((answer_.cmd.cmd_flags & fri::flags::cart_impedance) != fri::flags::cart_impedance ||
-             (answer_.cmd.cmd_flags & ~(fri::flags::cart_impedance | fri::flags::joint_position)) != 0) {
-    why = "cmdFlags " + hex(answer_.cmd.cmd_flags) + " do not match $stiffness.strategy 20 (Cartesian impedance, 0x3500)";
   } else {
-    why = check_values(answer_.cmd);
-    if (why.empty()) {
+    why = check_flags(strategy_, answer_.cmd.cmd_flags);
+    if (why.empty()) why = check_values(answer_.cmd);
+    const bool cart = (answer_.cmd.cmd_flags & fri::flags::cart_position) != 0;
+    if (why.empty() && cart) {
       const port::Vec3<double> d =
           port::translation_of<double>(answer_.cmd.cart_pos) - port::translation_of<double>(current_setpoint);
       if (d.norm() > static_cast<double>(ranges_.start_position_tolerance) ||
           rotation_between(answer_.cmd.cart_pos, current_setpoint) > static_cast<double>(ranges_.start_rotation_tolerance)) {
         why = "commanded cartPos deviates from the current setpoint (would jump)";
+      }
+    }
+    if (why.empty() && (answer_.cmd.cmd_flags & fri::flags::joint_position) != 0) {
+      for (std::size_t i = 0; i < fri::kJoints && why.empty(); ++i) {
+        if (std::fabs(answer_.cmd.jnt_pos[i] - measured_joints_[i]) > ranges_.joint_start_tolerance)
+          why = "commanded jntPos deviates from the measured joints (would jump)";
       }
     }
   }
@@ -70,6 +79,7 @@ bool KrcInterface::fri_start() {
   }
   state_ = fri::State::cmd;
   start_flags_ = answer_.cmd.cmd_flags;
+  if (strategy_ == Strategy::cart_impedance) applied_joints_ = measured_joints_;
   cycles_since_applied_ = 0;
   message_ = "friStart: CMD";
   return true;
@@ -88,7 +98,8 @@ void KrcInterface::fri_close() {
 void KrcInterface::stamp(fri::MsrDatagram& msr, double now) {
   seq_ = static_cast<std::uint16_t>(seq_ + 1u);
   msr.head.send_seq = seq_;
-  msr.head.refl_seq = has_answer_ ? answer_.head.send_seq : 0;
+  msr.head.refl_seq = last_received_seq_;  // friComm.h: mirrored from the last received packet
+  msr.krl = to_remote_;
   msr.intf.state = state_;
   msr.intf.quality = quality();
   msr.intf.desired_msr_sample_time = static_cast<float>(period_);
@@ -97,18 +108,33 @@ void KrcInterface::stamp(fri::MsrDatagram& msr, double now) {
   msr.robot.power = power_;
   msr.data.cmd_cart_pos = krl_setpoint_;
   msr.data.cmd_cart_pos_fri_offset = port::relative_frame(krl_setpoint_, applied_);
+  if (strategy_ != Strategy::cart_impedance) {
+    msr.data.cmd_jnt_pos = krl_joints_;
+    for (std::size_t i = 0; i < fri::kJoints; ++i) msr.data.cmd_jnt_pos_fri_offset[i] = applied_joints_[i] - krl_joints_[i];
+  }
+  measured_pose_ = msr.data.msr_cart_pos;
+  measured_joints_ = msr.data.msr_jnt_pos;
   outstanding_ = true;
   answered_ = false;
+  invalid_answer_.clear();
   sent_at_ = now;
   ++events_.sent;
 }
 
 AnswerKind KrcInterface::receive(const std::uint8_t* data, std::size_t size, double now) {
   fri::CmdDatagram c;
-  if (!fri::decode(data, size, c).ok()) {
+  const fri::DecodeResult decoded = fri::decode(data, size, c);
+  if (!decoded.ok()) {
     ++events_.rejected;
+    // An answer to the outstanding measurement whose values are not finite: in CMD a
+    // command the KRC cannot apply (end_cycle falls back with the reason), not a lost one.
+    if (decoded.status == fri::DecodeStatus::non_finite && outstanding_ && !answered_ &&
+        static_cast<std::uint16_t>(data[2] | (data[3] << 8)) == seq_) {
+      invalid_answer_ = "a command value is not finite (byte " + std::to_string(decoded.first_non_finite_at) + ")";
+    }
     return AnswerKind::rejected;
   }
+  last_received_seq_ = c.head.send_seq;
   if (!outstanding_ || answered_ || c.head.refl_seq != seq_) {
     ++events_.late;
     return AnswerKind::late;
@@ -131,25 +157,32 @@ bool KrcInterface::end_cycle() {
     fall_back(stats_.consecutive_misses() >= kPersistentMisses ? "persistent packet loss" : "interface quality UNACCEPTABLE");
     return false;
   }
+  if (!invalid_answer_.empty() && !answered_ && drives_powered()) {
+    fall_back(invalid_answer_, &KrcEvents::invalid_values);
+    return false;
+  }
   if (!answered_) return false;  // a single miss is bridged: the last command is held
   if (answer_.cmd.cmd_flags != start_flags_) {
     fall_back("cmdFlags changed during cmd mode");
     return false;
   }
   if (!drives_powered()) return false;  // the brakes hold the arm
-  const std::string why = check_values(answer_.cmd);
+  std::string why = check_values(answer_.cmd);
   if (!why.empty()) {
-    fall_back(why);
+    fall_back(why, &KrcEvents::invalid_values);
+    return false;
+  }
+  std::uint32_t KrcEvents::*counter = nullptr;
+  why = check_motion(answer_.cmd, cycles_since_applied_, &counter);
+  if (!why.empty()) {
+    fall_back(why, counter);
     return false;
   }
   const double step = (port::translation_of<double>(answer_.cmd.cart_pos) - port::translation_of<double>(applied_)).norm();
-  if (step > static_cast<double>(ranges_.setpoint_speed_max) * period_ + 0.001) {
-    fall_back("commanded cartPos jumps");
-    return false;
-  }
   const double per_cycle = step / static_cast<double>(cycles_since_applied_);
   if (per_cycle > events_.max_command_step) events_.max_command_step = per_cycle;
   applied_ = answer_.cmd.cart_pos;
+  if ((answer_.cmd.cmd_flags & fri::flags::joint_position) != 0) applied_joints_ = answer_.cmd.jnt_pos;
   cycles_since_applied_ = 0;
   ++events_.applied;
   return true;
@@ -160,24 +193,121 @@ void KrcInterface::hold_at(const fri::FrameArray& pose) {
   cycles_since_applied_ = 0;
 }
 
+void KrcInterface::hold_joints_at(const fri::JointArray& q, bool krl) {
+  applied_joints_ = q;
+  if (krl) krl_joints_ = q;
+  cycles_since_applied_ = 0;
+}
+
+bool parse_strategy(long number, Strategy& out) {
+  if (number != 10 && number != 20 && number != 30) return false;
+  out = static_cast<Strategy>(number);
+  return true;
+}
+
+const char* to_string(Strategy s) {
+  switch (s) {
+    case Strategy::joint_position: return "10 (joint position)";
+    case Strategy::cart_impedance: return "20 (Cartesian impedance)";
+    case Strategy::joint_impedance: return "30 (joint impedance)";
+  }
+  return "?";
+}
+
+std::string check_flags(Strategy s, std::uint32_t flags) {
+  namespace f = fri::flags;
+  std::uint32_t required = f::joint_position, permitted = f::joint_position;
+  if (s == Strategy::cart_impedance) {
+    required = f::cart_position;
+    permitted = f::cart_impedance | f::joint_position;
+  } else if (s == Strategy::joint_impedance) {
+    permitted = f::joint_position | f::joint_torque | f::joint_stiffness | f::joint_damping;
+  }
+  if ((flags & required) == required && (flags & ~permitted) == 0) return "";
+  return "cmdFlags " + hex(flags) + " not permitted by $stiffness.strategy " + to_string(s) + ": it needs " + hex(required) +
+         " and permits " + hex(permitted);
+}
+
 std::string KrcInterface::check_values(const fri::CommandData& c) const {
-  if (!rigid(c.cart_pos)) return "cartPos is not a rigid transform";
+  const auto has = [&c](std::uint32_t f) { return (c.cmd_flags & f) != 0; };
+  if (has(fri::flags::cart_position) && !rigid(c.cart_pos)) return "cartPos is not a rigid transform";
   for (int i = 0; i < 6; ++i) {
     const auto k = static_cast<std::size_t>(i);
     const float kmax = i < 3 ? ranges_.translational_stiffness_max : ranges_.rotational_stiffness_max;
-    if (!(c.cart_stiffness[k] >= 0.0f && c.cart_stiffness[k] <= kmax)) return "cartStiffness out of range";
-    if (!(c.cart_damping[k] >= 0.0f && c.cart_damping[k] <= ranges_.damping_max)) return "cartDamping out of range";
+    if (has(fri::flags::cart_stiffness) && !(c.cart_stiffness[k] >= 0.0f && c.cart_stiffness[k] <= kmax))
+      return "cartStiffness out of range";
+    if (has(fri::flags::cart_damping) && !(c.cart_damping[k] >= 0.0f && c.cart_damping[k] <= ranges_.damping_max))
+      return "cartDamping out of range";
     const float fmax = i < 3 ? ranges_.force_max : ranges_.torque_max;
-    if (!(std::fabs(c.add_tcp_ft[k]) <= fmax)) return "addTcpFT out of range";
+    if (has(fri::flags::tcp_wrench) && !(std::fabs(c.add_tcp_ft[k]) <= fmax)) return "addTcpFT out of range";
+  }
+  for (std::size_t i = 0; i < fri::kJoints; ++i) {
+    const double limit = port::lwr4::kJointLimitDeg[i] * kRadiansPerDegree;
+    if (has(fri::flags::joint_position) && !(std::fabs(static_cast<double>(c.jnt_pos[i])) <= limit))
+      return "jntPos beyond the joint limits";
+    if (has(fri::flags::joint_stiffness) &&
+        !(c.jnt_stiffness[i] >= 0.0f && static_cast<double>(c.jnt_stiffness[i]) <= port::lwr4::kJointStiffnessMax))
+      return "jntStiffness out of range";
+    if (has(fri::flags::joint_damping) && !(c.jnt_damping[i] >= 0.0f && c.jnt_damping[i] <= ranges_.damping_max))
+      return "jntDamping out of range";
+    if (has(fri::flags::joint_torque) && !(std::fabs(static_cast<double>(c.add_jnt_trq[i])) <= port::lwr4::kJointTorqueMax[i]))
+      return "addJntTrq out of range";
   }
   return "";
 }
 
-void KrcInterface::fall_back(const std::string& why) {
+std::string KrcInterface::check_motion(const fri::CommandData& c, long cycles, std::uint32_t KrcEvents::** counter) const {
+  const double time = period_ * static_cast<double>(cycles < 1 ? 1 : cycles);
+  const bool cart = (c.cmd_flags & fri::flags::cart_position) != 0;
+  const double step = !cart ? 0 : (port::translation_of<double>(c.cart_pos) - port::translation_of<double>(applied_)).norm();
+  if (step > static_cast<double>(ranges_.setpoint_speed_max) * time + static_cast<double>(ranges_.setpoint_step_slack)) {
+    *counter = &KrcEvents::translation_jumps;
+    return host::format("commanded cartPos jumps: translation %.4g m in %.3g s", step, time);
+  }
+  const double turn = cart ? rotation_between(c.cart_pos, applied_) : 0;
+  if (turn > static_cast<double>(ranges_.setpoint_rotation_speed_max) * time + static_cast<double>(ranges_.rotation_step_slack)) {
+    *counter = &KrcEvents::rotation_jumps;
+    return host::format("commanded cartPos jumps: rotation %.4g rad in %.3g s", turn, time);
+  }
+  if ((c.cmd_flags & fri::flags::joint_position) != 0) {
+    for (std::size_t i = 0; i < fri::kJoints; ++i) {
+      const double d = std::fabs(static_cast<double>(c.jnt_pos[i]) - static_cast<double>(applied_joints_[i]));
+      if (d > static_cast<double>(ranges_.joint_speed_max) * time + static_cast<double>(ranges_.joint_step_slack)) {
+        *counter = &KrcEvents::joint_jumps;
+        return host::format("commanded jntPos jumps: joint %d by %.4g rad", static_cast<int>(i + 1), d);
+      }
+      const double off = std::fabs(static_cast<double>(c.jnt_pos[i]) - static_cast<double>(measured_joints_[i]));
+      if (off > static_cast<double>(ranges_.joint_deviation_max)) {
+        *counter = &KrcEvents::deviations;
+        return host::format("commanded jntPos too far from the measured joints: joint %d by %.4g rad", static_cast<int>(i + 1), off);
+      }
+    }
+  }
+  if (!cart) return "";
+  const double off = (port::translation_of<double>(c.cart_pos) - port::translation_of<double>(measured_pose_)).norm();
+  const double off_turn = rotation_between(c.cart_pos, measured_pose_);
+  if (off > static_cast<double>(ranges_.cart_deviation_max) || off_turn > static_cast<double>(ranges_.rotation_deviation_max)) {
+    *counter = &KrcEvents::deviations;
+    return host::format("commanded cartPos too far from the measured pose: %.4g m, %.4g rad", off, off_turn);
+  }
+  return "";
+}
+
+void KrcInterface::fall_back(const std::string& why, std::uint32_t KrcEvents::*counter) {
   state_ = fri::State::mon;
   ++events_.fallbacks;
+  if (counter != nullptr) ++(events_.*counter);
   fallback_flag_ = true;
   message_ = "FRI fell back to MON: " + why;
+}
+
+void KrcInterface::speed_stop(const std::string& why) {
+  ++events_.speed_stops;
+  if (state_ == fri::State::cmd) {
+    fall_back(why);
+  } else {
+    message_ = why;
+  }
 }
 
 bool KrcInterface::take_fallback() {
