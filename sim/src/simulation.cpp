@@ -3,12 +3,12 @@
 #include <ode/ode.h>
 
 #include <cmath>
-#include <cstdarg>
 #include <cstdio>
 #include <sstream>
 
 #include "incontact/quaternion.hpp"
 #include "incontact/random.hpp"
+#include "incontact/sim/text.hpp"
 #include "scene_bodies.hpp"
 
 namespace incontact::sim {
@@ -57,15 +57,6 @@ void set_mass(dBodyID b, const LinkParams& l) {
   const Mat3& I = l.inertia;
   dMassSetParameters(&m, l.mass, 0, 0, 0, I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2));
   dBodySetMass(b, &m);
-}
-
-__attribute__((format(printf, 1, 2))) std::string fmt(const char* f, ...) {
-  char buf[256];
-  va_list args;
-  va_start(args, f);
-  std::vsnprintf(buf, sizeof buf, f, args);
-  va_end(args);
-  return buf;
 }
 
 bool finite(const Vec6& v) { return v.allFinite(); }
@@ -187,7 +178,7 @@ void Simulation::build() {
   read_joint_state();
   for (int i = 0; i < kJoints; ++i) {
     if (std::abs(arm_.q[i] - law_.q_rest[i]) > 1e-9) {
-      fail(fmt("internal: hinge %d reads %g rad after placement", i + 1, arm_.q[i]));
+      fail(sim::text("internal: hinge %d reads %g rad after placement", i + 1, arm_.q[i]));
       return;
     }
   }
@@ -205,7 +196,7 @@ void Simulation::build() {
     for (int i = 0; i < n; ++i) {
       if (probe[i].depth > 0) {
         fail(std::string("initial interpenetration: the tool ") + (g == 0 ? "tip" : "hook") + " penetrates the " +
-             scene_name(config_.scene.kind) + " by " + fmt("%.3g mm", probe[i].depth * 1e3));
+             scene_name(config_.scene.kind) + " by " + sim::text("%.3g mm", probe[i].depth * 1e3));
         return;
       }
     }
@@ -223,11 +214,11 @@ void Simulation::read_joint_state() {
 bool Simulation::check_state() {
   for (int i = 0; i < kJoints; ++i) {
     if (!std::isfinite(arm_.q[i]) || !std::isfinite(arm_.qd[i])) {
-      fail(fmt("blow-up: joint %d state is not finite", i + 1));
+      fail(sim::text("blow-up: joint %d state is not finite", i + 1));
       return false;
     }
     if (std::abs(arm_.qd[i]) > kMaxJointSpeed) {
-      fail(fmt("blow-up: joint %d speed %.3g rad/s exceeds %g rad/s", i + 1, arm_.qd[i], kMaxJointSpeed));
+      fail(sim::text("blow-up: joint %d speed %.3g rad/s exceeds %g rad/s", i + 1, arm_.qd[i], kMaxJointSpeed));
       return false;
     }
   }
@@ -257,7 +248,7 @@ bool Simulation::set_joint_command(ControlMode mode, const JointCommand& c) {
     if (c.q[i] < arm.q_min[i] || c.q[i] > arm.q_max[i] || c.stiffness[i] < 0 ||
         c.stiffness[i] > port::lwr4::kJointStiffnessMax || c.damping[i] < 0 ||
         c.damping[i] > config_.limits.max_damping || std::abs(c.torque[i]) > arm.tau_max[i]) {
-      fail(fmt("bad joint command: joint %d q %.6g, stiffness %.6g, damping %.6g, torque %.6g out of range", i + 1, c.q[i],
+      fail(sim::text("bad joint command: joint %d q %.6g, stiffness %.6g, damping %.6g, torque %.6g out of range", i + 1, c.q[i],
                c.stiffness[i], c.damping[i], c.torque[i]));
       return false;
     }
@@ -286,28 +277,28 @@ bool Simulation::set_command(const Pose<double>& pose, const Vec6& wrench, const
   }
   double qn = pose.orientation.norm();
   if (qn < 0.9 || qn > 1.1) {
-    fail(fmt("bad command: quaternion norm %.6g is not close to 1", qn));
+    fail(sim::text("bad command: quaternion norm %.6g is not close to 1", qn));
     return false;
   }
   for (int i = 0; i < 3; ++i) {
     if (std::abs(pose.position[i]) > L.max_position) {
-      fail(fmt("bad command: position %.6g m out of range +-%g m", pose.position[i], L.max_position));
+      fail(sim::text("bad command: position %.6g m out of range +-%g m", pose.position[i], L.max_position));
       return false;
     }
     if (stiffness[i] < 0 || stiffness[i] > L.max_translational_stiffness ||
         stiffness[i + 3] < 0 || stiffness[i + 3] > L.max_rotational_stiffness) {
-      fail(fmt("bad command: stiffness %.6g / %.6g out of range [0, %g] N/m, [0, %g] Nm/rad",
+      fail(sim::text("bad command: stiffness %.6g / %.6g out of range [0, %g] N/m, [0, %g] Nm/rad",
                stiffness[i], stiffness[i + 3], L.max_translational_stiffness, L.max_rotational_stiffness));
       return false;
     }
     if (std::abs(wrench[i]) > L.max_force || std::abs(wrench[i + 3]) > L.max_torque) {
-      fail(fmt("bad command: feed-forward wrench %.6g N / %.6g Nm out of range", wrench[i], wrench[i + 3]));
+      fail(sim::text("bad command: feed-forward wrench %.6g N / %.6g Nm out of range", wrench[i], wrench[i + 3]));
       return false;
     }
   }
   for (int i = 0; i < 6; ++i) {
     if (damping[i] < 0 || damping[i] > L.max_damping) {
-      fail(fmt("bad command: damping ratio %.6g out of range [0, %g]", damping[i], L.max_damping));
+      fail(sim::text("bad command: damping ratio %.6g out of range [0, %g]", damping[i], L.max_damping));
       return false;
     }
   }

@@ -1,26 +1,15 @@
 #include "incontact/krc/krc_interface.hpp"
 
 #include <cmath>
-#include <cstdarg>
 #include <cstdio>
 
 #include "incontact/port/wire_map.hpp"
+#include "incontact/sim/text.hpp"
 #include "incontact/quaternion.hpp"
 
 namespace incontact::krc {
 
 namespace {
-
-// A fallback's reason: printf into a std::string (the messages are one short line).
-std::string reason(const char* f, ...) __attribute__((format(printf, 1, 2)));
-std::string reason(const char* f, ...) {
-  char text[256];
-  va_list values;
-  va_start(values, f);
-  std::vsnprintf(text, sizeof text, f, values);
-  va_end(values);
-  return text;
-}
 
 bool rigid(const fri::FrameArray& f) {
   const port::Mat3<double> r = port::rotation_of<double>(f);
@@ -273,24 +262,24 @@ std::string KrcInterface::check_motion(const fri::CommandData& c, long cycles, s
   const double step = !cart ? 0 : (port::translation_of<double>(c.cart_pos) - port::translation_of<double>(applied_)).norm();
   if (step > static_cast<double>(ranges_.setpoint_speed_max) * time + static_cast<double>(ranges_.setpoint_step_slack)) {
     *counter = &KrcEvents::translation_jumps;
-    return reason("commanded cartPos jumps: translation %.4g m in %.3g s", step, time);
+    return sim::text("commanded cartPos jumps: translation %.4g m in %.3g s", step, time);
   }
   const double turn = cart ? rotation_between(c.cart_pos, applied_) : 0;
   if (turn > static_cast<double>(ranges_.setpoint_rotation_speed_max) * time + static_cast<double>(ranges_.rotation_step_slack)) {
     *counter = &KrcEvents::rotation_jumps;
-    return reason("commanded cartPos jumps: rotation %.4g rad in %.3g s", turn, time);
+    return sim::text("commanded cartPos jumps: rotation %.4g rad in %.3g s", turn, time);
   }
   if ((c.cmd_flags & fri::flags::joint_position) != 0) {
     for (std::size_t i = 0; i < fri::kJoints; ++i) {
       const double d = std::fabs(static_cast<double>(c.jnt_pos[i]) - static_cast<double>(applied_joints_[i]));
       if (d > static_cast<double>(ranges_.joint_speed_max) * time + static_cast<double>(ranges_.joint_step_slack)) {
         *counter = &KrcEvents::joint_jumps;
-        return reason("commanded jntPos jumps: joint %d by %.4g rad", static_cast<int>(i + 1), d);
+        return sim::text("commanded jntPos jumps: joint %d by %.4g rad", static_cast<int>(i + 1), d);
       }
       const double off = std::fabs(static_cast<double>(c.jnt_pos[i]) - static_cast<double>(measured_joints_[i]));
       if (off > static_cast<double>(ranges_.joint_deviation_max)) {
         *counter = &KrcEvents::deviations;
-        return reason("commanded jntPos too far from the measured joints: joint %d by %.4g rad", static_cast<int>(i + 1), off);
+        return sim::text("commanded jntPos too far from the measured joints: joint %d by %.4g rad", static_cast<int>(i + 1), off);
       }
     }
   }
@@ -299,7 +288,7 @@ std::string KrcInterface::check_motion(const fri::CommandData& c, long cycles, s
   const double off_turn = rotation_between(c.cart_pos, measured_pose_);
   if (off > static_cast<double>(ranges_.cart_deviation_max) || off_turn > static_cast<double>(ranges_.rotation_deviation_max)) {
     *counter = &KrcEvents::deviations;
-    return reason("commanded cartPos too far from the measured pose: %.4g m, %.4g rad", off, off_turn);
+    return sim::text("commanded cartPos too far from the measured pose: %.4g m, %.4g rad", off, off_turn);
   }
   return "";
 }
