@@ -22,7 +22,8 @@ struct GmrOutput {
 };
 
 // force_gain scales eq. 11's conditioning terms (1: as printed; 0: the belief-weighted state
-// means; an extension, docs/method.md "Force shrinkage"). offset_radius > 0 bounds each state's conditioning offset [x - mu_x; q - mu_q] to that many
+// means; an extension, docs/method.md "Real demonstrations").
+// offset_radius > 0 bounds each state's conditioning offset [x - mu_x; q - mu_q] to that many
 // standard deviations of its pose marginal (Mahalanobis distance, the same as eq. 7's), keeping
 // its direction: a linear regression fitted to millimetres of data is not extrapolated
 // centimetres beyond it (an extension, docs/method.md). 0: eq. 9-11 as printed. The distances

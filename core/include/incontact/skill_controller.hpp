@@ -52,7 +52,7 @@ struct SkillOptions {
   double conditioning_radius = 3;
   // Eq. 11's conditioning terms scaled by this, in [0, 1] (1: as printed; 0: f* is the
   // belief-weighted state means). A regression fitted to a few demonstrations extrapolates to
-  // poses a new one visits (docs/method.md, "Force shrinkage").
+  // poses a new one visits (docs/method.md, "Real demonstrations").
   double force_gain = 1;
   // Measured contact g_a = touch_function(|f_a|) from the measured wrench (docs/method.md,
   // "Measured contact"). touch_evidence > 0: the belief sees touch with this error rate and
