@@ -43,7 +43,7 @@ const char* const kTeachOptions[] = {"count",        "noise",     "variability",
                                      "ft-drift-time", "force-spread"};
 const char* const kExperimentOptions[] = {"variants",         "conditioning-radius",       "covariance-prior",
                                           "covariance-prior-relative", "floors", "duration-spread", "period-ms",
-                                          "remote"};
+                                          "remote", "faults", "conditions"};
 
 bool parse_seeds(const std::string& text, long& first, long& last) {
   const std::size_t dots = text.find("..");
@@ -95,12 +95,11 @@ std::string run_outcome(const std::string& run) {
 }
 
 int collect(const std::string& scene, const std::string& out, const std::string& command, const std::string& plots) {
-  std::vector<ex::CampaignRow> rows;
-  ex::CampaignGaps gaps;
+  ex::CampaignData data;
   std::string error;
-  if (!ex::collect_campaign(out, rows, gaps, error) ||
-      !ex::write_campaign_csv(out + "/campaign.csv", rows, error) ||
-      !ex::write_campaign_report(out + "/CAMPAIGN.md", scene, command, rows, gaps, error)) {
+  if (!ex::collect_campaign(out, data, error) || !ex::write_campaign_csv(out + "/campaign.csv", data.rows, error) ||
+      (!data.faults.empty() && !ex::write_faults_campaign_csv(out + "/faults.csv", data.faults, error)) ||
+      !ex::write_campaign_report(out + "/CAMPAIGN.md", scene, command, data, error)) {
     std::fprintf(stderr, "incontact campaign: %s\n", error.c_str());
     return 1;
   }
@@ -110,7 +109,7 @@ int collect(const std::string& scene, const std::string& out, const std::string&
   }
   bool met = true;
   std::printf("[campaign] %s: %s/CAMPAIGN.md\n", scene.c_str(), out.c_str());
-  for (const ex::TargetCheck& t : ex::campaign_targets(scene, rows, gaps)) {
+  for (const ex::TargetCheck& t : ex::campaign_targets(scene, data)) {
     std::printf("  %-4s %s: %s\n", t.met ? "met" : "NOT", t.what.c_str(), t.measured.c_str());
     met = met && t.met;
   }
@@ -232,7 +231,8 @@ extern const incontact::app::Command incontact_cmd_campaign = {
     "                      --force-spread\n"
     "  experiment options: --variants, --conditioning-radius, --covariance-prior,\n"
     "                      --covariance-prior-relative, --floors, --duration-spread, --fri, --period-ms,\n"
-    "                      --remote\n"
+    "                      --remote, --conditions, --faults LIST (the fault campaign: one FRI run per\n"
+    "                      profile and seed; CAMPAIGN.md then checks every run done or held safely)\n"
     "The scene options change the reproduction's scene, not the demonstrations'. Exit code 3\n"
     "when a target of CAMPAIGN.md is not met.\n",
     run, incontact::sim_cli::scene_options_help};

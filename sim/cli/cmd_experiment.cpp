@@ -67,7 +67,7 @@ int run(int argc, char** argv) {
       {"no-plots", false}, {"quiet", false},     {"fri", false},       {"period-ms", true},
       {"conditioning-radius", true}, {"covariance-prior", true}, {"covariance-prior-relative", true},
       {"floors", true},    {"duration-spread", true}, {"variants", true},  {"sensor-seed", true},
-      {"remote", true}};
+      {"remote", true},    {"faults", true},     {"conditions", true}};
   incontact::sim_cli::add_scene_option_specs(specs);
   if (!args.parse(self(), argc, argv, specs)) return incontact::app::kExitUsage;
   if (args.help()) return 0;
@@ -80,7 +80,12 @@ int run(int argc, char** argv) {
   // --remote CMD: the FRI path's remote side is CMD's process (a board's binary under QEMU).
   const std::vector<std::string> remote = ex::command_words(args.get("remote"));
   if (args.has("remote") && remote.empty()) return usage_error(self(), "--remote needs a command line");
-  const bool fri = args.has("fri") || !remote.empty();
+  std::vector<const ex::FaultProfile*> faults;
+  if (args.has("faults") && !ex::select_fault_profiles(args.get("faults"), faults, error)) return usage_error(self(), error);
+  const bool fri = args.has("fri") || !remote.empty() || !faults.empty();
+  if (!remote.empty() && std::any_of(faults.begin(), faults.end(), [](const ex::FaultProfile* p) { return p->stall_ms > 0; })) {
+    return usage_error(self(), "--faults: a stall of the remote side needs this process as the remote (no --remote)");
+  }
   double conditioning_radius = 3.0;
   if (!args.get_double(self(), "conditioning-radius", 3.0, conditioning_radius)) return incontact::app::kExitUsage;
   if (!(conditioning_radius > 0)) return usage_error(self(), "--conditioning-radius must be positive");
@@ -150,8 +155,12 @@ int run(int argc, char** argv) {
   }
   // The longest demonstration plus 1 s: time to finish the task and to settle.
   const int ticks = static_cast<int>(longest) + 100;
-  const ex::Conditions conditions = ex::experiment_conditions(button);
-  const int count = conditions.count;
+  std::vector<const ex::Condition*> conditions;
+  if (!ex::select_conditions(ex::experiment_conditions(button), args.get("conditions"), conditions, error)) {
+    return usage_error(self(), error);
+  }
+  const int count = static_cast<int>(conditions.size());
+  const double demo_peak = ex::demonstrated_peak(demos);
   std::vector<ex::Result> results;
   double period = 0.01;
   const int total = count * static_cast<int>(variants.size());
@@ -159,7 +168,7 @@ int run(int argc, char** argv) {
   for (const ex::Variant* variant : variants) {
     const ex::Variant& v = *variant;
     for (int c = 0; c < count; ++c) {
-      const ex::Condition& cond = conditions.data[c];
+      const ex::Condition& cond = *conditions[static_cast<std::size_t>(c)];
       incontact::SkillOptions options = v.options();
       // Conditions 1 and 2 hold k constant: the skill is told, so that nothing it derives from
       // its stiffness (released axes, damping injection) assumes a release that is not applied.
@@ -213,13 +222,47 @@ int run(int argc, char** argv) {
           fs_settings.remote_log = out + "/traces/" + cond.name + "_" + v.name + "_fri_remote.log";
         }
         std::vector<ex::TraceRow> fri_rows;
-        r.fri_run = true;
-        r.fri_completed = ex::run_fri_loop(*skill, settings, fs_settings, fri_rows, r.fri, r.fri_error);
-        r.fri_errors = ex::reproduction_errors(fri_rows, demos);
-        r.fri_success = button ? r.fri.clicks > 0 : r.fri.reached_stop;
-        if (!ex::write_trace_csv(out + "/traces/" + cond.name + "_" + v.name + "_fri.csv", fri_rows, error)) {
-          std::fprintf(stderr, "incontact experiment: %s\n", error.c_str());
-          return 1;
+        if (faults.empty()) {
+          r.fri_run = true;
+          r.fri_completed = ex::run_fri_loop(*skill, settings, fs_settings, fri_rows, r.fri, r.fri_error);
+          r.fri_errors = ex::reproduction_errors(fri_rows, demos);
+          r.fri_success = button ? r.fri.clicks > 0 : r.fri.reached_stop;
+          if (!ex::write_trace_csv(out + "/traces/" + cond.name + "_" + v.name + "_fri.csv", fri_rows, error)) {
+            std::fprintf(stderr, "incontact experiment: %s\n", error.c_str());
+            return 1;
+          }
+        }
+        // --faults: one run per profile through the KRL's restarts (3 friStarts), seeded by the
+        // sensor's seed, instead of the comparison with the lockstep run.
+        for (const ex::FaultProfile* profile : faults) {
+          ex::FriSettings faulted = fs_settings;
+          faulted.robot_options = ex::command_words(profile->robot);
+          faulted.fault_seed = static_cast<long>(config.seed);
+          faulted.max_starts = 3;
+          faulted.stall_ms = profile->stall_ms;
+          faulted.robot_log = out + "/traces/" + cond.name + "_" + v.name + "_" + profile->name + "_robot.log";
+          if (!faulted.remote.empty()) {
+            faulted.remote_log = out + "/traces/" + cond.name + "_" + v.name + "_" + profile->name + "_remote.log";
+          }
+          ex::FaultRun run;
+          run.profile = profile;
+          ex::run_fri_loop(*skill, settings, faulted, fri_rows, run.outcome, run.error);
+          run.success = button ? run.outcome.clicks > 0 : run.outcome.reached_stop;
+          run.verdict = ex::fault_verdict(run.success, run.outcome.sim_failed, run.outcome.peak_force, demo_peak);
+          if (!quiet) {
+            std::printf("[experiment] condition %-6s variant %-9s  faults %-20s %-6s peak %.1f N (demos %.1f N), "
+                        "%d friStart(s), %d fallback(s), %u link loss(es)%s\n",
+                        cond.name, v.name, profile->name, ex::to_string(run.verdict), run.outcome.peak_force,
+                        demo_peak, run.outcome.fri_starts, run.outcome.fallbacks, run.outcome.link_losses,
+                        run.error.empty() ? "" : (" (" + run.error + ")").c_str());
+            std::fflush(stdout);
+          }
+          if (!ex::write_trace_csv(out + "/traces/" + cond.name + "_" + v.name + "_" + profile->name + "_fri.csv",
+                                   fri_rows, error)) {
+            std::fprintf(stderr, "incontact experiment: %s\n", error.c_str());
+            return 1;
+          }
+          r.fault_runs.push_back(run);
         }
       }
       ++done;
@@ -245,7 +288,8 @@ int run(int argc, char** argv) {
     }
   }
   ex::write_table_csv(out + "/table.csv", results);
-  if (fri) ex::write_fri_csv(out + "/fri.csv", results, remote.empty() ? "this process" : args.get("remote"));
+  if (fri && faults.empty()) ex::write_fri_csv(out + "/fri.csv", results, remote.empty() ? "this process" : args.get("remote"));
+  if (!faults.empty()) ex::write_faults_csv(out + "/faults.csv", results, demo_peak);
   bool plots = !args.has("no-plots");
   if (plots) {
     const std::string script = args.get("plots", "toolchain/report/plots.py");
@@ -300,6 +344,11 @@ extern const incontact::app::Command incontact_cmd_experiment = {
     "                  \"build/golden/bin/incontact controller\"; the conditions that send the full\n"
     "                  command, variant default (implies --fri; fri.csv: outcomes, answer times)\n"
     "  --period-ms T   friOpen period of the FRI path, 1..100 ms (default 10)\n"
+    "  --faults LIST   instead: one FRI run per fault profile (comma-separated, or all: none,\n"
+    "                  loss-1, loss-10, delay, late, outage-{approach,contact,press}-{50,500},\n"
+    "                  drives-off-press, stall-100), the KRL restarting after a fallback (3\n"
+    "                  friStarts); faults.csv: verdict done, held or unsafe per run (implies --fri)\n"
+    "  --conditions LIST  run only these conditions (comma-separated; default all)\n"
     "  --conditioning-radius R  bounded variants: offsets bounded to R standard deviations (default 3)\n"
     "  --covariance-prior NU, --covariance-prior-relative R  passed to `incontact train` (the\n"
     "                  states' breadth; docs/experiments.md, \"The covariance prior\")\n"

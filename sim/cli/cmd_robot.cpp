@@ -82,7 +82,7 @@ int run(int argc, char** argv) {
       {"drop", true}, {"delay", true}, {"delay-ms", true}, {"duplicate", true}, {"reorder", true},
       {"drop-answers", true}, {"outage-at", true}, {"outage-ms", true}, {"seed", true},
       {"status-period", true}, {"rt-priority", true}, {"tool-yaw", true}, {"drives-off-at", true},
-      {"drives-off-ms", true}, {"trace", true}, {"sensor-seed", true}, {"strategy", true}};
+      {"drives-off-ms", true}, {"trace", true}, {"sensor-seed", true}, {"strategy", true}, {"fault-origin", true}};
   incontact::sim_cli::add_scene_option_specs(specs);
   if (!args.parse(self(), argc, argv, specs)) return incontact::app::kExitUsage;
   if (args.help()) return 0;
@@ -147,6 +147,10 @@ int run(int argc, char** argv) {
   if (!krc::parse_strategy(strategy, config.strategy)) {
     return usage_error(self(), "--strategy must be 10 (joint position), 20 (Cartesian impedance) or 30 (joint impedance)");
   }
+  const std::string origin = args.get("fault-origin", "open");
+  if (!krc::parse_fault_origin(origin, config.fault_origin)) {
+    return usage_error(self(), "--fault-origin must be open, cmd, contact or press, not '" + origin + "'");
+  }
   config.period = static_cast<double>(period_ms) * 1e-3;
   config.max_starts = static_cast<int>(max_starts);
   config.faults.outage_duration = outage_ms * 1e-3;
@@ -198,13 +202,14 @@ int run(int argc, char** argv) {
   }
   std::printf("robot summary: completed=%d fri_starts=%d fallbacks=%u refused=%u clicks=%d max_travel_mm=%.3f "
               "max_lever_deg=%.3f reached_stop=%d max_setpoint_step_mm=%.6f max_start_offset_mm=%.3f max_tcp_speed=%.4f "
-              "cmd_time=%.2f sent=%u answered=%u applied=%u late=%u "
-              "misses=%u dropped=%u delayed=%u duplicated=%u reordered=%u outage=%u sim_error=\"%s\"\n",
+              "peak_force_n=%.3f fault_origin_s=%.3f cmd_time=%.2f sent=%u answered=%u applied=%u late=%u "
+              "misses=%u dropped=%u delayed=%u duplicated=%u reordered=%u outage=%u sim_failed=%d sim_error=\"%s\"\n",
               r.completed ? 1 : 0, r.fri_starts, r.events.fallbacks, r.events.fri_start_refused, r.clicks,
               r.max_travel * 1e3, r.max_lever_angle * 180.0 / 3.14159265358979323846, r.reached_stop ? 1 : 0,
-              r.max_setpoint_step * 1e3, r.max_start_offset * 1e3, r.max_tcp_speed, r.cmd_time, r.events.sent,
+              r.max_setpoint_step * 1e3, r.max_start_offset * 1e3, r.max_tcp_speed, r.peak_force, r.fault_origin_at,
+              r.cmd_time, r.events.sent,
               r.events.answered, r.events.applied, r.events.late, r.misses, r.faults.dropped, r.faults.delayed, r.faults.duplicated,
-              r.faults.reordered, r.faults.outage, r.sim_error.c_str());
+              r.faults.reordered, r.faults.outage, r.sim_error.empty() ? 0 : 1, r.sim_error.c_str());
   // The KRC's command checks and speed monitoring, per reason (docs/fri-port.md).
   std::printf("robot checks: invalid_values=%u translation_jumps=%u rotation_jumps=%u joint_jumps=%u deviations=%u "
               "speed_stops=%u rejected=%u\n",
@@ -242,9 +247,11 @@ extern const Command incontact_cmd_robot = {
     "  --drop P --delay P --duplicate P --reorder P   on measurements (probabilities)\n"
     "  --delay-ms D       delay of a delayed measurement (default 5)\n"
     "  --drop-answers P   on commands from the remote\n"
-    "  --outage-at S --outage-ms D   nothing passes either way for D ms from S s after friOpen\n"
+    "  --outage-at S --outage-ms D   nothing passes either way for D ms from S s after the origin\n"
     "  --seed N           fault injection seed (default 1)\n"
-    "  --drives-off-at S --drives-off-ms D   every drive off for D ms from S s after friOpen (brakes)\n"
+    "  --drives-off-at S --drives-off-ms D   every drive off for D ms from S s after the origin (brakes)\n"
+    "  --fault-origin E   the origin of those times: open (friOpen, default), cmd (the first cycle in\n"
+    "                     CMD), contact (|f| >= 3 N in CMD), press (button 1 mm or lever 5 deg in CMD)\n"
     "  --tool-yaw DEG     start with the TCP turned DEG about the tool's axis (default 0)\n"
     "  --trace FILE       CSV, one row per cycle: the measurement sent, the answer applied, the arm\n"
     "  --status-period S  status line every S seconds (default 1; 0: none)\n"

@@ -14,8 +14,10 @@
 #include <string>
 
 #include "incontact/experiment/closed_loop.hpp"
+#include "incontact/experiment/fri_faults.hpp"
 #include "incontact/experiment/fri_loop.hpp"
 #include "incontact/experiment/metrics.hpp"
+#include "incontact/experiment/paper_experiment.hpp"
 #include "incontact/host/process.hpp"
 #include "incontact/port/udp_transport.hpp"
 #include "incontact/sim/demonstrator.hpp"
@@ -159,4 +161,60 @@ TEST(ExperimentFri, TheRobotRunsTheLockstepScene) {
   EXPECT_EQ(outcome.clicks, 0) << run;
   EXPECT_GT(outcome.max_travel, 0.0025) << run;  // pressed, not clicked: the default scene clicks here
   EXPECT_NEAR(outcome.max_travel, lockstep_travel, 0.002) << run;
+}
+
+// A 500 ms outage placed at the first contact (robot --fault-origin contact): the KRC falls
+// back once, the KRL restarts after its retry wait, and the skill presses after all; the peak
+// contact force stays within the fault campaign's bound.
+TEST(ExperimentFri, AnOutageAtTheFirstContactFallsBackRestartsAndPresses) {
+  auto skill = commanded_skill();
+  ASSERT_TRUE(skill);
+  const ex::LoopSettings settings = condition_3(*skill);
+  ex::FriSettings fri = realtime_fri("experiment_fri_outage_robot.log");
+  fri.robot_options = {"--fault-origin", "contact", "--outage-at", "0", "--outage-ms", "500"};
+  fri.max_starts = 3;
+  std::vector<ex::TraceRow> rows;
+  ex::FriOutcome outcome;
+  std::string error;
+  auto rt = std::make_unique<RealtimeRun>();
+  ASSERT_TRUE(ex::run_fri_loop(*skill, settings, fri, rows, outcome, error)) << error;
+  SKIP_UNLESS_THE_PLATFORM_HELD(*rt, fri);
+  rt.reset();
+  EXPECT_GT(outcome.fault_origin_at, 0.0);
+  EXPECT_EQ(outcome.fallbacks, 1);
+  EXPECT_EQ(outcome.fri_starts, 2);
+  EXPECT_FALSE(outcome.sim_failed);
+  EXPECT_EQ(outcome.clicks, 1);
+  std::vector<ex::DemoTrace> demos;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(SOURCE_DIR) + "/fixtures/demos/button")) {
+    if (e.path().extension() != ".csv") continue;
+    demos.emplace_back();
+    ASSERT_TRUE(ex::read_demo(e.path().string(), demos.back(), error)) << error;
+  }
+  EXPECT_EQ(ex::fault_verdict(outcome.clicks > 0, outcome.sim_failed, outcome.peak_force, ex::demonstrated_peak(demos)),
+            ex::FaultVerdict::done)
+      << "peak " << outcome.peak_force << " N";
+}
+
+// This process stalls 100 ms at its first measured contact: the KRC misses ten answers and
+// falls back, the KRL restarts, the skill presses.
+TEST(ExperimentFri, AStallOfTheRemoteSideFallsBackAndTheRestartPresses) {
+  auto skill = commanded_skill();
+  ASSERT_TRUE(skill);
+  const ex::LoopSettings settings = condition_3(*skill);
+  ex::FriSettings fri = realtime_fri("experiment_fri_stall_robot.log");
+  fri.stall_ms = 100;
+  fri.max_starts = 3;
+  std::vector<ex::TraceRow> rows;
+  ex::FriOutcome outcome;
+  std::string error;
+  auto rt = std::make_unique<RealtimeRun>();
+  ASSERT_TRUE(ex::run_fri_loop(*skill, settings, fri, rows, outcome, error)) << error;
+  SKIP_UNLESS_THE_PLATFORM_HELD(*rt, fri);
+  rt.reset();
+  EXPECT_GT(outcome.stalled_at, 0.0);
+  EXPECT_GE(outcome.link_losses, 1u);
+  EXPECT_EQ(outcome.fallbacks, 1);
+  EXPECT_EQ(outcome.fri_starts, 2);
+  EXPECT_EQ(outcome.clicks, 1);
 }

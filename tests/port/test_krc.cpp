@@ -2,6 +2,8 @@
 // and the measurement filled from the simulated arm.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "fake_skill.hpp"
 #include "fri_test_util.hpp"
 #include "incontact/krc/fault_injector.hpp"
@@ -276,6 +278,27 @@ TEST(FaultInjector, ReorderDuplicateDelayAndOutage) {
   EXPECT_TRUE(o.pass_answer(1.2));
   o.send(&one, 1, 1.2);
   EXPECT_EQ(o.due(1.2).size(), 1u);
+}
+
+// An outage placed by an event (robot --fault-origin): none before the origin is set, then
+// outage_start counts from it.
+TEST(FaultInjector, AnOutageCountsFromItsOrigin) {
+  FaultConfig outage;
+  outage.outage_start = 0.1;
+  outage.outage_duration = 0.05;
+  FaultInjector o(outage);
+  o.set_origin(std::numeric_limits<double>::infinity());  // the event has not come
+  EXPECT_FALSE(o.in_outage(0.12));
+  EXPECT_TRUE(o.pass_answer(0.12));
+  o.set_origin(3.0);
+  EXPECT_FALSE(o.in_outage(3.099));
+  EXPECT_TRUE(o.in_outage(3.1));
+  EXPECT_TRUE(o.in_outage(3.149));
+  EXPECT_FALSE(o.in_outage(3.15));
+  const std::uint8_t one = 1;
+  o.send(&one, 1, 3.12);
+  EXPECT_TRUE(o.due(3.12).empty());
+  EXPECT_EQ(o.counters().outage, 1u);
 }
 
 // The arm's half of a measurement, with the TCP turned 0.5 rad about its axis: the wrench and

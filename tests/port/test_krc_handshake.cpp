@@ -40,7 +40,10 @@ class KrlHandshake : public ::testing::Test {
     KrlProgram krl(krl_config);
     for (int k = 0; k < cycles; ++k) {
       const double t = k * config.period;
-      krl.step(*cell, t, [&](const std::string& line) { log.push_back(line); });
+      krl.step(*cell, t, [&](const std::string& line) {
+        log.push_back(line);
+        log_times.push_back(t);
+      });
       if (krl.done()) break;
       fri::MsrDatagram msr;
       cell->measure(msr, t);
@@ -64,6 +67,7 @@ class KrlHandshake : public ::testing::Test {
   MirrorRemote remote;
   std::unique_ptr<KrcCell> cell;
   std::vector<std::string> log;
+  std::vector<double> log_times;  // s since friOpen of each log line
   std::vector<fri::MsrDatagram> sent;
   bool done = false, completed = false;
   int fri_starts = 0;
@@ -123,6 +127,13 @@ TEST_F(KrlHandshake, RefusedStartsEndWithFriStopAndTheStopRequest) {
   EXPECT_NE(log[stop - 1].find("friStart refused"), std::string::npos) << log[stop - 1];
   EXPECT_EQ(log[stop + 1], "KRL: $FRI_TO_INT[1] = -1 (the remote is asked to stop)");
   EXPECT_EQ(sent.back().krl.integer[0], KrcInterface::kStopRequest);
+  // Each retry comes the KRL's RETRY_WAIT (1 s) after the refusal, not on the next cycle.
+  std::vector<double> refused;
+  for (std::size_t i = 0; i < log.size(); ++i)
+    if (log[i].find("friStart refused") != std::string::npos) refused.push_back(log_times[i]);
+  ASSERT_EQ(refused.size(), 3u);
+  EXPECT_NEAR(refused[1] - refused[0], krl_config.retry_wait, 1.5 * config.period);
+  EXPECT_NEAR(refused[2] - refused[1], krl_config.retry_wait, 1.5 * config.period);
 }
 
 // A remote that raises its flag only after a measurement in MON says PERFECT starts.

@@ -5,10 +5,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
 
+#include "incontact/experiment/fri_faults.hpp"
 #include "incontact/host/csv.hpp"
 #include "incontact/host/format.hpp"
 
@@ -96,6 +98,48 @@ bool read_table(const std::string& path, long seed, double demo_peak, std::vecto
   return true;
 }
 
+// exp/faults.csv (write_faults_csv): the columns read by name.
+bool read_faults(const std::string& path, long seed, std::vector<FaultRow>& rows, std::string& error) {
+  std::ifstream f(path);
+  std::string line;
+  if (!std::getline(f, line) || line.rfind("condition,variant,faults,verdict", 0) != 0) {
+    error = path + ":1: not an experiment faults.csv";
+    return false;
+  }
+  const std::vector<std::string> header = split(line);
+  const auto at = [&header](const char* name) {
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  const std::size_t success = at("success"), sim_failed = at("sim_failed"), peak = at("peak_force_n"),
+                    demo_peak = at("demo_peak_n"), starts = at("fri_starts"), fallbacks = at("fallbacks"),
+                    losses = at("link_losses");
+  for (int number = 2; std::getline(f, line); ++number) {
+    if (line.empty()) continue;
+    const std::vector<std::string> c = split(line);
+    if (c.size() != header.size()) {
+      error = path + ":" + std::to_string(number) + ": " + std::to_string(c.size()) + " fields, expected " +
+              std::to_string(header.size());
+      return false;
+    }
+    FaultRow r;
+    r.seed = seed;
+    r.condition = c[0], r.variant = c[1], r.profile = c[2], r.verdict = c[3];
+    if (r.verdict != "done" && r.verdict != "held" && r.verdict != "unsafe") {
+      error = path + ":" + std::to_string(number) + ": verdict '" + r.verdict + "' (done, held or unsafe)";
+      return false;
+    }
+    r.success = c[success] == "1";
+    r.sim_failed = c[sim_failed] == "1";
+    r.peak_force = std::atof(c[peak].c_str());
+    r.demo_peak = std::atof(c[demo_peak].c_str());
+    r.fri_starts = std::atoi(c[starts].c_str());
+    r.fallbacks = std::atoi(c[fallbacks].c_str());
+    r.link_losses = static_cast<unsigned>(std::atol(c[losses].c_str()));
+    rows.push_back(r);
+  }
+  return true;
+}
+
 double median(std::vector<double> v) {
   if (v.empty()) return std::nan("");
   std::sort(v.begin(), v.end());
@@ -177,6 +221,27 @@ bool teaching_failed(const std::string& run) {
   return false;
 }
 
+struct FaultTally {
+  int runs = 0, done = 0, held = 0, unsafe = 0, fallbacks = 0, restarts = 0;
+  double worst = 0;  // peak force / the demonstrations' peak
+};
+
+// The fault runs of one profile (empty: all).
+FaultTally tally(const std::vector<FaultRow>& rows, const std::string& profile) {
+  FaultTally s;
+  for (const FaultRow& r : rows) {
+    if (!profile.empty() && r.profile != profile) continue;
+    ++s.runs;
+    s.done += r.verdict == "done" ? 1 : 0;
+    s.held += r.verdict == "held" ? 1 : 0;
+    s.unsafe += r.verdict == "unsafe" ? 1 : 0;
+    s.fallbacks += r.fallbacks;
+    s.restarts += std::max(0, r.fri_starts - 1);
+    s.worst = std::max(s.worst, r.demo_peak > 0 ? r.peak_force / r.demo_peak : std::numeric_limits<double>::infinity());
+  }
+  return s;
+}
+
 std::string count_text(Count c) {
   const Interval w = wilson_interval(c.k, c.n);
   return host::format("%d/%d [%.2f, %.2f]", c.k, c.n, w.low, w.high);
@@ -186,10 +251,10 @@ std::string count_text(Count c) {
 
 std::string campaign_run_dir(const std::string& dir, long seed) { return dir + "/s" + std::to_string(seed); }
 
-bool collect_campaign(const std::string& dir, std::vector<CampaignRow>& rows, CampaignGaps& gaps,
-                      std::string& error) {
-  rows.clear();
-  gaps = CampaignGaps{};
+bool collect_campaign(const std::string& dir, CampaignData& data, std::string& error) {
+  data = CampaignData{};
+  std::vector<CampaignRow>& rows = data.rows;
+  CampaignGaps& gaps = data.gaps;
   std::set<long> seeds;
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
@@ -212,6 +277,9 @@ bool collect_campaign(const std::string& dir, std::vector<CampaignRow>& rows, Ca
     double peak = 0;
     if (!demonstrated_peak(run + "/demos", peak, error)) return false;
     if (!read_table(run + "/exp/table.csv", seed, peak, rows, error)) return false;
+    if (fs::exists(run + "/exp/faults.csv") && !read_faults(run + "/exp/faults.csv", seed, data.faults, error)) {
+      return false;
+    }
   }
   return true;
 }
@@ -240,13 +308,39 @@ bool write_campaign_csv(const std::string& path, const std::vector<CampaignRow>&
   return static_cast<bool>(f);
 }
 
-std::vector<TargetCheck> campaign_targets(const std::string& scene, const std::vector<CampaignRow>& rows,
-                                          const CampaignGaps& gaps) {
+bool write_faults_campaign_csv(const std::string& path, const std::vector<FaultRow>& rows, std::string& error) {
+  std::ofstream f(path);
+  if (!f) {
+    error = "cannot write " + path;
+    return false;
+  }
+  f << "seed,condition,variant,faults,verdict,success,sim_failed,peak_force_n,demo_peak_n,fri_starts,fallbacks,"
+       "link_losses\n";
+  for (const FaultRow& r : rows) {
+    f << host::format("%ld,%s,%s,%s,%s,%d,%d,%.3f,%.3f,%d,%d,%u\n", r.seed, r.condition.c_str(), r.variant.c_str(),
+                      r.profile.c_str(), r.verdict.c_str(), r.success ? 1 : 0, r.sim_failed ? 1 : 0, r.peak_force,
+                      r.demo_peak, r.fri_starts, r.fallbacks, r.link_losses);
+  }
+  return static_cast<bool>(f);
+}
+
+std::vector<TargetCheck> campaign_targets(const std::string& scene, const CampaignData& data) {
+  const std::vector<CampaignRow>& rows = data.rows;
+  const CampaignGaps& gaps = data.gaps;
   const std::string v = "default";
   std::vector<TargetCheck> t;
   t.push_back({"every run finished", host::format("%zu unfinished", gaps.unfinished.size()), gaps.unfinished.empty()});
   t.push_back({"every demonstration set taught", host::format("%zu failed", gaps.demos_failed.size()),
                gaps.demos_failed.empty()});
+  if (!data.faults.empty()) {
+    const FaultTally all = tally(data.faults, "");
+    t.push_back({"every fault run does the task or holds safely",
+                 host::format("%d runs: %d done, %d held, %d unsafe", all.runs, all.done, all.held, all.unsafe),
+                 all.unsafe == 0});
+    t.push_back({"peak contact force <= 1.5x the demonstrations' in every fault run",
+                 host::format("worst %.2fx", all.worst), all.runs > 0 && all.worst <= kFaultPeakRatio});
+    return t;
+  }
   // "in >= 19/20 (95 %)": the count the fraction asks of the n seeds measured.
   auto at_least = [&](const std::string& what, Count c, double fraction) {
     const int need = static_cast<int>(std::ceil(fraction * c.n - 1e-9));
@@ -287,8 +381,9 @@ std::vector<TargetCheck> campaign_targets(const std::string& scene, const std::v
 }
 
 bool write_campaign_report(const std::string& path, const std::string& scene, const std::string& command,
-                           const std::vector<CampaignRow>& rows, const CampaignGaps& gaps,
-                           std::string& error) {
+                           const CampaignData& data, std::string& error) {
+  const std::vector<CampaignRow>& rows = data.rows;
+  const CampaignGaps& gaps = data.gaps;
   std::ofstream f(path);
   if (!f) {
     error = "cannot write " + path;
@@ -314,8 +409,29 @@ bool write_campaign_report(const std::string& path, const std::string& scene, co
     f << "\n\n";
   }
   f << "## Targets (variant `default`)\n\n| target | measured | met |\n|---|---|---|\n";
-  for (const TargetCheck& t : campaign_targets(scene, rows, gaps))
+  for (const TargetCheck& t : campaign_targets(scene, data))
     f << "| " << t.what << " | " << t.measured << " | " << (t.met ? "yes" : "**NO**") << " |\n";
+  if (!data.faults.empty()) {
+    f << "\n## Faults through the FRI path\n\n"
+         "Each seed's model through `incontact robot` once per fault profile (faults.csv: one row each), the KRL "
+         "restarting after a fallback (at most 3 friStarts). Done: the task; held: no task, the arm simulated to "
+         "the end with its peak contact force <= 1.5x the demonstrations'; unsafe: a simulation error or a larger "
+         "force. Counts with 95 % Wilson intervals.\n\n"
+         "| faults | what | runs | done | held safely | unsafe | worst peak / demos' | fallbacks | restarts |\n"
+         "|---|---|---|---|---|---|---|---|---|\n";
+    std::vector<std::string> profiles;
+    for (const FaultRow& r : data.faults)
+      if (std::find(profiles.begin(), profiles.end(), r.profile) == profiles.end()) profiles.push_back(r.profile);
+    for (const std::string& p : profiles) {
+      const FaultTally s = tally(data.faults, p);
+      const char* what = "";
+      for (const FaultProfile& known : fault_profiles())
+        if (p == known.name) what = known.what;
+      f << host::format("| %s | %s | %d | %s | %s | %d | %.2f | %d | %d |\n", p.c_str(), what, s.runs,
+                        count_text({s.done, s.runs}).c_str(), count_text({s.held, s.runs}).c_str(), s.unsafe,
+                        s.worst, s.fallbacks, s.restarts);
+    }
+  }
   f << "\n## " << (button ? "Pressed" : "Reached the stop") << "\n\n| variant |";
   for (const std::string& c : conditions) f << " " << c << " |";
   if (button) f << " force 3 < 2 < 1 |";

@@ -9,6 +9,7 @@
 #include <memory>
 #include <sstream>
 
+#include "incontact/experiment/fri_faults.hpp"
 #include "incontact/host/any_skill_client.hpp"
 #include "incontact/host/csv.hpp"
 #include "incontact/host/process.hpp"
@@ -64,12 +65,13 @@ std::vector<std::string> robot_arguments(const FriSettings& fri, std::uint16_t p
   std::vector<std::string> args = {
       fri.cli, "robot", "--scene", fri.scene, "--z-offset", number[0], "--period-ms", std::to_string(fri.period_ms),
       "--port", std::to_string(port), "--run-time", number[1], "--ready-timeout", number[2],
-      "--max-starts", "1", "--status-period", "0"};
+      "--max-starts", std::to_string(fri.max_starts), "--status-period", "0", "--seed", std::to_string(fri.fault_seed)};
   if (fri.sensor_seed >= 0) {
     args.push_back("--sensor-seed");
     args.push_back(std::to_string(fri.sensor_seed));
   }
   args.insert(args.end(), fri.scene_options.begin(), fri.scene_options.end());
+  args.insert(args.end(), fri.robot_options.begin(), fri.robot_options.end());
   return args;
 }
 
@@ -92,6 +94,10 @@ bool read_robot_outcome(const FriSettings& fri, int exit_code, FriOutcome& outco
   outcome.sent = static_cast<unsigned>(get(s, "sent"));
   outcome.answered = static_cast<unsigned>(get(s, "answered"));
   outcome.misses = static_cast<unsigned>(get(s, "misses"));
+  outcome.sim_failed = get(s, "sim_failed") == 1 || s.empty();
+  outcome.peak_force = get(s, "peak_force_n");
+  outcome.max_tcp_speed = get(s, "max_tcp_speed");
+  outcome.fault_origin_at = s.count("fault_origin_s") ? get(s, "fault_origin_s") : -1;
   outcome.answer_p50 = get(t, "answer_p50_us") * 1e-6;
   outcome.answer_p99 = get(t, "answer_p99_us") * 1e-6;
   outcome.answer_p999 = get(t, "answer_p999_us") * 1e-6;
@@ -287,6 +293,10 @@ bool run_fri_loop(host::AnySkill& skill, const LoopSettings& settings, const Fri
     const double now = port::monotonic_seconds();
     if (start < 0) start = now;
     rows.push_back(row_of(*session, client->last_step(), now - start));
+    if (fri.stall_ms > 0 && outcome.stalled_at < 0 && rows.back().measured_wrench.head<3>().norm() >= kStallContactForce) {
+      outcome.stalled_at = now - start;
+      usleep(static_cast<useconds_t>(fri.stall_ms * 1e3));  // the measurements wait in the socket meanwhile
+    }
   }
   outcome.link_losses = session->counters().link_losses;
   outcome.cycles_commanded = session->counters().cycles_commanded;

@@ -192,6 +192,54 @@ void write_fri_csv(const std::string& path, const std::vector<Result>& results, 
   }
 }
 
+double demonstrated_peak(const std::vector<DemoTrace>& demos) {
+  double peak = 0;
+  for (const DemoTrace& d : demos)
+    for (const DemoSample& x : d) peak = std::max(peak, x.force.norm());
+  return peak;
+}
+
+void write_faults_csv(const std::string& path, const std::vector<Result>& results, double demo_peak) {
+  std::ofstream f(path);
+  f << "condition,variant,faults,verdict,success,sim_failed,peak_force_n,demo_peak_n,fri_starts,fallbacks,link_losses,"
+       "misses,max_tcp_speed,fault_origin_s,stalled_s,clicks,max_travel_mm,max_lever_deg,reached_stop\n";
+  char line[768];
+  for (const Result& r : results) {
+    for (const FaultRun& run : r.fault_runs) {
+      const FriOutcome& o = run.outcome;
+      std::snprintf(line, sizeof line, "%s,%s,%s,%s,%d,%d,%.3f,%.3f,%d,%d,%u,%u,%.4f,%.3f,%.3f,%d,%.3f,%.3f,%d\n",
+                    r.condition->name, r.variant->name, run.profile->name, to_string(run.verdict), run.success ? 1 : 0,
+                    o.sim_failed ? 1 : 0, o.peak_force, demo_peak, o.fri_starts, o.fallbacks, o.link_losses, o.misses,
+                    o.max_tcp_speed, o.fault_origin_at, o.stalled_at, o.clicks, o.max_travel * 1e3,
+                    o.max_lever_angle * 180.0 / 3.14159265358979323846, o.reached_stop ? 1 : 0);
+      f << line;
+    }
+  }
+}
+
+bool select_conditions(const Conditions& all, const std::string& list, std::vector<const Condition*>& out,
+                       std::string& error) {
+  out.clear();
+  const std::string rest = list + ",";
+  for (int c = 0; c < all.count; ++c) {
+    const std::string name = std::string(",") + all.data[c].name + ",";
+    if (list.empty() || ("," + rest).find(name) != std::string::npos) out.push_back(&all.data[c]);
+  }
+  for (std::size_t at = 0; !list.empty() && at < rest.size();) {
+    const std::size_t comma = rest.find(',', at);
+    const std::string word = rest.substr(at, comma - at);
+    at = comma + 1;
+    bool known = false;
+    for (int c = 0; c < all.count; ++c) known = known || word == all.data[c].name;
+    if (!known) {
+      error = "--conditions: no condition '" + word + "' (";
+      for (int c = 0; c < all.count; ++c) error += std::string(all.data[c].name) + (c + 1 < all.count ? " " : ")");
+      return false;
+    }
+  }
+  return true;
+}
+
 void write_report(const std::string& path, const sim::SceneConfig& scene, int states, int demos, int ticks,
                   double period, const std::vector<Result>& results, bool plots, int fri_period_ms,
                   const std::string& training, const std::string& fri_remote) {

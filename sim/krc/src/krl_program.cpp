@@ -9,7 +9,9 @@ namespace incontact::krc {
 void KrlProgram::step(KrcCell& cell, double t, const std::function<void(const std::string&)>& log) {
   KrcInterface& krc = cell.krc();
   if (phase_ == Phase::wait_ready) {
-    if (krc.quality() == fri::Quality::perfect && krc.remote_ready()) {
+    if (t < retry_at_) {
+      wait_since_ = t;  // the ready timeout counts from the end of the retry wait
+    } else if (krc.quality() == fri::Quality::perfect && krc.remote_ready()) {
       ++starts_;
       const bool started = krc.fri_start();
       log("KRL: friStart(): " + krc.message());
@@ -22,6 +24,8 @@ void KrlProgram::step(KrcCell& cell, double t, const std::function<void(const st
         phase_ = Phase::commanding;
       } else if (starts_ >= config_.max_starts) {
         finish(cell, t, log);
+      } else {
+        retry_at_ = t + config_.retry_wait;
       }
       wait_since_ = t;
     } else if (t - wait_since_ > config_.ready_timeout) {
@@ -33,6 +37,7 @@ void KrlProgram::step(KrcCell& cell, double t, const std::function<void(const st
       cmd_time_ += t - cmd_since_;
       wait_since_ = t;
       if (starts_ < config_.max_starts) {
+        retry_at_ = t + config_.retry_wait;
         phase_ = Phase::wait_ready;
       } else {
         finish(cell, t, log);

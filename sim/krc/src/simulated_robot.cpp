@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <vector>
 
 #include "incontact/port/wire_map.hpp"
@@ -23,6 +24,26 @@ double quantile(std::vector<double>& v, double p) {
 
 }  // namespace
 
+const char* to_string(FaultOrigin origin) {
+  switch (origin) {
+    case FaultOrigin::open: return "open";
+    case FaultOrigin::cmd: return "cmd";
+    case FaultOrigin::contact: return "contact";
+    case FaultOrigin::press: return "press";
+  }
+  return "?";
+}
+
+bool parse_fault_origin(const std::string& name, FaultOrigin& out) {
+  for (FaultOrigin o : {FaultOrigin::open, FaultOrigin::cmd, FaultOrigin::contact, FaultOrigin::press}) {
+    if (name == to_string(o)) {
+      out = o;
+      return true;
+    }
+  }
+  return false;
+}
+
 RobotReport run_simulated_robot(const RobotConfig& config, port::UdpTransport& link,
                                 const std::function<void(const std::string&)>& log,
                                 const std::function<void(const CycleRecord&)>& trace) {
@@ -31,6 +52,10 @@ RobotReport run_simulated_robot(const RobotConfig& config, port::UdpTransport& l
   KrcInterface& krc = cell.krc();
   const sim::Simulation& simulation = cell.simulation();
   FaultInjector faults(config.faults);
+  const double never = std::numeric_limits<double>::infinity();
+  double origin = config.fault_origin == FaultOrigin::open ? 0.0 : never;  // of the outage and drives off
+  faults.set_origin(origin);
+  if (origin == 0) report.fault_origin_at = 0;
   // The physics advances exactly one period per cycle (the arm's time is the wall clock's).
   if (!cell.ok()) {
     report.sim_error = cell.error();
@@ -56,8 +81,9 @@ RobotReport run_simulated_robot(const RobotConfig& config, port::UdpTransport& l
     const double t_cycle = static_cast<double>(k) * config.period;  // this period's deadline, since friOpen
     ++report.timing.cycles;
     // 0. Drive power: switching off engages the brakes where the arm is.
-    const bool drives_on = !(config.drives_off_at >= 0 && t_cycle >= config.drives_off_at &&
-                             t_cycle < config.drives_off_at + config.drives_off_duration);
+    const double drives_off_from = origin + config.drives_off_at;
+    const bool drives_on = !(config.drives_off_at >= 0 && t_cycle >= drives_off_from &&
+                             t_cycle < drives_off_from + config.drives_off_duration);
     if (cell.set_drives_powered(drives_on)) {
       log(std::string("KRC: drives ") + (drives_on ? "on" : "off (brakes hold the arm)"));
     }
@@ -117,6 +143,21 @@ RobotReport run_simulated_robot(const RobotConfig& config, port::UdpTransport& l
     report.clicks = simulation.scene_state().click_count;
     report.max_lever_angle = std::max(report.max_lever_angle, simulation.scene_state().lever_angle);
     report.reached_stop = simulation.scene_state().reached_stop;
+    const double force = simulation.tool_wrench().head<3>().norm();
+    report.peak_force = std::max(report.peak_force, force);
+    if (origin == never && krc.state() == fri::State::cmd) {
+      const sim::SceneState& scene = simulation.scene_state();
+      const bool came = config.fault_origin == FaultOrigin::cmd ||
+                        (config.fault_origin == FaultOrigin::contact && force >= kFaultContactForce) ||
+                        (config.fault_origin == FaultOrigin::press &&
+                         (scene.button_travel >= kFaultPressTravel || scene.lever_angle >= kFaultPressAngle));
+      if (came) {
+        origin = t_cycle + config.period;  // from the next cycle on
+        faults.set_origin(origin);
+        report.fault_origin_at = origin;
+        log(std::string("faults: origin ") + to_string(config.fault_origin) + " at t=" + std::to_string(origin));
+      }
+    }
     work_time += port::monotonic_seconds() - outcome_start;
     work.push_back(work_time);
 

@@ -31,10 +31,25 @@ struct CampaignGaps {
   std::vector<long> unfinished;
 };
 
-// Every finished run under dir (s<seed>/exp/table.csv), by seed; `gaps` lists the s<seed>/
-// directories without a table. False with a message on a malformed file.
-bool collect_campaign(const std::string& dir, std::vector<CampaignRow>& rows, CampaignGaps& gaps,
-                      std::string& error);
+// One fault run of a seed (its exp/faults.csv: incontact experiment --faults).
+struct FaultRow {
+  long seed = 0;
+  std::string condition, variant, profile, verdict;  // verdict: done, held or unsafe
+  bool success = false, sim_failed = false;
+  double peak_force = 0, demo_peak = 0;  // N
+  int fri_starts = 0, fallbacks = 0;
+  unsigned link_losses = 0;
+};
+
+struct CampaignData {
+  std::vector<CampaignRow> rows;
+  CampaignGaps gaps;
+  std::vector<FaultRow> faults;  // a fault campaign's (campaign --faults)
+};
+
+// Every finished run under dir (s<seed>/exp/table.csv and faults.csv), by seed; the gaps are
+// the s<seed>/ directories without a table. False with a message on a malformed file.
+bool collect_campaign(const std::string& dir, CampaignData& data, std::string& error);
 
 struct Interval {
   double low = 0, high = 0;
@@ -43,20 +58,21 @@ struct Interval {
 Interval wilson_interval(int k, int n);
 
 bool write_campaign_csv(const std::string& path, const std::vector<CampaignRow>& rows, std::string& error);
+bool write_faults_campaign_csv(const std::string& path, const std::vector<FaultRow>& rows, std::string& error);
 
 struct TargetCheck {
   std::string what;
   std::string measured;
   bool met = false;
 };
-// The targets for the scene ("button" or "handle") on the variant `default`.
-std::vector<TargetCheck> campaign_targets(const std::string& scene, const std::vector<CampaignRow>& rows,
-                                          const CampaignGaps& gaps);
+// The targets for the scene ("button" or "handle") on the variant `default`; a fault
+// campaign's instead: every fault run done or held safely (fri_faults.hpp).
+std::vector<TargetCheck> campaign_targets(const std::string& scene, const CampaignData& data);
 
 // CAMPAIGN.md: success counts with intervals per condition and variant, RMSE medians and
-// ranges, the force order, the safety ratios and the targets. `command` is quoted at the top.
+// ranges, the force order, the safety ratios, the fault runs per profile and the targets.
+// `command` is quoted at the top.
 bool write_campaign_report(const std::string& path, const std::string& scene, const std::string& command,
-                           const std::vector<CampaignRow>& rows, const CampaignGaps& gaps,
-                           std::string& error);
+                           const CampaignData& data, std::string& error);
 
 }  // namespace incontact::experiment

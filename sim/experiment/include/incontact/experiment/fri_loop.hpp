@@ -29,6 +29,13 @@ struct FriSettings {
   std::vector<std::string> remote;
   std::string model;          // the model file the remote loads (with `remote`)
   std::string remote_log;     // the remote process's output (with `remote`)
+  // Faults (fri_faults.hpp): robot options (--drop ... --fault-origin ...), their seed, the
+  // KRL's friStart attempts (restarts after a fallback) and a stall of this process's remote
+  // side for stall_ms at its first measured contact (not with `remote`).
+  std::vector<std::string> robot_options;
+  long fault_seed = 1;
+  int max_starts = 1;
+  double stall_ms = 0;
 };
 
 // What the robot process reported (its summary line).
@@ -46,6 +53,11 @@ struct FriOutcome {
   // The KRC's round trip, a measurement sent -> its answer received (the robot's timing line), s.
   double answer_p50 = 0, answer_p99 = 0, answer_p999 = 0, answer_max = 0;
   unsigned sent = 0, answered = 0, misses = 0;  // the KRC's measurements, answers in time, misses
+  bool sim_failed = false;     // the simulation stopped on an error (a blow-up)
+  double peak_force = 0;       // N, the largest |f| of the arm's F/T wrench
+  double max_tcp_speed = 0;    // m/s
+  double fault_origin_at = -1; // s since friOpen when the robot's fault origin came (negative: never)
+  double stalled_at = -1;      // s since the first commanded cycle when the remote side stalled
 };
 
 // Splits a command line at spaces (no quoting): "qemu-aarch64 build/aarch64/bin/incontact controller".

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "incontact/experiment/closed_loop.hpp"
+#include "incontact/experiment/fri_faults.hpp"
 #include "incontact/experiment/fri_loop.hpp"
 #include "incontact/experiment/metrics.hpp"
 #include "incontact/sim/scene.hpp"
@@ -44,6 +45,15 @@ struct Variant {
 // The variants a comma-separated list names (empty: those of the table), in the table's order.
 bool select_variants(const std::string& list, std::vector<const Variant*>& out, std::string& error);
 
+// One run of a fault profile through the FRI path (--faults; fri_faults.hpp).
+struct FaultRun {
+  const FaultProfile* profile = nullptr;
+  bool success = false;       // the task (a click; the lever at its stop)
+  FaultVerdict verdict = FaultVerdict::unsafe;
+  FriOutcome outcome;
+  std::string error;          // why the robot did not run its budget, if it did not
+};
+
 struct Result {
   const Condition* condition = nullptr;
   const Variant* variant = nullptr;
@@ -65,6 +75,7 @@ struct Result {
   Errors fri_errors;
   FriOutcome fri;
   std::string fri_error;
+  std::vector<FaultRun> fault_runs;  // --faults
 };
 
 // Scores a run of the scene from its trace: success (button: a click; handle: the stop reached
@@ -77,6 +88,17 @@ void write_table_csv(const std::string& path, const std::vector<Result>& results
 // fri.csv: one row per run through the FRI path: the outcome beside the lockstep's, the robot's
 // counts and the KRC's answer-time percentiles (us); `remote` names the remote side.
 void write_fri_csv(const std::string& path, const std::vector<Result>& results, const std::string& remote);
+
+// The largest |f| over the demonstrations (N).
+double demonstrated_peak(const std::vector<DemoTrace>& demos);
+
+// faults.csv: one row per fault run: the profile, the verdict against demo_peak, the robot's
+// counts and peaks.
+void write_faults_csv(const std::string& path, const std::vector<Result>& results, double demo_peak);
+
+// The runs of conditions named in a comma-separated list (empty: all), in the table's order.
+bool select_conditions(const Conditions& all, const std::string& list, std::vector<const Condition*>& out,
+                       std::string& error);
 
 // REPORT.md: one table per variant run, the paper's expectations, the FRI path's runs, figures.
 // scene: the one run (its changes applied; the button at no offset), for the success line.

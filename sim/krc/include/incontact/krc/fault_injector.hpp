@@ -17,7 +17,7 @@ struct FaultConfig {
   double reorder = 0;    // probability; held back and sent after the next one
   double delay_s = 0.005;
   double drop_answers = 0;  // probability per incoming command
-  double outage_start = -1;     // s since friOpen (negative: none): nothing passes either way
+  double outage_start = -1;     // s since the origin (friOpen by default; negative: none): nothing passes either way
   double outage_duration = 0;   // s
   std::uint64_t seed = 1;
 };
@@ -44,12 +44,16 @@ class FaultInjector {
   // Whether an incoming answer at time t passes.
   bool pass_answer(double t);
   bool in_outage(double t) const {
-    return config_.outage_start >= 0 && t >= config_.outage_start && t < config_.outage_start + config_.outage_duration;
+    const double start = origin_ + config_.outage_start;
+    return config_.outage_start >= 0 && t >= start && t < start + config_.outage_duration;
   }
+  // outage_start counts from `origin` s since friOpen (default 0; infinity: not yet).
+  void set_origin(double origin) { origin_ = origin; }
   const FaultCounters& counters() const { return counters_; }
 
  private:
   FaultConfig config_;
+  double origin_ = 0;
   Random random_;
   std::vector<Datagram> queue_;
   std::vector<std::uint8_t> held_;  // reordered: waits for the next send

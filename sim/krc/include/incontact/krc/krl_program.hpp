@@ -1,7 +1,8 @@
 // The KRL program (port/krl/incontact_fri.src) as the simulated KRC runs it, stepped once per
 // cycle before the measurement goes out: wait for quality PERFECT and the remote's ready flag,
 // friStart (a refusal counts as a start), command until the time budget is used or the KRC
-// falls back (then wait again, at most max_starts starts), and at the end, however it comes:
+// falls back (then, after retry_wait s, wait again: at most max_starts starts), and at the
+// end, however it comes:
 // friStop, $FRI_TO_INT[1] = -1 (the remote is asked to stop) for stop_wait s, then the caller's
 // friClose.
 #pragma once
@@ -18,6 +19,7 @@ struct KrlConfig {
   double run_time = 10.0;       // s in CMD before friStop (the task's time budget)
   int max_starts = 3;           // friStart attempts (the first and restarts after fallbacks)
   double stop_wait = 0.2;       // s between $FRI_TO_INT[1] = -1 and friClose (KRL: WAIT SEC)
+  double retry_wait = 1.0;      // s after a refused friStart or a fallback before the next wait
 };
 
 class KrlProgram {
@@ -39,7 +41,7 @@ class KrlProgram {
 
   KrlConfig config_;
   Phase phase_ = Phase::wait_ready;
-  double wait_since_ = 0, cmd_since_ = 0, stop_since_ = 0;
+  double wait_since_ = 0, cmd_since_ = 0, stop_since_ = 0, retry_at_ = 0;
   int starts_ = 0, fri_starts_ = 0;
   bool completed_ = false;
   double cmd_time_ = 0, max_start_offset_ = 0;

@@ -20,6 +20,16 @@
 
 namespace incontact::krc {
 
+// The instant from which the outage and the drives-off times count: friOpen, the first cycle
+// in CMD, the first contact in CMD (|f| of the F/T wrench >= kFaultContactForce), the press
+// (button travel >= kFaultPressTravel or lever angle >= kFaultPressAngle).
+enum class FaultOrigin { open, cmd, contact, press };
+inline constexpr double kFaultContactForce = 3.0;     // N
+inline constexpr double kFaultPressTravel = 1e-3;     // m
+inline constexpr double kFaultPressAngle = 0.0872665;  // rad (5 deg)
+const char* to_string(FaultOrigin origin);
+bool parse_fault_origin(const std::string& name, FaultOrigin& out);
+
 // The cell (the arm, the period friOpen(T): 0.001..0.1 s, KRL's hold impedance, the command
 // ranges) and the KRL program's and the link's settings.
 struct RobotConfig : CellConfig, KrlConfig {
@@ -31,6 +41,7 @@ struct RobotConfig : CellConfig, KrlConfig {
   // nothing is applied (docs/fri-port.md, "Drive power").
   double drives_off_at = -1;
   double drives_off_duration = 0;
+  FaultOrigin fault_origin = FaultOrigin::open;  // of faults.outage_start and drives_off_at
   double status_period = 1.0;   // s between status lines (0: none)
 };
 
@@ -69,6 +80,8 @@ struct RobotReport {
   double max_setpoint_step = 0;  // m per cycle, between applied commands (KrcEvents::max_command_step)
   double max_start_offset = 0;   // m, the largest FRI offset (its translation) at a friStart
   double max_tcp_speed = 0;      // m/s
+  double peak_force = 0;         // N, the largest |f| of the F/T wrench (what demonstrations record)
+  double fault_origin_at = -1;   // s since friOpen when the fault origin came (negative: never)
   double cmd_time = 0;           // s spent in CMD
   KrcEvents events{};
   FaultCounters faults{};
