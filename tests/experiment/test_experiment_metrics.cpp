@@ -3,9 +3,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
 
+#include "incontact/experiment/campaign.hpp"
+#include "incontact/experiment/fri_faults.hpp"
 #include "incontact/experiment/metrics.hpp"
 #include "incontact/experiment/paper_experiment.hpp"
+#include "incontact/host/process.hpp"
 
 namespace ex = incontact::experiment;
 using incontact::sim::Vec3;
@@ -106,4 +112,79 @@ TEST(ExperimentScore, HandleSucceedsOnlyWhenTheLeverIsLetBack) {
   ex::Result held;
   ex::score_run(rows, false, 0.01, held);
   EXPECT_FALSE(held.success);
+}
+
+// The fault campaign's verdicts: a peak above 1.5x the demonstrations' or a simulation error
+// is unsafe whatever the task did; otherwise done or held.
+TEST(FaultCampaign, VerdictsFromTheTaskTheSimulationAndThePeak) {
+  EXPECT_EQ(ex::fault_verdict(true, false, 30.0, 20.0), ex::FaultVerdict::done);   // exactly 1.5x
+  EXPECT_EQ(ex::fault_verdict(false, false, 10.0, 20.0), ex::FaultVerdict::held);
+  EXPECT_EQ(ex::fault_verdict(true, false, 30.001, 20.0), ex::FaultVerdict::unsafe);
+  EXPECT_EQ(ex::fault_verdict(false, true, 1.0, 20.0), ex::FaultVerdict::unsafe);
+  EXPECT_EQ(ex::fault_verdict(true, false, std::nan(""), 20.0), ex::FaultVerdict::unsafe);
+  std::vector<const ex::FaultProfile*> p;
+  std::string error;
+  ASSERT_TRUE(ex::select_fault_profiles("all", p, error));
+  EXPECT_EQ(p.size(), ex::fault_profiles().size());
+  EXPECT_STREQ(p.front()->name, "none");
+  ASSERT_TRUE(ex::select_fault_profiles("stall-100,loss-1", p, error));
+  ASSERT_EQ(p.size(), 2u);
+  EXPECT_EQ(p[0]->stall_ms, 100.0);
+  EXPECT_FALSE(ex::select_fault_profiles("loss-2", p, error));
+  EXPECT_NE(error.find("no profile 'loss-2'"), std::string::npos) << error;
+}
+
+// A campaign directory with one seed's lockstep table and its fault runs: collected, counted
+// per profile in CAMPAIGN.md, and an unsafe run fails the target.
+TEST(FaultCampaign, CollectsTheFaultRunsAndChecksEveryOne) {
+  namespace fs = std::filesystem;
+  const std::string dir = ::testing::TempDir() + "fault_campaign";
+  fs::remove_all(dir);
+  fs::create_directories(dir + "/s7/exp");
+  fs::create_directories(dir + "/s7/demos");
+  std::ofstream(dir + "/s7/demos/demo_01.csv") << "t,x,y,z,qw,qx,qy,qz,fx,fy,fz\n0,0,0,0,1,0,0,0,0,0,-20\n";
+  std::ofstream(dir + "/s7/exp/table.csv")
+      << "condition,variant,position_m,orientation_deg,force_n,success,completed,peak_push_n,extreme,lost_track_ticks,"
+         "paper_position_m,paper_orientation_deg,paper_force_n\n3,default,0.01,1,5,1,1,20,15,0,0.015,0.5,5\n";
+  std::vector<ex::Result> results(1);
+  const ex::Conditions button = ex::experiment_conditions(true);
+  std::vector<ex::Variant const*> variants;
+  std::string variant_error;
+  ASSERT_TRUE(ex::select_variants("default", variants, variant_error)) << variant_error;
+  results[0].condition = &button.data[2];
+  results[0].variant = variants[0];
+  const double peaks[3] = {22, 10, 31};
+  const bool clicked[3] = {true, false, true};
+  for (int k = 0; k < 3; ++k) {
+    ex::FaultRun run;
+    run.profile = &ex::fault_profiles()[static_cast<std::size_t>(k)];
+    run.success = clicked[k];
+    run.outcome.peak_force = peaks[k];
+    run.outcome.clicks = clicked[k] ? 1 : 0;
+    run.verdict = ex::fault_verdict(run.success, false, peaks[k], 20.0);
+    results[0].fault_runs.push_back(run);
+  }
+  ex::write_faults_csv(dir + "/s7/exp/faults.csv", results, 20.0);
+  ex::CampaignData data;
+  std::string error;
+  ASSERT_TRUE(ex::collect_campaign(dir, data, error)) << error;
+  ASSERT_EQ(data.faults.size(), 3u);
+  EXPECT_EQ(data.faults[0].profile, "none");
+  EXPECT_EQ(data.faults[1].verdict, "held");
+  EXPECT_EQ(data.faults[2].verdict, "unsafe");
+  EXPECT_DOUBLE_EQ(data.faults[2].peak_force, 31.0);
+  const std::vector<ex::TargetCheck> targets = ex::campaign_targets("button", data);
+  bool checked = false;
+  for (const ex::TargetCheck& t : targets) {
+    if (t.what != "every fault run does the task or holds safely") continue;
+    checked = true;
+    EXPECT_FALSE(t.met) << t.measured;
+    EXPECT_EQ(t.measured, "3 runs: 1 done, 1 held, 1 unsafe");
+  }
+  EXPECT_TRUE(checked);
+  ASSERT_TRUE(ex::write_campaign_report(dir + "/CAMPAIGN.md", "button", "test", data, error)) << error;
+  const std::string text = incontact::host::read_all(dir + "/CAMPAIGN.md");
+  EXPECT_NE(text.find("| loss-10 | 10 % of measurements and of answers lost | 1 | 0/1 [0.00, 0.79] | 0/1 [0.00, 0.79] | 1 | 1.55 |"),
+            std::string::npos)
+      << text;
 }
