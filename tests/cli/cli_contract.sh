@@ -41,8 +41,8 @@ if [ "$checked" -eq 21 ]; then echo "ok   21 skill defaults of --help are the co
 else echo "FAIL $checked skill defaults checked, want 21"; failures=$((failures + 1)); fi
 # ... and the check can fail: a value other than the default changes that replay, for every option.
 for given in "belief ends" "conditioning joint" "initial-segment printed" "stiffness-law printed" "integrate measured" \
-  "regression-orientation measured" "conditioning-radius 0" "touch-evidence 0" "evidence-weight 1" \
-  "measured-contact on" "contact-clock off" "release-clock on" "force-gain 0.5" "touch-wait-fraction 1" "hold-contact-axes off" \
+  "regression-orientation measured" "conditioning-radius 0" "touch-evidence 0.02" "evidence-weight 1" \
+  "measured-contact on" "contact-clock on" "release-clock on" "force-gain 0.5" "hold-contact-axes off" \
   "follow-released-axes off" "mask-pushed-axes off" "contact-damping-mass 0" "damp-relative-to-regression off" \
   "settle-rate 0" "settle-speed 20"; do
   read -r name value <<<"$given"
@@ -51,6 +51,13 @@ for given in "belief ends" "conditioning joint" "initial-segment printed" "stiff
     echo "FAIL --$name $value replays as the default: the default check above could not fail"; failures=$((failures + 1))
   fi
 done
+# The wait fraction acts through the contact clock: against the clock on, it changes the replay.
+"$cli" replay --model "$src/fixtures/models/button.model" --input "$demo" --out "$work/clock.csv" --contact-clock on >/dev/null
+"$cli" replay --model "$src/fixtures/models/button.model" --input "$demo" --out "$work/given.csv" --contact-clock on \
+  --touch-wait-fraction 1 >/dev/null
+if cmp -s "$work/clock.csv" "$work/given.csv"; then
+  echo "FAIL --touch-wait-fraction 1 replays as 0.25 with the contact clock on"; failures=$((failures + 1))
+fi
 skill_help() { "$cli" "$1" --help | sed -n '/^skill options/,$p'; }
 if [ "$(skill_help replay)" = "$(skill_help controller)" ]; then echo "ok   controller lists replay's skill options"
 else echo "FAIL controller and replay list different skill options"; failures=$((failures + 1)); fi

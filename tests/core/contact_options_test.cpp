@@ -246,7 +246,7 @@ TEST(ContactOptions, MeasuredContactGatesTheStiffnessDropAndTheFeedForwardByTouc
 TEST(ContactOptions, ContactClockIsTheProductOverAxesOfOneMinusOnsetTimesNoTouch) {
   SkillOptions o;
   o.touch_evidence = 0;
-  ASSERT_TRUE(o.contact_clock);
+  o.contact_clock = true;
   ASSERT_FALSE(o.release_clock);
   SkillOptions without = o;
   without.contact_clock = false;
@@ -323,7 +323,7 @@ Vec<double, D4::N> touch_log_q(const Model<D4>& m, const PreparedModel<D4>& p, c
 TEST(ContactOptions, TouchEvidenceAtPartialTouchMatchesTheWeightedMarginalAndTheTouchTerm) {
   SkillOptions o;
   o.contact_clock = false;
-  ASSERT_GT(o.touch_evidence, 0);
+  o.touch_evidence = 0.02;
   SkillOptions without = o;
   without.touch_evidence = 0;
   Twin t(65, o, without, 60);

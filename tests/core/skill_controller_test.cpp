@@ -518,6 +518,7 @@ TEST(SkillController, ReleaseClockHoldsAStateEndingAContactWhileTouchIsMeasured)
   SkillOptions o;
   o.touch_evidence = 0;
   o.evidence_weight = 1;
+  o.contact_clock = true;
   o.release_clock = true;
   SkillController<D4> c;
   ASSERT_TRUE(c.load(m, o).ok());

@@ -56,9 +56,15 @@ expect "replay refuses a repeated time" 1 "repeat.csv:11: column t: time 0.08 do
 awk -F, 'BEGIN { OFS = "," } NR > 101 { $1 = sprintf("%.2f", $1 + 1) } { print }' "$rim/demo_01.csv" >"$work/gap.csv"
 expect "replay refuses a gap" 1 "gap.csv:102: column t: gap in time: interval 1.01 s, period 0.01 s" \
   "$cli" replay --model "$work/q.model" --input "$work/gap.csv" --out "$work/r.csv"
-# A pose-only replay warns that the contact options see no wrench.
+# A pose-only replay with an option that waits for measured contact warns that it sees no
+# wrench; with the defaults (none of them on) it does not.
 cut -d, -f1-8 "$rim/demo_01.csv" >"$work/poses.csv"
 expect "pose-only replay warns" 0 "warning: .*poses.csv: no wrench columns" \
-  "$cli" replay --model "$work/q.model" --input "$work/poses.csv" --out "$work/r.csv"
+  "$cli" replay --model "$work/q.model" --input "$work/poses.csv" --out "$work/r.csv" --contact-clock on
+if "$cli" replay --model "$work/q.model" --input "$work/poses.csv" --out "$work/r.csv" 2>&1 | grep -q "no wrench columns"; then
+  echo "FAIL pose-only replay at the defaults warns"; failures=$((failures + 1))
+else
+  echo "ok   pose-only replay at the defaults: no warning"
+fi
 echo "$failures failures"
 [ "$failures" -eq 0 ]

@@ -53,11 +53,11 @@ def read_steps(path):
 def test_replay_equals_the_cli_bit_for_bit(cli, button_files, button_demos, button_model, tmp_path):
     # Each option given differs from its default (SkillOptions{}; `incontact replay --help`).
     for options, flags in [({}, []), ({"belief": "ends", "conditioning": "joint", "integrate": "measured",
-                                       "conditioning_radius": 2.0, "touch_evidence": 0.05, "contact_clock": "off",
+                                       "conditioning_radius": 2.0, "touch_evidence": 0.05, "contact_clock": "on",
                                        "settle_rate": 2.5},
                                       ["--belief", "ends", "--conditioning", "joint", "--integrate", "measured",
                                        "--conditioning-radius", "2", "--touch-evidence", "0.05", "--contact-clock",
-                                       "off", "--settle-rate", "2.5"])]:
+                                       "on", "--settle-rate", "2.5"])]:
         out = tmp_path / "steps.csv"
         subprocess.run([cli, "replay", "--model", str(SOURCE / "fixtures/models/button.model"), "--input",
                         str(button_files[1]), "--out", str(out), *flags], check=True, capture_output=True)

@@ -56,19 +56,20 @@ struct SkillOptions {
   double force_gain = 1;
   // Measured contact g_a = touch_function(|f_a|) from the measured wrench (docs/method.md,
   // "Measured contact"). touch_evidence > 0: the belief sees touch with this error rate and
-  // discounts the position along the axes a touching state pushes (0: the pose-only belief).
-  double touch_evidence = 0.02;
+  // discounts the position along the axes a touching state pushes (0, default: the pose-only
+  // belief; no campaign or real-set fold measured a benefit, docs/experiments.md).
+  double touch_evidence = 0;
   // log Q of every step scaled by this: 100 Hz samples are strongly correlated, and at 1 the
   // evidence compounds and shortens the belief's durations (1: eq. 7 as printed). At 0.002 the
-  // belief follows the durations and the contact clock, the pose correcting it slowly.
+  // belief follows the durations, the pose correcting it slowly.
   double evidence_weight = 0.002;
   // On: the stiffness drop (eq. 20 with sum h eta g) and the feed-forward force (f* g) wait
   // for measured contact. Off (default): both follow the belief (eq. 20, eq. 11), as in the
   // paper (docs/method.md, "Measured contact").
   bool measured_contact = false;
   // A state that expects touch (its onset) waits, its duration not counting down, until touch
-  // is measured.
-  bool contact_clock = true;
+  // is measured (off by default: no campaign or real-set fold measured a benefit).
+  bool contact_clock = false;
   // The mirror for the end of a contact: a state that expects touch where the state it leaves to
   // does not (its release) waits the same way while touch is measured. Off: as before (the
   // contact states end by their durations, however long the contact lasts).

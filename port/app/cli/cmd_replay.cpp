@@ -71,7 +71,7 @@ int replay(const Request& rq, const incontact::host::CsvTable& poses) {
     std::fprintf(stderr,
                  "incontact replay: warning: %s: no wrench columns (fx,fy,fz): the skill reads a zero wrench, so "
                  "its contact options (contact clock %s, measured contact %s, touch evidence %g) never see the "
-                 "contact; for a pose-only replay pass --contact-clock off --touch-evidence 0\n",
+                 "contact; for a pose-only replay leave them off (the defaults)\n",
                  rq.input_path.c_str(), rq.options.contact_clock ? "on" : "off",
                  rq.options.measured_contact ? "on" : "off", rq.options.touch_evidence);
   }

@@ -32,8 +32,8 @@ SkillOptions paper_with(PositionIntegration integration, incontact::BeliefKind b
 }
 
 const Variant kVariants[] = {
-    {"default", "the library's defaults: contact evidence from the F/T sensor, x* from x*, occupancy belief, "
-                "bounded GMR, physical covariance floors (docs/method.md)",
+    {"default", "the library's defaults: the F/T sensor's contact in the command (held, released and masked axes, "
+                "damping), x* from x*, occupancy belief, bounded GMR, physical covariance floors (docs/method.md)",
      [] { return SkillOptions{}; }, true},
     {"paper", "segment-end belief (eq. 8), separate conditioning (eq. 11), x* from the measured x (eq. 12 as pinned)",
      [] { return incontact::paper_options(); }, true},
@@ -50,18 +50,18 @@ const Variant kVariants[] = {
                 "states' support",
      [] { return paper_with(PositionIntegration::commanded, incontact::BeliefKind::segment_end, incontact::Conditioning::separate, 3); },
      true},
-    {"no-touch-evidence", "default, but the pose-only belief (touch_evidence 0)",
-     [] { SkillOptions o; o.touch_evidence = 0; return o; }, false},
+    {"touch-evidence", "default, but the belief sees measured touch (touch_evidence 0.02)",
+     [] { SkillOptions o; o.touch_evidence = 0.02; return o; }, false},
     {"no-tempering", "default, but log Q untempered (evidence_weight 1)",
      [] { SkillOptions o; o.evidence_weight = 1; return o; }, false},
     {"tempered-0.03", "default, but the evidence weight before (evidence_weight 0.03)",
      [] { SkillOptions o; o.evidence_weight = 0.03; return o; }, false},
     {"measured-contact", "default, but the stiffness drop and f* wait for measured contact (measured_contact on)",
      [] { SkillOptions o; o.measured_contact = true; return o; }, false},
-    {"no-clock", "default, but the press states' durations count down while held (contact_clock off)",
-     [] { SkillOptions o; o.contact_clock = false; return o; }, false},
-    {"full-wait", "default, but the whole of a state expecting touch waits for it (touch_wait_fraction 1)",
-     [] { SkillOptions o; o.touch_wait_fraction = 1; return o; }, false},
+    {"clock", "default, but a state expecting touch waits for it (contact_clock on)",
+     [] { SkillOptions o; o.contact_clock = true; return o; }, false},
+    {"full-wait", "clock, and the whole of a state expecting touch waits for it (touch_wait_fraction 1)",
+     [] { SkillOptions o; o.contact_clock = true; o.touch_wait_fraction = 1; return o; }, false},
     {"no-hold", "default, but x* advances into a measured contact (hold_contact_axes off)",
      [] { SkillOptions o; o.hold_contact_axes = false; return o; }, false},
     {"no-follow", "default, but x* keeps its offset on a released axis (follow_released_axes off)",
