@@ -43,9 +43,11 @@ void BM_Step(benchmark::State& state) {
   state.counters["sizeof_controller_B"] = static_cast<double>(sizeof(SkillController<Spec>));
 }
 
-// The floor: the arithmetic no implementation of the step can avoid, as plain loops over the
-// same data: N pose Mahalanobis distances (7 x 7 triangular) and exps, A^T alpha, one
-// multiply-add per entry of the N x t_max duration table, and the GMR gains (eq. 9-11).
+// The floor: the arithmetic no implementation of the default step can avoid, as plain loops
+// over the same data: N pose Mahalanobis distances (7 x 7 triangular) and exps, A^T alpha, one
+// multiply-add per entry of the N x t_max duration table, the N distances of the regression's
+// input [x; q*] (the defaults regress at q* with offsets bounded by those distances) and the
+// GMR gains (eq. 9-11).
 template <class Spec>
 void BM_Floor(benchmark::State& state) {
   using Scalar = typename Spec::Scalar;
@@ -56,10 +58,11 @@ void BM_Floor(benchmark::State& state) {
   prepare(f.model, p);
   static Mat<Scalar, Spec::TMax, N> table = Mat<Scalar, Spec::TMax, N>::Zero();
   static Vec<Scalar, N> alpha = Vec<Scalar, N>::Constant(Scalar(1) / N);
-  Vec<Scalar, kPoseDim> z;
+  Vec<Scalar, kPoseDim> z, input;
   z << f.poses[0].position, f.poses[0].orientation;
+  input << f.poses[0].position, f.poses[1].orientation;
   for (auto _ : state) {
-    Scalar out[N];
+    Scalar out[N], bound[N];
     for (int i = 0; i < N; ++i) {  // likelihoods
       Scalar acc = Scalar(0);
       for (int r = 0; r < kPoseDim; ++r) {
@@ -69,6 +72,16 @@ void BM_Floor(benchmark::State& state) {
       }
       out[i] = std::exp(-acc);
     }
+    for (int i = 0; i < N; ++i) {  // the input's distances
+      Scalar acc = Scalar(0);
+      for (int r = 0; r < kPoseDim; ++r) {
+        Scalar y = input(r) - p.pose_mean(r, i);
+        for (int c = 0; c < r; ++c) y -= p.pose_cholesky[i](r, c) * input(c);
+        acc += y * y;
+      }
+      bound[i] = acc;
+    }
+    benchmark::DoNotOptimize(bound);
     for (int i = 0; i < N; ++i) {  // transitions and the table
       Scalar b = Scalar(0);
       for (int j = 0; j < N; ++j) b += p.transition(j, i) * alpha(j);

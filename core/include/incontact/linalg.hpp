@@ -7,6 +7,16 @@
 
 #include "incontact/types.hpp"
 
+// A loop with a compile-time trip count written out by the compiler (GCC, Clang).
+#if defined(__clang__)
+#define INCONTACT_UNROLL(n) _Pragma("unroll")
+#elif defined(__GNUC__)
+#define INCONTACT_PRAGMA(x) _Pragma(#x)
+#define INCONTACT_UNROLL(n) INCONTACT_PRAGMA(GCC unroll n)
+#else
+#define INCONTACT_UNROLL(n)
+#endif
+
 namespace incontact {
 
 // Lower Cholesky factor L of a symmetric positive-definite A (A = L L^T). Returns false when
@@ -86,8 +96,12 @@ Scalar mahalanobis_squared_inverse_diagonal(const Mat<Scalar, M, M>& l_inv_diag,
                                             const Mean& m) {
   Scalar y[M];
   Scalar sum = Scalar(0);
+  // Unrolled (M is a compile-time 7): the same operations in the same order, without the
+  // triangular loops' per-entry overhead (docs/porting.md, "The step's cost").
+  INCONTACT_UNROLL(8)
   for (int i = 0; i < M; ++i) {
     Scalar s = z(i) - m(i);
+    INCONTACT_UNROLL(8)
     for (int k = 0; k < i; ++k) s -= l_inv_diag(i, k) * y[k];
     y[i] = s * l_inv_diag(i, i);
     sum += y[i] * y[i];
