@@ -184,7 +184,7 @@ TEST(FaultCampaign, CollectsTheFaultRunsAndChecksEveryOne) {
   EXPECT_TRUE(checked);
   ASSERT_TRUE(ex::write_campaign_report(dir + "/CAMPAIGN.md", "button", "test", data, error)) << error;
   const std::string text = incontact::host::read_all(dir + "/CAMPAIGN.md");
-  EXPECT_NE(text.find("| loss-10 | 10 % of measurements and of answers lost | 1 | 0/1 [0.00, 0.79] | 0/1 [0.00, 0.79] | 1 | 1.55 |"),
+  EXPECT_NE(text.find("| loss-10 | from friStart on, 10 % of measurements and of answers lost | 1 | 0/1 [0.00, 0.79] | 0/1 [0.00, 0.79] | 1 | 1.55 |"),
             std::string::npos)
       << text;
 }

@@ -280,8 +280,8 @@ TEST(FaultInjector, ReorderDuplicateDelayAndOutage) {
   EXPECT_EQ(o.due(1.2).size(), 1u);
 }
 
-// An outage placed by an event (robot --fault-origin): none before the origin is set, then
-// outage_start counts from it.
+// Faults placed by an event (robot --fault-origin): none before the origin, then outage_start
+// counts from it.
 TEST(FaultInjector, AnOutageCountsFromItsOrigin) {
   FaultConfig outage;
   outage.outage_start = 0.1;
@@ -299,6 +299,20 @@ TEST(FaultInjector, AnOutageCountsFromItsOrigin) {
   o.send(&one, 1, 3.12);
   EXPECT_TRUE(o.due(3.12).empty());
   EXPECT_EQ(o.counters().outage, 1u);
+  // Per-datagram faults too act from the origin on.
+  FaultConfig lossy;
+  lossy.drop = 1.0;
+  lossy.drop_answers = 1.0;
+  FaultInjector l(lossy);
+  l.set_origin(2.0);
+  l.send(&one, 1, 1.99);
+  EXPECT_EQ(l.due(1.99).size(), 1u);
+  EXPECT_TRUE(l.pass_answer(1.99));
+  l.send(&one, 1, 2.0);
+  EXPECT_TRUE(l.due(2.0).empty());
+  EXPECT_FALSE(l.pass_answer(2.0));
+  EXPECT_EQ(l.counters().dropped, 1u);
+  EXPECT_EQ(l.counters().answers_dropped, 1u);
 }
 
 // The arm's half of a measurement, with the TCP turned 0.5 rad about its axis: the wrench and

@@ -3,15 +3,21 @@
 namespace incontact::experiment {
 
 const std::vector<FaultProfile>& fault_profiles() {
-  // Outages: "approach" 0.5 s after friStart, "contact" at the first |f| >= 3 N, "press" at 1 mm
-  // of button travel (5 deg of lever); each cycle's draws are seeded by the run (--seed).
+  // Faults from an origin (robot --fault-origin): "cmd" the first cycle in CMD (the approach
+  // 0.5 s after it), "contact" the first |f| >= 3 N, "press" 1 mm of button travel (5 deg of
+  // lever); each cycle's draws are seeded by the run (--seed).
   static const std::vector<FaultProfile> profiles = {
       {"none", "", 0, "no fault (the reference)"},
-      {"loss-1", "--drop 0.01 --drop-answers 0.01", 0, "1 % of measurements and of answers lost"},
-      {"loss-10", "--drop 0.10 --drop-answers 0.10", 0, "10 % of measurements and of answers lost"},
-      {"delay", "--delay 0.10 --delay-ms 5 --reorder 0.05", 0,
-       "10 % of measurements 5 ms late, 5 % swapped with the next"},
-      {"late", "--delay 0.05 --delay-ms 12", 0, "5 % of measurements 12 ms late (past their period)"},
+      {"loss-1", "--fault-origin cmd --drop 0.01 --drop-answers 0.01", 0,
+       "from friStart on, 1 % of measurements and of answers lost"},
+      {"loss-10", "--fault-origin cmd --drop 0.10 --drop-answers 0.10", 0,
+       "from friStart on, 10 % of measurements and of answers lost"},
+      {"loss-10-open", "--drop 0.10 --drop-answers 0.10", 0,
+       "10 % lost each way from friOpen on (quality never PERFECT: no friStart)"},
+      {"delay", "--fault-origin cmd --delay 0.10 --delay-ms 5 --reorder 0.05", 0,
+       "from friStart on, 10 % of measurements 5 ms late, 5 % swapped with the next"},
+      {"late", "--fault-origin cmd --delay 0.05 --delay-ms 12", 0,
+       "from friStart on, 5 % of measurements 12 ms late (past their period)"},
       {"outage-approach-50", "--fault-origin cmd --outage-at 0.5 --outage-ms 50", 0,
        "50 ms outage 0.5 s into CMD (the approach)"},
       {"outage-approach-500", "--fault-origin cmd --outage-at 0.5 --outage-ms 500", 0,

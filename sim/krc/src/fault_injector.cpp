@@ -8,6 +8,10 @@ void FaultInjector::send(const std::uint8_t* data, std::size_t size, double t) {
   // One draw per fault kind per datagram, always in this order: the sequence is reproducible.
   const double u_drop = random_.uniform(), u_delay = random_.uniform();
   const double u_dup = random_.uniform(), u_reorder = random_.uniform();
+  if (t < origin_) {  // no fault before the origin
+    queue_.push_back({t, std::vector<std::uint8_t>(data, data + size)});
+    return;
+  }
   if (in_outage(t)) {
     ++counters_.outage;
     return;
@@ -59,6 +63,7 @@ double FaultInjector::next_release() const {
 
 bool FaultInjector::pass_answer(double t) {
   const double u = random_.uniform();
+  if (t < origin_) return true;
   if (in_outage(t)) {
     ++counters_.outage;
     return false;

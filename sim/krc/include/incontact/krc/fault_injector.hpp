@@ -47,7 +47,8 @@ class FaultInjector {
     const double start = origin_ + config_.outage_start;
     return config_.outage_start >= 0 && t >= start && t < start + config_.outage_duration;
   }
-  // outage_start counts from `origin` s since friOpen (default 0; infinity: not yet).
+  // Every fault acts from `origin` s since friOpen on (default 0; infinity: not yet), and
+  // outage_start counts from it.
   void set_origin(double origin) { origin_ = origin; }
   const FaultCounters& counters() const { return counters_; }
 
