@@ -326,12 +326,15 @@ void write_report(const std::string& path, const sim::SceneConfig& scene, int st
       f << "- " << r.condition->name << " / " << r.variant->name << ": " << (r.success ? "pressed" : "not pressed")
         << ", " << press_cause(r) << "\n";
     }
-    f << "\nThe variant default is the library's: its belief sees measured touch and waits for it, and its "
-         "stiffness and feed-forward follow the belief, as in the paper (docs/method.md, \"Measured contact\"). The "
-         "paper-form variants (paper, commanded, occupancy, joint, bounded) see the pose only: the belief "
-         "enters or skips the press states on time, not on touch, so their presses, when there are any, come "
-         "from the setpoint or the stiffness, not from the press states' feed-forward (docs/experiments.md, "
-         "\"Ablation\"). One demonstration set is one sample: `incontact campaign` counts over many.\n\n";
+    f << "\nThe variant default is the library's: its belief sees the pose, as the paper's does, but tempered "
+         "(evidence weight 0.002) so that it follows the states' durations; its stiffness and feed-forward follow "
+         "the belief, as in the paper; and the measured wrench shapes the command: x* held along a measured push, "
+         "released axes followed, pushed axes masked in the regression, damping where the stiffness is released "
+         "(docs/method.md, \"Measured contact\"). The paper-form variants (paper, commanded, occupancy, joint, "
+         "bounded) have none of that: their untempered evidence moves the belief through the states in a fraction "
+         "of their durations, so their presses, when there are any, come from the setpoint or the stiffness, not "
+         "from the press states' feed-forward (docs/experiments.md, \"Ablation\"). One demonstration set is one "
+         "sample: `incontact campaign` counts over many.\n\n";
   } else {
     f << "## The paper's expectation\n\n";
     for (const Result& r : results) {
