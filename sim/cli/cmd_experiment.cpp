@@ -102,6 +102,10 @@ int run(int argc, char** argv) {
       })) {
     return usage_error(self(), "--remote runs the variant default (the remote's own defaults): add it to --variants");
   }
+  std::vector<const ex::Condition*> conditions;
+  if (!ex::select_conditions(ex::experiment_conditions(button), args.get("conditions"), conditions, error)) {
+    return usage_error(self(), error);
+  }
   long fri_period_ms = 10;
   if (!args.get_int(self(), "period-ms", 10, fri_period_ms)) return incontact::app::kExitUsage;
   if (fri_period_ms < 1 || fri_period_ms > 100) return usage_error(self(), "--period-ms must be 1..100 (friOpen)");
@@ -155,10 +159,6 @@ int run(int argc, char** argv) {
   }
   // The longest demonstration plus 1 s: time to finish the task and to settle.
   const int ticks = static_cast<int>(longest) + 100;
-  std::vector<const ex::Condition*> conditions;
-  if (!ex::select_conditions(ex::experiment_conditions(button), args.get("conditions"), conditions, error)) {
-    return usage_error(self(), error);
-  }
   const int count = static_cast<int>(conditions.size());
   const double demo_peak = ex::demonstrated_peak(demos);
   std::vector<ex::Result> results;

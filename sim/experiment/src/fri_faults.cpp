@@ -1,5 +1,7 @@
 #include "incontact/experiment/fri_faults.hpp"
 
+#include "incontact/experiment/named.hpp"
+
 namespace incontact::experiment {
 
 const std::vector<FaultProfile>& fault_profiles() {
@@ -36,29 +38,13 @@ const std::vector<FaultProfile>& fault_profiles() {
 }
 
 bool select_fault_profiles(const std::string& list, std::vector<const FaultProfile*>& out, std::string& error) {
-  out.clear();
   const std::vector<FaultProfile>& all = fault_profiles();
   if (list == "all") {
+    out.clear();
     for (const FaultProfile& p : all) out.push_back(&p);
     return true;
   }
-  const std::string rest = list + ",";
-  for (std::size_t at = 0; at < rest.size();) {
-    const std::size_t comma = rest.find(',', at);
-    const std::string word = rest.substr(at, comma - at);
-    at = comma + 1;
-    const FaultProfile* found = nullptr;
-    for (const FaultProfile& p : all)
-      if (word == p.name) found = &p;
-    if (found == nullptr) {
-      error = "--faults: no profile '" + word + "' (all";
-      for (const FaultProfile& p : all) error += std::string(" ") + p.name;
-      error += ")";
-      return false;
-    }
-    out.push_back(found);
-  }
-  return true;
+  return select_named(list, all.data(), all.size(), "faults", "profile", out, error);
 }
 
 FaultVerdict fault_verdict(bool task_done, bool sim_failed, double peak_force, double demo_peak) {

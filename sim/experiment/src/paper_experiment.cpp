@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <fstream>
 
+#include "incontact/experiment/named.hpp"
 #include "incontact/sim/scene.hpp"
 
 namespace incontact::experiment {
@@ -119,23 +120,7 @@ bool select_variants(const std::string& list, std::vector<const Variant*>& out, 
       if (v.in_table) out.push_back(&v);
     return true;
   }
-  std::string rest = list + ",";
-  for (std::size_t at = 0; at < rest.size();) {
-    const std::size_t comma = rest.find(',', at);
-    const std::string word = rest.substr(at, comma - at);
-    at = comma + 1;
-    const Variant* found = nullptr;
-    for (const Variant& v : kVariants)
-      if (word == v.name) found = &v;
-    if (found == nullptr) {
-      error = "--variants: no variant '" + word + "' (";
-      for (const Variant& v : kVariants) error += std::string(v.name) + " ";
-      error.back() = ')';
-      return false;
-    }
-    out.push_back(found);
-  }
-  return true;
+  return select_named(list, kVariants, sizeof kVariants / sizeof kVariants[0], "variants", "variant", out, error);
 }
 
 void score_run(const std::vector<TraceRow>& rows, bool button, double period, Result& r) {
@@ -220,23 +205,15 @@ void write_faults_csv(const std::string& path, const std::vector<Result>& result
 bool select_conditions(const Conditions& all, const std::string& list, std::vector<const Condition*>& out,
                        std::string& error) {
   out.clear();
-  const std::string rest = list + ",";
-  for (int c = 0; c < all.count; ++c) {
-    const std::string name = std::string(",") + all.data[c].name + ",";
-    if (list.empty() || ("," + rest).find(name) != std::string::npos) out.push_back(&all.data[c]);
+  if (list.empty()) {
+    for (int c = 0; c < all.count; ++c) out.push_back(&all.data[c]);
+    return true;
   }
-  for (std::size_t at = 0; !list.empty() && at < rest.size();) {
-    const std::size_t comma = rest.find(',', at);
-    const std::string word = rest.substr(at, comma - at);
-    at = comma + 1;
-    bool known = false;
-    for (int c = 0; c < all.count; ++c) known = known || word == all.data[c].name;
-    if (!known) {
-      error = "--conditions: no condition '" + word + "' (";
-      for (int c = 0; c < all.count; ++c) error += std::string(all.data[c].name) + (c + 1 < all.count ? " " : ")");
-      return false;
-    }
+  if (!select_named(list, all.data, static_cast<std::size_t>(all.count), "conditions", "condition", out, error)) {
+    return false;
   }
+  std::sort(out.begin(), out.end());  // the table's order (its entries are one array)
+  out.erase(std::unique(out.begin(), out.end()), out.end());
   return true;
 }
 
