@@ -72,6 +72,18 @@ ex::LoopSettings condition_3(const incontact::host::AnySkill& skill) {
   skill.wrench_envelope(settings.limits.wrench_min, settings.limits.wrench_max);
   return settings;
 }
+// Condition 3 with the commanded skill through the FRI path as `fri` says; false (the error
+// reported) when the robot did not complete.
+::testing::AssertionResult condition_3_through(const ex::FriSettings& fri, ex::FriOutcome& outcome) {
+  auto skill = commanded_skill();
+  if (!skill) return ::testing::AssertionFailure() << "no skill";
+  std::vector<ex::TraceRow> rows;
+  std::string error;
+  if (!ex::run_fri_loop(*skill, condition_3(*skill), fri, rows, outcome, error)) {
+    return ::testing::AssertionFailure() << error;
+  }
+  return ::testing::AssertionSuccess();
+}
 }  // namespace
 
 TEST(ExperimentFri, ConditionThreeThroughTheFriPathPressesAsInLockstep) {
@@ -167,17 +179,12 @@ TEST(ExperimentFri, TheRobotRunsTheLockstepScene) {
 // back once, the KRL restarts after its retry wait, and the skill presses after all; the peak
 // contact force stays within the fault campaign's bound.
 TEST(ExperimentFri, AnOutageAtTheFirstContactFallsBackRestartsAndPresses) {
-  auto skill = commanded_skill();
-  ASSERT_TRUE(skill);
-  const ex::LoopSettings settings = condition_3(*skill);
   ex::FriSettings fri = realtime_fri("experiment_fri_outage_robot.log");
   fri.robot_options = {"--fault-origin", "contact", "--outage-at", "0", "--outage-ms", "500"};
   fri.max_starts = 3;
-  std::vector<ex::TraceRow> rows;
   ex::FriOutcome outcome;
-  std::string error;
   auto rt = std::make_unique<RealtimeRun>();
-  ASSERT_TRUE(ex::run_fri_loop(*skill, settings, fri, rows, outcome, error)) << error;
+  ASSERT_TRUE(condition_3_through(fri, outcome));
   SKIP_UNLESS_THE_PLATFORM_HELD(*rt, fri);
   rt.reset();
   EXPECT_GT(outcome.fault_origin_at, 0.0);
@@ -185,6 +192,7 @@ TEST(ExperimentFri, AnOutageAtTheFirstContactFallsBackRestartsAndPresses) {
   EXPECT_EQ(outcome.fri_starts, 2);
   EXPECT_FALSE(outcome.sim_failed);
   EXPECT_EQ(outcome.clicks, 1);
+  std::string error;
   std::vector<ex::DemoTrace> demos;
   for (const auto& e : std::filesystem::directory_iterator(std::string(SOURCE_DIR) + "/fixtures/demos/button")) {
     if (e.path().extension() != ".csv") continue;
@@ -199,17 +207,12 @@ TEST(ExperimentFri, AnOutageAtTheFirstContactFallsBackRestartsAndPresses) {
 // This process stalls 100 ms at its first measured contact: the KRC misses ten answers and
 // falls back, the KRL restarts, the skill presses.
 TEST(ExperimentFri, AStallOfTheRemoteSideFallsBackAndTheRestartPresses) {
-  auto skill = commanded_skill();
-  ASSERT_TRUE(skill);
-  const ex::LoopSettings settings = condition_3(*skill);
   ex::FriSettings fri = realtime_fri("experiment_fri_stall_robot.log");
   fri.stall_ms = 100;
   fri.max_starts = 3;
-  std::vector<ex::TraceRow> rows;
   ex::FriOutcome outcome;
-  std::string error;
   auto rt = std::make_unique<RealtimeRun>();
-  ASSERT_TRUE(ex::run_fri_loop(*skill, settings, fri, rows, outcome, error)) << error;
+  ASSERT_TRUE(condition_3_through(fri, outcome));
   SKIP_UNLESS_THE_PLATFORM_HELD(*rt, fri);
   rt.reset();
   EXPECT_GT(outcome.stalled_at, 0.0);
