@@ -45,6 +45,18 @@ class ForwardFilter {
     steps_ = 0;
   }
 
+  // From now on each state's column of p is passed over only up to its duration's support
+  // (the last d with pD_i(d) > 0): the entries beyond it are 0 and stay 0, so the result is
+  // the same, bit for bit, at less cost. Once per model (the scan costs N t_max compares).
+  void limit_to_support(const PreparedModel<Spec>& p) {
+    for (int i = 0; i < N; ++i) {
+      int last = 0;
+      for (int k = 0; k < p.t_max; ++k)
+        if (p.duration_pmf(k, i) > Scalar(0)) last = k;
+      support_[i] = static_cast<std::uint16_t>(last + 1);
+    }
+  }
+
   // Advances one step with the pose log-likelihoods log Q_i(t). Returns false, changing
   // nothing, when the pose is impossible under every reachable state (the normaliser
   // vanishes): the caller treats that as lost track.
@@ -133,8 +145,9 @@ class ForwardFilter {
     }
     r[0] = scale * (b * pmf[0] + r[1]);
     Scalar m0 = Scalar(0), m1 = Scalar(0), m2 = Scalar(0), m3 = Scalar(0);
+    const int support = support_[i] > 0 ? support_[i] : t_max;
     int k = 1;
-    for (; k + 4 < t_max; k += 4) {
+    for (; k + 4 < t_max && k < support; k += 4) {
       r[k] = scale * (b * pmf[k] + r[k + 1]);
       r[k + 1] = scale * (b * pmf[k + 1] + r[k + 2]);
       r[k + 2] = scale * (b * pmf[k + 2] + r[k + 3]);
@@ -144,12 +157,14 @@ class ForwardFilter {
       m2 += r[k + 2];
       m3 += r[k + 3];
     }
-    for (; k + 1 < t_max; ++k) {
-      r[k] = scale * (b * pmf[k] + r[k + 1]);
-      m0 += r[k];
+    if (k < support) {  // else every entry from k on is 0 and stays 0 (adding them changes no sum)
+      for (; k + 1 < t_max; ++k) {
+        r[k] = scale * (b * pmf[k] + r[k + 1]);
+        m0 += r[k];
+      }
+      r[t_max - 1] = scale * b * pmf[t_max - 1];
+      m0 += r[t_max - 1];
     }
-    r[t_max - 1] = scale * b * pmf[t_max - 1];
-    m0 += r[t_max - 1];
     alpha_(i) = r[0];
     carried_(i) = (m0 + m1) + (m2 + m3);
   }
@@ -185,7 +200,8 @@ class ForwardFilter {
       if (k > 0) carried += r[k];
       ++k;
     }
-    for (; k < t_max; ++k) {
+    const int end = support_[i] > 0 && support_[i] < t_max ? support_[i] : t_max;  // beyond: 0, stays 0
+    for (; k < end; ++k) {
       const Scalar next = k + 1 < t_max ? r[k + 1] : Scalar(0);
       r[k] = scale * (b * pmf[k] + next);
       if (k > 0) carried += r[k];
@@ -197,6 +213,8 @@ class ForwardFilter {
   Mat<Scalar, TMax, N> residual_;
   Vec<Scalar, N> alpha_;  // R(0, i): segments ending now
   Vec<Scalar, N> carried_;  // sum_{r >= 2} R(r, i): segments of i that go on after now
+  static_assert(TMax <= 65535, "the support is kept in 16 bits");
+  std::uint16_t support_[N] = {};  // per state: entries from here on are 0 (0: not known)
   int steps_ = 0;
 };
 

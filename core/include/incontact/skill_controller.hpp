@@ -339,6 +339,7 @@ class SkillController {
     settle_rate_ = static_cast<Scalar>(options.settle_rate);
     settle_speed_ = static_cast<Scalar>(options.settle_speed * kRadiansPerDegree);
     reads_wrench_ = reads_wrench(options);
+    filter_.limit_to_support(model_);
     loaded_ = true;
     ready_ = false;
   }
