@@ -168,11 +168,13 @@ def selftest(src, work):
     ok = True
     record = "fixtures/golden/campaign/handle/CAMPAIGN.md"
     text = read(os.path.join(work, record))
+    worst = re.search(r"\(worst (\d+\.\d\d)x\)", text).group(1)  # the handle's worst peak, which README.md cites
+    changed = "%.2f" % (float(worst) + 0.04)
     with open(os.path.join(work, record), "w") as f:
-        f.write(text.replace("1.33", "1.37"))
+        f.write(text.replace(worst, changed))
     failures, _, _ = check(work, manifest, unbacked)
-    if not any("1.33x" in x for x in failures):
-        print("selftest: a changed record (1.33 -> 1.37) was not caught")
+    if not any(worst + "x" in x for x in failures):
+        print("selftest: a changed record (%s -> %s) was not caught" % (worst, changed))
         ok = False
     with open(os.path.join(work, record), "w") as f:
         f.write(text)
