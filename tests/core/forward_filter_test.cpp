@@ -356,6 +356,41 @@ TEST(ForwardFilter, OnlyTheLastFractionOfAStateWaits) {
   }
 }
 
+// limit_to_support: the columns' pass stops at each state's last duration with pD > 0 (float
+// underflows the Gaussian's tails to 0), and the beliefs stay bit for bit those of the full
+// pass, with and without waiting states.
+TEST(ForwardFilter, StoppingAtEachStatesSupportChangesNoBit) {
+  using Long = SkillSpec<float, 5, 80>;
+  const auto c = make_case<Long>(11, 80, 300);
+  int shortest = c.prepared.t_max;
+  for (int i = 0; i < Long::N; ++i) {
+    int last = 0;
+    for (int d = 0; d < c.prepared.t_max; ++d)
+      if (c.prepared.duration_pmf(d, i) > 0.0f) last = d;
+    shortest = std::min(shortest, last + 1);
+  }
+  ASSERT_LT(shortest, c.prepared.t_max);  // some column is cut short, or the test shows nothing
+  for (const float wait : {1.0f, 0.25f}) {
+    ForwardFilter<Long> limited, full;
+    limited.limit_to_support(c.prepared);
+    limited.reset();
+    full.reset();
+    Vec<float, Long::N> clock = Vec<float, Long::N>::Ones();
+    for (std::size_t t = 0; t < c.log_q_native.size(); ++t) {
+      clock(1) = (t / 30) % 2 ? 0.3f : 1.0f;  // state 1 waits in some stretches
+      ASSERT_TRUE(limited.update(c.prepared, c.log_q_native[t], InitialSegment::standard, &clock, wait));
+      ASSERT_TRUE(full.update(c.prepared, c.log_q_native[t], InitialSegment::standard, &clock, wait));
+      Vec<float, Long::N> a, b;
+      ASSERT_TRUE(limited.belief(BeliefKind::occupancy, a));
+      ASSERT_TRUE(full.belief(BeliefKind::occupancy, b));
+      for (int i = 0; i < Long::N; ++i) {
+        ASSERT_EQ(limited.alpha()(i), full.alpha()(i)) << "step " << t << " state " << i;
+        ASSERT_EQ(a(i), b(i)) << "step " << t << " state " << i;
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace incontact
 
