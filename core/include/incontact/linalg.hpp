@@ -97,7 +97,7 @@ Scalar mahalanobis_squared_inverse_diagonal(const Mat<Scalar, M, M>& l_inv_diag,
   Scalar y[M];
   Scalar sum = Scalar(0);
   // Unrolled (M is a compile-time 7): the same operations in the same order, without the
-  // triangular loops' per-entry overhead (docs/porting.md, "The step's cost").
+  // triangular loops' per-entry overhead (docs/method.md, "Memory and cost").
   INCONTACT_UNROLL(8)
   for (int i = 0; i < M; ++i) {
     Scalar s = z(i) - m(i);

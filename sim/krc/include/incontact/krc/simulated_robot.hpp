@@ -20,9 +20,10 @@
 
 namespace incontact::krc {
 
-// The instant from which the outage and the drives-off times count: friOpen, the first cycle
-// in CMD, the first contact in CMD (|f| of the F/T wrench >= kFaultContactForce), the press
-// (button travel >= kFaultPressTravel or lever angle >= kFaultPressAngle).
+// The instant from which every fault acts and the outage and drives-off times count: friOpen,
+// the first cycle in CMD, the first contact in CMD (|f| of the F/T wrench >=
+// kFaultContactForce), the press (button travel >= kFaultPressTravel or lever angle >=
+// kFaultPressAngle).
 enum class FaultOrigin { open, cmd, contact, press };
 inline constexpr double kFaultContactForce = 3.0;     // N
 inline constexpr double kFaultPressTravel = 1e-3;     // m
@@ -41,7 +42,7 @@ struct RobotConfig : CellConfig, KrlConfig {
   // nothing is applied (docs/fri-port.md, "Drive power").
   double drives_off_at = -1;
   double drives_off_duration = 0;
-  FaultOrigin fault_origin = FaultOrigin::open;  // of faults.outage_start and drives_off_at
+  FaultOrigin fault_origin = FaultOrigin::open;  // of every fault, faults.outage_start and drives_off_at
   double status_period = 1.0;   // s between status lines (0: none)
 };
 
