@@ -9,10 +9,10 @@
 #include <memory>
 #include <sstream>
 
-#include "incontact/experiment/fri_faults.hpp"
 #include "incontact/host/any_skill_client.hpp"
 #include "incontact/host/csv.hpp"
 #include "incontact/host/process.hpp"
+#include "incontact/krc/simulated_robot.hpp"
 #include "incontact/port/remote_loop.hpp"
 #include "incontact/port/skill_rate.hpp"
 #include "incontact/port/udp_transport.hpp"
@@ -293,7 +293,7 @@ bool run_fri_loop(host::AnySkill& skill, const LoopSettings& settings, const Fri
     const double now = port::monotonic_seconds();
     if (start < 0) start = now;
     rows.push_back(row_of(*session, client->last_step(), now - start));
-    if (fri.stall_ms > 0 && outcome.stalled_at < 0 && rows.back().measured_wrench.head<3>().norm() >= kStallContactForce) {
+    if (fri.stall_ms > 0 && outcome.stalled_at < 0 && rows.back().measured_wrench.head<3>().norm() >= krc::kFaultContactForce) {
       outcome.stalled_at = now - start;
       usleep(static_cast<useconds_t>(fri.stall_ms * 1e3));  // the measurements wait in the socket meanwhile
     }

@@ -11,7 +11,8 @@ namespace incontact::experiment {
 struct FaultProfile {
   const char* name;
   const char* robot;      // `incontact robot` options, words separated by spaces
-  double stall_ms;        // > 0: the remote side stops for this long at its first measured contact
+  double stall_ms;        // > 0: the remote side stops this long at its first measured contact
+                          // (|f| >= krc::kFaultContactForce, the robot's contact origin)
   const char* what;       // one line for the reports
 };
 
@@ -28,8 +29,5 @@ enum class FaultVerdict { done, held, unsafe };
 inline constexpr double kFaultPeakRatio = 1.5;
 FaultVerdict fault_verdict(bool task_done, bool sim_failed, double peak_force, double demo_peak);
 const char* to_string(FaultVerdict verdict);
-
-// The contact force the remote side's stall waits for (|f| measured, N).
-inline constexpr double kStallContactForce = 3.0;
 
 }  // namespace incontact::experiment
