@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -389,6 +390,39 @@ TEST(ForwardFilter, StoppingAtEachStatesSupportChangesNoBit) {
       }
     }
   }
+}
+
+// The pass of a state no segment enters (b = 0: a left-to-right chain not yet reached, or
+// left once its predecessors' mass underflowed) stops where the column was already 0: the
+// beliefs stay bit for bit those of the full pass.
+TEST(ForwardFilter, AStateNoSegmentEntersIsPassedOnlyWhereItIsNotZero) {
+  using Long = SkillSpec<float, 5, 40>;
+  auto c = make_case<Long>(12, 40, 300);
+  c.prepared.initial = Vec<float, Long::N>::Unit(0);
+  c.prepared.transition.setZero();  // 0 -> 1 -> ... -> 4, the last final
+  for (int i = 0; i + 1 < Long::N; ++i) c.prepared.transition(i, i + 1) = 1.0f;
+  c.prepared.transition(Long::N - 1, Long::N - 1) = 1.0f;
+  ForwardFilter<Long> limited, full;
+  limited.limit_to_support(c.prepared);
+  limited.reset();
+  full.reset();
+  int unreached = 0, left = 0;  // state-steps with no mass yet / with their mass gone
+  std::array<bool, Long::N> reached{};
+  for (std::size_t t = 0; t < c.log_q_native.size(); ++t) {
+    ASSERT_TRUE(limited.update(c.prepared, c.log_q_native[t], InitialSegment::standard));
+    ASSERT_TRUE(full.update(c.prepared, c.log_q_native[t], InitialSegment::standard));
+    Vec<float, Long::N> a, b;
+    ASSERT_TRUE(limited.belief(BeliefKind::occupancy, a));
+    ASSERT_TRUE(full.belief(BeliefKind::occupancy, b));
+    for (int i = 0; i < Long::N; ++i) {
+      ASSERT_EQ(limited.alpha()(i), full.alpha()(i)) << "step " << t << " state " << i;
+      ASSERT_EQ(a(i), b(i)) << "step " << t << " state " << i;
+      if (b(i) > 0.0f) reached[i] = true;
+      (reached[i] ? left : unreached) += b(i) == 0.0f ? 1 : 0;
+    }
+  }
+  EXPECT_GT(unreached, 20);  // the case exercises the cut both before a state is reached and after it is left
+  EXPECT_GT(left, 20);
 }
 
 }  // namespace

@@ -42,12 +42,15 @@ class ForwardFilter {
     residual_.setZero();
     alpha_.setZero();
     carried_.setZero();
+    for (int i = 0; i < N; ++i) extent_[i] = 0;
     steps_ = 0;
   }
 
-  // From now on each state's column of p is passed over only up to its duration's support
-  // (the last d with pD_i(d) > 0): the entries beyond it are 0 and stay 0, so the result is
-  // the same, bit for bit, at less cost. Once per model (the scan costs N t_max compares).
+  // From now on each state's column of p is passed over only where it can be non-zero: up to
+  // its duration's support (the last d with pD_i(d) > 0), and in a step where no segment of the
+  // state starts, up to where its entries were already 0 (shift_state). The entries skipped
+  // are 0 and stay 0, so the result is the same, bit for bit, at less cost. Once per model
+  // (the scan costs N t_max compares).
   void limit_to_support(const PreparedModel<Spec>& p) {
     for (int i = 0; i < N; ++i) {
       int last = 0;
@@ -99,6 +102,7 @@ class ForwardFilter {
         residual_(0, i) = entry(i) * q_scaled(i) / total;
         alpha_(i) = residual_(0, i);
         carried_(i) = Scalar(0);
+        extent_[i] = 1;
       }
     } else {
       for (int i = 0; i < N; ++i) {
@@ -132,7 +136,9 @@ class ForwardFilter {
   // One state's column of the recursion, R(r) = scale (b pD(r) + R(r + 1)), in one pass that
   // also sums what carries on to the next step (r >= 2). Four partial sums, in a fixed order,
   // keep the pass from being bound by one addition chain (the same order on every platform:
-  // results stay bitwise).
+  // results stay bitwise). Where no segment of the state starts (b = 0) the column only shifts,
+  // so the pass stops where its entries were already 0 (extent_): the same bits, and a state
+  // the belief has not reached, or has left, costs nothing.
   void shift_state(const PreparedModel<Spec>& p, int i, Scalar scale, Scalar b) {
     const int t_max = p.t_max;
     Scalar* INCONTACT_RESTRICT r = residual_.col(i).data();
@@ -145,18 +151,26 @@ class ForwardFilter {
     }
     r[0] = scale * (b * pmf[0] + r[1]);
     Scalar m0 = Scalar(0), m1 = Scalar(0), m2 = Scalar(0), m3 = Scalar(0);
-    const int support = support_[i] > 0 ? support_[i] : t_max;
-    int k = 1;
-    for (; k + 4 < t_max && k < support; k += 4) {
-      r[k] = scale * (b * pmf[k] + r[k + 1]);
-      r[k + 1] = scale * (b * pmf[k + 1] + r[k + 2]);
-      r[k + 2] = scale * (b * pmf[k + 2] + r[k + 3]);
-      r[k + 3] = scale * (b * pmf[k + 3] + r[k + 4]);
-      m0 += r[k];
-      m1 += r[k + 1];
-      m2 += r[k + 2];
-      m3 += r[k + 3];
+    const int full = support_[i] > 0 ? support_[i] : t_max;
+    const int support = b > Scalar(0) || support_[i] == 0 || extent_[i] > full ? full : extent_[i];
+    extent_[i] = static_cast<std::uint16_t>(b > Scalar(0) ? full : (support > 0 ? support - 1 : 0));
+    // Blocks of four from k = 1 while k + 4 < t_max and k < support, counted beforehand: one
+    // pointer compare per block.
+    const int block_limit = support < t_max - 4 ? support : t_max - 4;
+    const int blocks = block_limit > 1 ? (block_limit - 1 + 3) / 4 : 0;
+    Scalar* rk = r + 1;
+    const Scalar* pk = pmf + 1;
+    for (Scalar* const end = r + 1 + 4 * blocks; rk != end; rk += 4, pk += 4) {
+      rk[0] = scale * (b * pk[0] + rk[1]);
+      rk[1] = scale * (b * pk[1] + rk[2]);
+      rk[2] = scale * (b * pk[2] + rk[3]);
+      rk[3] = scale * (b * pk[3] + rk[4]);
+      m0 += rk[0];
+      m1 += rk[1];
+      m2 += rk[2];
+      m3 += rk[3];
     }
+    int k = 1 + 4 * blocks;
     if (k < support) {  // else every entry from k on is 0 and stays 0 (adding them changes no sum)
       for (; k + 1 < t_max; ++k) {
         r[k] = scale * (b * pmf[k] + r[k + 1]);
@@ -208,6 +222,7 @@ class ForwardFilter {
     }
     alpha_(i) = r[0];
     carried_(i) = carried;
+    extent_[i] = static_cast<std::uint16_t>(end);
   }
 
   Mat<Scalar, TMax, N> residual_;
@@ -215,6 +230,7 @@ class ForwardFilter {
   Vec<Scalar, N> carried_;  // sum_{r >= 2} R(r, i): segments of i that go on after now
   static_assert(TMax <= 65535, "the support is kept in 16 bits");
   std::uint16_t support_[N] = {};  // per state: entries from here on are 0 (0: not known)
+  std::uint16_t extent_[N] = {};   // per state: residual_ entries from here on are 0 now
   int steps_ = 0;
 };
 

@@ -36,11 +36,14 @@ GmrOutput<Spec> regress(const PreparedModel<Spec>& p, const Vec<typename Spec::S
                         const Mat<typename Spec::Scalar, Spec::ForceDim, Spec::N>* pushed = nullptr,
                         typename Spec::Scalar force_gain = typename Spec::Scalar(1)) {
   using Scalar = typename Spec::Scalar;
-  GmrOutput<Spec> out;
-  out.velocity.setZero();
-  out.orientation_rate.setZero();
-  out.force.setZero();
+  // Sums kept local (not in `out`, which the compiler must assume may alias the model): the
+  // same operations in the same order.
+  Vec<Scalar, 3> velocity = Vec<Scalar, 3>::Zero();
+  Vec<Scalar, 4> orientation_rate = Vec<Scalar, 4>::Zero();
+  Vec<Scalar, Spec::ForceDim> force = Vec<Scalar, Spec::ForceDim>::Zero();
+  const bool unit_gain = force_gain == Scalar(1);  // x * 1 = x: the same bits without the products
   for (int i = 0; i < Spec::N; ++i) {
+    if (h(i) == Scalar(0)) continue;  // adds nothing (a state the belief is not in)
     Vec<Scalar, kPoseDim> dz = pose - p.pose_mean.col(i);
     if (offset_radius > Scalar(0)) {
       const Scalar d2 = mahalanobis_squared(i);
@@ -52,16 +55,28 @@ GmrOutput<Spec> regress(const PreparedModel<Spec>& p, const Vec<typename Spec::S
     const Vec<Scalar, 3> dx = dz.template head<3>();
     const Vec<Scalar, 4> dq = dz.template tail<4>();
     if (conditioning == Conditioning::separate) {
-      out.velocity += h(i) * (p.velocity_mean.col(i) + p.gain_velocity_position[i] * dx);          // (9)
-      out.orientation_rate += h(i) * (p.orientation_rate_mean.col(i) + p.gain_rate_orientation[i] * dq);  // (10)
-      out.force += h(i) * (p.force_mean.col(i) + force_gain * (p.gain_force_orientation[i] * dq) +
-                           force_gain * (p.gain_force_position[i] * dx));                          // (11)
+      velocity += h(i) * (p.velocity_mean.col(i) + p.gain_velocity_position[i] * dx);                  // (9)
+      orientation_rate += h(i) * (p.orientation_rate_mean.col(i) + p.gain_rate_orientation[i] * dq);  // (10)
+      if (unit_gain) {
+        force += h(i) * (p.force_mean.col(i) + p.gain_force_orientation[i] * dq + p.gain_force_position[i] * dx);  // (11)
+      } else {
+        force += h(i) * (p.force_mean.col(i) + force_gain * (p.gain_force_orientation[i] * dq) +
+                         force_gain * (p.gain_force_position[i] * dx));
+      }
     } else {
-      out.velocity += h(i) * (p.velocity_mean.col(i) + p.joint_gain_velocity[i] * dz);
-      out.orientation_rate += h(i) * (p.orientation_rate_mean.col(i) + p.joint_gain_rate[i] * dz);
-      out.force += h(i) * (p.force_mean.col(i) + force_gain * (p.joint_gain_force[i] * dz));
+      velocity += h(i) * (p.velocity_mean.col(i) + p.joint_gain_velocity[i] * dz);
+      orientation_rate += h(i) * (p.orientation_rate_mean.col(i) + p.joint_gain_rate[i] * dz);
+      if (unit_gain) {
+        force += h(i) * (p.force_mean.col(i) + p.joint_gain_force[i] * dz);
+      } else {
+        force += h(i) * (p.force_mean.col(i) + force_gain * (p.joint_gain_force[i] * dz));
+      }
     }
   }
+  GmrOutput<Spec> out;
+  out.velocity = velocity;
+  out.orientation_rate = orientation_rate;
+  out.force = force;
   return out;
 }
 
@@ -74,34 +89,46 @@ GmrOutput<Spec> regress(const PreparedModel<Spec>& p, const Vec<typename Spec::S
 }
 
 // E[q | x] under the belief: sum_i h_i (mu_q,i + S_qx,i S_xx,i^-1 (x - mu_x,i)), normalised,
-// from each state's pose marginal (its factor L: S_qx S_xx^-1 = L_qx L_xx^-1). The whitened
-// offset L_xx^-1 (x - mu_x) is bounded to offset_radius (> 0) as regress() bounds its own.
-// Returns false, `out` untouched, when the mixture has no direction (states too weak or
-// opposed).
+// from each state's pose marginal (its factor L: S_qx S_xx^-1 = L_qx L_xx^-1), given the
+// whitened offsets w_i = L_xx,i^-1 (x - mu_x,i) (PoseLikelihood::whitened_position). w_i is
+// bounded to offset_radius (> 0) as regress() bounds its own offsets. Returns false, `out`
+// untouched, when the mixture has no direction (states too weak or opposed).
 template <class Spec>
 bool conditional_orientation(const PreparedModel<Spec>& p, const Vec<typename Spec::Scalar, Spec::N>& h,
-                             const Vec<typename Spec::Scalar, 3>& x, typename Spec::Scalar offset_radius,
-                             Quat<typename Spec::Scalar>& out) {
+                             const Mat<typename Spec::Scalar, 3, Spec::N>& whitened_position,
+                             typename Spec::Scalar offset_radius, Quat<typename Spec::Scalar>& out) {
   using Scalar = typename Spec::Scalar;
   constexpr Scalar kNegligible = Scalar(1e-9);
   Quat<Scalar> sum = Quat<Scalar>::Zero();
   for (int i = 0; i < Spec::N; ++i) {
     if (!(h(i) > kNegligible)) continue;
-    const Mat<Scalar, kPoseDim, kPoseDim>& l = p.pose_cholesky[i];  // inverse diagonal
-    Vec<Scalar, 3> w;
-    for (int r = 0; r < 3; ++r) {
-      Scalar s = x(r) - p.pose_mean(r, i);
-      for (int k = 0; k < r; ++k) s -= l(r, k) * w(k);
-      w(r) = s * l(r, r);
-    }
+    Vec<Scalar, 3> w = whitened_position.col(i);
     const Scalar n2 = w.squaredNorm();
     if (offset_radius > Scalar(0) && n2 > offset_radius * offset_radius) w *= offset_radius / std::sqrt(n2);
-    sum += h(i) * (p.pose_mean.col(i).template tail<4>() + l.template block<4, 3>(3, 0) * w);
+    sum += h(i) * (p.pose_mean.col(i).template tail<4>() + p.pose_cholesky[i].template block<4, 3>(3, 0) * w);
   }
   const Scalar norm = sum.norm();
   if (!(norm > Scalar(1e-6))) return false;
   out = sum / norm;
   return true;
+}
+
+// The same at the position x (its whitened offsets computed here).
+template <class Spec>
+bool conditional_orientation(const PreparedModel<Spec>& p, const Vec<typename Spec::Scalar, Spec::N>& h,
+                             const Vec<typename Spec::Scalar, 3>& x, typename Spec::Scalar offset_radius,
+                             Quat<typename Spec::Scalar>& out) {
+  using Scalar = typename Spec::Scalar;
+  Mat<Scalar, 3, Spec::N> whitened;
+  for (int i = 0; i < Spec::N; ++i) {
+    const Mat<Scalar, kPoseDim, kPoseDim>& l = p.pose_cholesky[i];  // inverse diagonal
+    for (int r = 0; r < 3; ++r) {
+      Scalar s = x(r) - p.pose_mean(r, i);
+      for (int k = 0; k < r; ++k) s -= l(r, k) * whitened(k, i);
+      whitened(r, i) = s * l(r, r);
+    }
+  }
+  return conditional_orientation(p, h, whitened, offset_radius, out);
 }
 
 }  // namespace incontact

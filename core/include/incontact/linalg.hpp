@@ -89,17 +89,18 @@ Scalar mahalanobis_squared(const Mat<Scalar, M, M>& l, const Vec<Scalar, M>& z, 
   return y.squaredNorm();
 }
 
-// The same from L with its diagonal replaced by the reciprocals (inverse_diagonal_cholesky):
-// the control step multiplies where a solve would divide.
-template <typename Scalar, int M, typename Mean>
-Scalar mahalanobis_squared_inverse_diagonal(const Mat<Scalar, M, M>& l_inv_diag, const Vec<Scalar, M>& z,
-                                            const Mean& m) {
-  Scalar y[M];
-  Scalar sum = Scalar(0);
-  // Unrolled (M is a compile-time 7): the same operations in the same order, without the
-  // triangular loops' per-entry overhead (docs/method.md, "Memory and cost").
+// Rows From..To-1 of the whitening y = L^-1 (z - m), from L with its diagonal replaced by the
+// reciprocals (inverse_diagonal_cholesky: the control step multiplies where a solve would
+// divide); y[0..From) are the earlier rows' and `sum` their squared norm. Returns the squared
+// norm through row To - 1, summed row by row. Unrolled (M is a compile-time 7): the same
+// operations in the same order, without the triangular loops' per-entry overhead (docs/
+// method.md, "Memory and cost").
+template <typename Scalar, int M, int From, int To, typename Mean>
+Scalar whiten_rows_inverse_diagonal(const Mat<Scalar, M, M>& l_inv_diag, const Vec<Scalar, M>& z, const Mean& m,
+                                    Scalar* y, Scalar sum) {
+  static_assert(0 <= From && From <= To && To <= M, "rows within the factor");
   INCONTACT_UNROLL(8)
-  for (int i = 0; i < M; ++i) {
+  for (int i = From; i < To; ++i) {
     Scalar s = z(i) - m(i);
     INCONTACT_UNROLL(8)
     for (int k = 0; k < i; ++k) s -= l_inv_diag(i, k) * y[k];
@@ -107,6 +108,14 @@ Scalar mahalanobis_squared_inverse_diagonal(const Mat<Scalar, M, M>& l_inv_diag,
     sum += y[i] * y[i];
   }
   return sum;
+}
+
+// Squared Mahalanobis distance from L with its diagonal inverted (the rows above, all of them).
+template <typename Scalar, int M, typename Mean>
+Scalar mahalanobis_squared_inverse_diagonal(const Mat<Scalar, M, M>& l_inv_diag, const Vec<Scalar, M>& z,
+                                            const Mean& m) {
+  Scalar y[M];
+  return whiten_rows_inverse_diagonal<Scalar, M, 0, M>(l_inv_diag, z, m, y, Scalar(0));
 }
 
 // L with 1 / L(i, i) on the diagonal, the form mahalanobis_squared_inverse_diagonal takes.

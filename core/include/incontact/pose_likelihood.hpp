@@ -12,6 +12,10 @@ struct PoseLikelihood {
   Vec<typename Spec::Scalar, Spec::N> log_q;       // log Q_i
   Vec<typename Spec::Scalar, Spec::N> mahalanobis_squared;  // of the pose to each state
   typename Spec::Scalar min_mahalanobis_squared;   // over the states
+  // The position's share, the same for any orientation: L_xx^-1 (x - mu_x) per state (the
+  // first rows of the whitening) and its squared norm.
+  Mat<typename Spec::Scalar, 3, Spec::N> whitened_position;
+  Vec<typename Spec::Scalar, Spec::N> position_mahalanobis_squared;
 };
 
 // The pose z = [x; q], q already on the model's hemisphere.
@@ -21,10 +25,33 @@ PoseLikelihood<Spec> pose_likelihood(const PreparedModel<Spec>& p, const Vec<typ
   PoseLikelihood<Spec> out;
   out.min_mahalanobis_squared = std::numeric_limits<Scalar>::infinity();
   for (int i = 0; i < Spec::N; ++i) {
-    const Scalar m2 = mahalanobis_squared_inverse_diagonal<Scalar, kPoseDim>(p.pose_cholesky[i], pose, p.pose_mean.col(i));
+    Scalar y[kPoseDim];
+    const Scalar x2 = whiten_rows_inverse_diagonal<Scalar, kPoseDim, 0, 3>(p.pose_cholesky[i], pose, p.pose_mean.col(i),
+                                                                          y, Scalar(0));
+    const Scalar m2 =
+        whiten_rows_inverse_diagonal<Scalar, kPoseDim, 3, kPoseDim>(p.pose_cholesky[i], pose, p.pose_mean.col(i), y, x2);
+    for (int r = 0; r < 3; ++r) out.whitened_position(r, i) = y[r];
+    out.position_mahalanobis_squared(i) = x2;
     out.mahalanobis_squared(i) = m2;
     out.log_q(i) = p.pose_log_normaliser(i) - Scalar(0.5) * m2;
     if (m2 < out.min_mahalanobis_squared) out.min_mahalanobis_squared = m2;
+  }
+  return out;
+}
+
+// The squared Mahalanobis distances of [x; q] to each state, x the one `at` was computed for:
+// only the orientation's rows are whitened anew (the same bits as pose_likelihood of it).
+template <class Spec>
+Vec<typename Spec::Scalar, Spec::N> mahalanobis_squared_at_orientation(const PreparedModel<Spec>& p,
+                                                                      const PoseLikelihood<Spec>& at,
+                                                                      const Vec<typename Spec::Scalar, kPoseDim>& pose) {
+  using Scalar = typename Spec::Scalar;
+  Vec<Scalar, Spec::N> out;
+  for (int i = 0; i < Spec::N; ++i) {
+    Scalar y[kPoseDim];
+    for (int r = 0; r < 3; ++r) y[r] = at.whitened_position(r, i);
+    out(i) = whiten_rows_inverse_diagonal<Scalar, kPoseDim, 3, kPoseDim>(p.pose_cholesky[i], pose, p.pose_mean.col(i), y,
+                                                                       at.position_mahalanobis_squared(i));
   }
   return out;
 }

@@ -246,7 +246,7 @@ class SkillController {
     Vec<Scalar, N> input_distances = lik.mahalanobis_squared;  // the bound's, of the input
     if (options_.regression_orientation == RegressionOrientation::commanded) {
       input.template tail<4>() = last_.command.pose.orientation;
-      if (options_.conditioning_radius > 0) input_distances = pose_likelihood(model_, input).mahalanobis_squared;
+      if (options_.conditioning_radius > 0) input_distances = mahalanobis_squared_at_orientation(model_, lik, input);
     }
     const GmrOutput<Spec> regression =
         regress(model_, belief_, input, options_.conditioning, static_cast<Scalar>(options_.conditioning_radius),
@@ -286,7 +286,8 @@ class SkillController {
             : Scalar(0);
     Quat<Scalar> settled;
     if (gate > Scalar(0) &&
-        conditional_orientation(model_, belief_, x, static_cast<Scalar>(options_.conditioning_radius), settled)) {
+        conditional_orientation(model_, belief_, lik.whitened_position, static_cast<Scalar>(options_.conditioning_radius),
+                                settled)) {
       const Quat<Scalar> error = quat_multiply<Scalar>(on_hemisphere<Scalar>(settled, previous_q),
                                                        quat_conjugate<Scalar>(previous_q));
       omega += gate * Scalar(2) * settle_rate_ * error.template tail<3>();  // 2 vec(e): ~ the rotation q* -> qbar
