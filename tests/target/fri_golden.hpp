@@ -1,5 +1,5 @@
 // The on-target FRI golden files (skill_<cfg>.fri): the measurement datagrams of the golden
-// pose sequence as the KRC would send them, the reply datagrams the host's
+// poses and wrenches as the KRC would send them, the reply datagrams the host's
 // Session<SkillClient> answered and their WireAllowance. Shared by the host generator and the
 // firmware: both build
 // the same measurements here, the firmware checks that its encoder gives the host's bytes,
@@ -40,9 +40,10 @@ struct WireAllowance {
 };
 static_assert(sizeof(WireAllowance) == 8, "no padding: read as bytes");
 
-// Step k's measurement: both frames at the golden pose, MON for the first steps, then CMD.
+// Step k's measurement: both frames at the golden pose, the golden wrench (base frame, the
+// tool on the environment) as estExtTcpFT, MON for the first steps, then CMD.
 template <typename Scalar>
-fri::MsrDatagram fri_measurement(std::uint32_t k, const Pose<Scalar>& pose) {
+fri::MsrDatagram fri_measurement(std::uint32_t k, const Pose<Scalar>& pose, const Vec<Scalar, 6>& wrench) {
   fri::MsrDatagram m;
   m.head.send_seq = static_cast<std::uint16_t>(k + 1);
   m.intf.timestamp = static_cast<float>(kFriPeriod * k);
@@ -55,6 +56,7 @@ fri::MsrDatagram fri_measurement(std::uint32_t k, const Pose<Scalar>& pose) {
   m.data.msr_cart_pos = port::frame_from_pose(pose);
   m.data.cmd_cart_pos = m.data.msr_cart_pos;
   m.data.cmd_cart_pos_fri_offset = port::kIdentityFrame;
+  m.data.est_ext_tcp_ft = port::est_ext_tcp_ft_from_wrench<Scalar>(wrench, port::rotation_of<Scalar>(m.data.msr_cart_pos));
   return m;
 }
 

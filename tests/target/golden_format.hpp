@@ -1,6 +1,7 @@
-// The on-target golden files (fixtures/golden/target/*.bin): a header, then per step the
-// measured pose fed to SkillController::step, the SkillStep the host computed and the wrench's
-// allowance (wrench_allowance in golden_tool.cpp), all in the Spec's Scalar, little-endian.
+// The on-target golden files (skill_<cfg>.bin, make-golden.sh): a header, then per step the
+// measured pose and wrench fed to SkillController::step, the SkillStep the host computed and
+// the wrench's allowance (wrench_allowance in golden_tool.cpp), all in the Spec's Scalar,
+// little-endian.
 // Shared by the host generator (golden_tool.cpp) and the
 // firmware (firmware/skill_replay.cpp); no heap, so both can include it.
 #pragma once
@@ -12,9 +13,9 @@
 
 namespace incontact::target_golden {
 
-inline constexpr char kMagic[8] = {'I', 'C', 'G', 'O', 'L', 'D', '2', '\0'};
+inline constexpr char kMagic[8] = {'I', 'C', 'G', 'O', 'L', 'D', '3', '\0'};
 inline constexpr int kFixtureTMax = 100;  // t_max of the fixture models: the firmware's TMax
-inline constexpr int kInputValues = kPoseDim;  // [x; q]
+inline constexpr int kInputValues = kPoseDim + 6;  // [x; q; f; t]: pose, then wrench (base frame)
 inline constexpr int kWrenchFirst = 7;            // the wrench's first output value (pack)
 inline constexpr int kWrenchAllowanceValues = 6;  // one per wrench axis, after the outputs
 
@@ -112,6 +113,13 @@ Pose<Scalar> unpack_pose(const Scalar* in) {
   for (int i = 0; i < 3; ++i) p.position(i) = in[i];
   for (int i = 0; i < 4; ++i) p.orientation(i) = in[3 + i];
   return p;
+}
+
+template <typename Scalar>
+Vec<Scalar, 6> unpack_wrench(const Scalar* in) {
+  Vec<Scalar, 6> w;
+  for (int i = 0; i < 6; ++i) w(i) = in[kPoseDim + i];
+  return w;
 }
 
 }  // namespace incontact::target_golden

@@ -16,8 +16,10 @@ guest instructions per FRI cycle in CMD (frame in -> reply out, under -icount). 
 target's press is missing, or did not press on a platform that held the period (a press
 skipped because it did not hold is reported as such).
 
-Budgets: <= 50k instructions per step at N = 15, float, on the M4F; <= 32 KiB static RAM
-(.data + .bss without the stacks) for the float controller firmware on the M4F; step stack
+Budgets: <= 25k instructions per step at N = 15, float, on the M4F (the fixture's replay and
+the handle's through contact); <= 32 KiB static RAM (.data + .bss without the stacks) for the
+float controller firmware of the fixture shapes (t_max 100) on the M4F: the duration tables
+take 8 N bytes per step of t_max, so the handle's (t_max 126) is reported, not budgeted; step stack
 (static worst case + LIBM_MARGIN for the libm leaves, and painted) <= STEP_STACK_BUDGET.
 """
 import os
@@ -26,7 +28,9 @@ import subprocess
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-INSTRUCTION_BUDGET = 50000
+INSTRUCTION_BUDGET = 25000
+BUDGETED_CONFIGS = ("n15_float", "handle_float")  # N = 15, float
+RAM_BUDGETED_CONFIGS = ("n10_float", "n15_float")  # the fixture shapes, t_max 100
 STATIC_RAM_BUDGET = 32 * 1024
 STEP_STACK_BUDGET = 4096
 LIBM_MARGIN = 256  # expf/logf/sinf/cosf leaves have no .ci node (stack_report.py)
@@ -125,11 +129,11 @@ def main(builds):
                                                                   STEP_STACK_BUDGET))
             if not baremetal and proof.get("heap_calls_in_steps") != "0":
                 failures.append("%s: heap calls during the steps: %s" % (name, proof.get("heap_calls_in_steps")))
-            if machine == "mps2-an386" and cfg == "n15_float":
+            if machine == "mps2-an386" and cfg in BUDGETED_CONFIGS:
                 if int(proof.get("instructions_max", "0")) > INSTRUCTION_BUDGET or "instructions_max" not in proof:
                     failures.append("%s: instructions per step %s > %d" % (name, proof.get("instructions_max"),
                                                                          INSTRUCTION_BUDGET))
-            if machine == "mps2-an386" and cfg.endswith("_float"):
+            if machine == "mps2-an386" and cfg in RAM_BUDGETED_CONFIGS:
                 if s["data"] + s["bss"] > STATIC_RAM_BUDGET:
                     failures.append("%s: static RAM %d > %d" % (name, s["data"] + s["bss"], STATIC_RAM_BUDGET))
 
@@ -151,8 +155,11 @@ def main(builds):
     print("  ".join(h.ljust(w) for h, w in zip(header, widths)))
     for t in table:
         print("  ".join(v.ljust(w) for v, w in zip(t, widths)))
-    print("budgets: instructions/step <= %d (N=15 float, M4F); static RAM <= %d B (float, M4F); "
-          "step stack <= %d B" % (INSTRUCTION_BUDGET, STATIC_RAM_BUDGET, STEP_STACK_BUDGET))
+    print("budgets: instructions/step <= %d (N=15 float, M4F: %s); static RAM <= %d B (M4F: %s); "
+          "step stack <= %d B" % (INSTRUCTION_BUDGET, ", ".join(BUDGETED_CONFIGS), STATIC_RAM_BUDGET,
+                                  ", ".join(RAM_BUDGETED_CONFIGS), STEP_STACK_BUDGET))
+    print("n10/n15: the fixture models on random poses, no wrench; button/handle: the golden experiments' skills "
+          "on their recorded reproductions, the measured wrench through contact")
     print("bytes; static RAM = .data + .bss without the stacks; text = flash (code, rodata, model); "
           "aarch64 sizes are a static glibc program, its step stack painted on a mapped stack and its "
           "heap calls counted (--wrap) around every step after initialisation")

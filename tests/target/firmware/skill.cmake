@@ -8,18 +8,24 @@ if(NOT EXISTS "${golden_dir}/skill_n15_float.hpp")
                  "toolchain/target/make-golden.sh (see docs/porting.md)")
   return()
 endif()
+# n10/n15: the fixture models on random poses without a wrench; button/handle: the golden
+# experiments' skills (N = 10 and 15) on their recorded reproductions, through contact with the
+# measured wrench (make-golden.sh).
 if(INCONTACT_BOARD STREQUAL "mps2-an386")
-  set(skill_configs n10_float n15_float)      # Cortex-M4F: single precision only
+  set(skill_configs n10_float n15_float button_float handle_float)  # Cortex-M4F: single precision only
 elseif(INCONTACT_BOARD STREQUAL "mps2-an500")
-  set(skill_configs n15_float n15_double)     # Cortex-M7: double FPU
+  set(skill_configs n15_float n15_double handle_float handle_double)  # Cortex-M7: double FPU
 else()
-  set(skill_configs n15_float n15_double)     # aarch64 Linux
+  set(skill_configs n15_float n15_double handle_float handle_double)  # aarch64 Linux
 endif()
+# The configurations the instruction budget holds for: N = 15, float.
+set(budgeted_configs n15_float handle_float)
 
-# Budgets (issue 3): <= 50k guest instructions per step at N = 15, float, on the M4F; the
-# painted stack of the step loop within INCONTACT_STEP_STACK_BUDGET bytes everywhere.
+# Budgets: <= 25k guest instructions per step at N = 15, float, on the M4F (issue 27: the
+# worst step of the replays, the handle's through contact included); the painted stack of the
+# step loop within INCONTACT_STEP_STACK_BUDGET bytes everywhere.
 set(INCONTACT_STEP_STACK_BUDGET 4096 CACHE STRING "bytes of stack the control step may use")
-set(INCONTACT_STEP_INSTRUCTION_BUDGET 50000 CACHE STRING "instructions per step, N=15 float on M4F")
+set(INCONTACT_STEP_INSTRUCTION_BUDGET 25000 CACHE STRING "instructions per step, N=15 float on M4F")
 
 # The skill firmware of one configuration (fw_skill_<cfg>, or NAME with the extra definitions).
 function(incontact_add_skill_firmware fw cfg)
@@ -40,7 +46,7 @@ foreach(cfg ${skill_configs})
   # POSIX UDP transport); the session and the skill client are header-only.
   incontact_add_skill_firmware(${fw} ${cfg})
   set(budget max_step_stack=${INCONTACT_STEP_STACK_BUDGET})
-  if(INCONTACT_BOARD STREQUAL "mps2-an386" AND cfg STREQUAL "n15_float")
+  if(INCONTACT_BOARD STREQUAL "mps2-an386" AND cfg IN_LIST budgeted_configs)
     list(APPEND budget max_instructions=${INCONTACT_STEP_INSTRUCTION_BUDGET})
   endif()
   incontact_add_target_test(target.skill_${cfg} ${fw} ICOUNT EXPECT_EXIT 0

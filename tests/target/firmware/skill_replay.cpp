@@ -1,10 +1,10 @@
 // On-target golden test of the skill: the exported model (incontact export, compiled into
-// flash) drives a SkillController that replays the host's golden pose sequence and compares
+// flash) drives a SkillController that replays the host's golden poses and wrenches and compares
 // every SkillStep with the host's within Tolerance<Scalar> (golden_format.hpp; the wrench also
 // within the host's allowance for it, wrench_allowance in golden_tool.cpp); the golden file
 // streams in over semihosting one step at a time, so it costs no RAM.
 //   skill_<cfg> GOLDEN.bin [fri=GOLDEN.fri] [max_instructions=N] [max_step_stack=BYTES]
-// With fri=, the same poses then go through the FRI codec and session on target
+// With fri=, the same inputs then go through the FRI codec and session on target
 // (fri_golden.hpp): the target's encoded measurements must equal the host's bytes, and the
 // decoded replies of its Session<SkillClient> must match the host's within tolerance.
 // Prints PROOF lines (toolchain/target/proof_table.py) and exits non-zero on any mismatch or
@@ -43,12 +43,13 @@ incontact::port::Session<Client> g_session(g_client, g_session_config);
 
 // The measured unit: one control step, kept out of line so its stack is a node of its own in
 // the -fcallgraph-info graph (toolchain/target/stack_report.py, root "control_step").
-[[gnu::noinline]] incontact::SkillStep<Spec> control_step(const incontact::Pose<Scalar>& measured) {
+[[gnu::noinline]] incontact::SkillStep<Spec> control_step(const incontact::Pose<Scalar>& measured,
+                                                         const incontact::Vec<Scalar, 6>& wrench) {
 #ifdef INCONTACT_ALLOCATE_IN_STEP
   int* volatile scratch = new int(1);  // volatile: the compiler may not elide new/delete
   delete scratch;
 #endif
-  return g_controller.step(measured);
+  return g_controller.step(measured, wrench);
 }
 
 // Heap calls made by the code run since `before` (0 where the heap is not even linked).
@@ -106,7 +107,7 @@ int replay_fri(const char* golden_path, const char* fri_path, std::uint64_t& ins
         !read_exactly(file, host_cmd, sizeof host_cmd) || !read_exactly(file, &allowance, sizeof allowance)) {
       return -1;
     }
-    const fri::MsrDatagram m = golden::fri_measurement(k, golden::unpack_pose(in));
+    const fri::MsrDatagram m = golden::fri_measurement(k, golden::unpack_pose(in), golden::unpack_wrench(in));
     const bool encoded = fri::encode(m, own_msr, sizeof own_msr) == sizeof own_msr &&
                          std::memcmp(own_msr, host_msr, sizeof own_msr) == 0;
 
@@ -194,7 +195,7 @@ int t::firmware_main() {
 
     const std::uint64_t start = t::instructions();
     const std::uint64_t heap_before = t::heap_calls();
-    const incontact::SkillStep<Spec> out = control_step(pose);
+    const incontact::SkillStep<Spec> out = control_step(pose, golden::unpack_wrench(in));
     heap_calls += heap_calls_since(heap_before);
     const std::uint64_t spent = t::instructions() - start;
     instructions_total += spent;
