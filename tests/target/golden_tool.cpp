@@ -73,7 +73,9 @@ std::string read_file(const std::string& path) {
 
 // The fixture's inputs: the states' pose marginals visited in order (random_poses), plus one
 // non-unit quaternion and one pose a metre away, so the bad-measurement and lost-track paths
-// are replayed too; no wrench (the fixture models are random: no contact to measure).
+// are replayed too. The wrench: none in the first and last thirds; in the middle third a
+// press (up to 30 N along -z, with a few N across and a small torque), so the contact paths run
+// while every state of the random model is reachable (the worst case of the step's cost).
 template <int N, int F, int TMax>
 std::vector<Sample> fixture_samples(const std::string& text) {
   using Spec = SkillSpec<double, N, TMax, F>;
@@ -86,7 +88,15 @@ std::vector<Sample> fixture_samples(const std::string& text) {
   poses[kSteps / 2](3) *= 1.5;
   poses[2 * kSteps / 3](0) += 1.0;
   std::vector<Sample> samples;
-  for (const auto& p : poses) samples.push_back({p, Wrench6::Zero()});
+  for (int k = 0; k < kSteps; ++k) {
+    Wrench6 w = Wrench6::Zero();
+    if (k >= kSteps / 3 && k < 2 * kSteps / 3) {
+      const double phase = 3.0 * (k - kSteps / 3) / kSteps;  // 0..1 over the third
+      const double press = std::sin(3.141592653589793 * phase);
+      w << 3.0 * std::sin(0.7 * k), 2.0 * std::cos(0.5 * k), -30.0 * press, 0.2 * press, -0.1 * press, 0.05 * press;
+    }
+    samples.push_back({poses[k], w});
+  }
   return samples;
 }
 

@@ -158,8 +158,8 @@ def main(builds):
     print("budgets: instructions/step <= %d (N=15 float, M4F: %s); static RAM <= %d B (M4F: %s); "
           "step stack <= %d B" % (INSTRUCTION_BUDGET, ", ".join(BUDGETED_CONFIGS), STATIC_RAM_BUDGET,
                                   ", ".join(RAM_BUDGETED_CONFIGS), STEP_STACK_BUDGET))
-    print("n10/n15: the fixture models on random poses, no wrench; button/handle: the golden experiments' skills "
-          "on their recorded reproductions, the measured wrench through contact")
+    print("n10/n15: the fixture models on random poses, a synthetic press in the middle third; button/handle: the "
+          "golden experiments' skills on their recorded reproductions, the measured wrench through contact")
     print("bytes; static RAM = .data + .bss without the stacks; text = flash (code, rodata, model); "
           "aarch64 sizes are a static glibc program, its step stack painted on a mapped stack and its "
           "heap calls counted (--wrap) around every step after initialisation")
