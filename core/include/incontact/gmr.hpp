@@ -94,9 +94,9 @@ GmrOutput<Spec> regress(const PreparedModel<Spec>& p, const Vec<typename Spec::S
 // bounded to offset_radius (> 0) as regress() bounds its own offsets. Returns false, `out`
 // untouched, when the mixture has no direction (states too weak or opposed).
 template <class Spec>
-bool conditional_orientation(const PreparedModel<Spec>& p, const Vec<typename Spec::Scalar, Spec::N>& h,
-                             const Mat<typename Spec::Scalar, 3, Spec::N>& whitened_position,
-                             typename Spec::Scalar offset_radius, Quat<typename Spec::Scalar>& out) {
+bool conditional_orientation_whitened(const PreparedModel<Spec>& p, const Vec<typename Spec::Scalar, Spec::N>& h,
+                                      const Mat<typename Spec::Scalar, 3, Spec::N>& whitened_position,
+                                      typename Spec::Scalar offset_radius, Quat<typename Spec::Scalar>& out) {
   using Scalar = typename Spec::Scalar;
   constexpr Scalar kNegligible = Scalar(1e-9);
   Quat<Scalar> sum = Quat<Scalar>::Zero();
@@ -128,7 +128,7 @@ bool conditional_orientation(const PreparedModel<Spec>& p, const Vec<typename Sp
       whitened(r, i) = s * l(r, r);
     }
   }
-  return conditional_orientation(p, h, whitened, offset_radius, out);
+  return conditional_orientation_whitened(p, h, whitened, offset_radius, out);
 }
 
 }  // namespace incontact

@@ -286,8 +286,8 @@ class SkillController {
             : Scalar(0);
     Quat<Scalar> settled;
     if (gate > Scalar(0) &&
-        conditional_orientation(model_, belief_, lik.whitened_position, static_cast<Scalar>(options_.conditioning_radius),
-                                settled)) {
+        conditional_orientation_whitened(model_, belief_, lik.whitened_position,
+                                         static_cast<Scalar>(options_.conditioning_radius), settled)) {
       const Quat<Scalar> error = quat_multiply<Scalar>(on_hemisphere<Scalar>(settled, previous_q),
                                                        quat_conjugate<Scalar>(previous_q));
       omega += gate * Scalar(2) * settle_rate_ * error.template tail<3>();  // 2 vec(e): ~ the rotation q* -> qbar
