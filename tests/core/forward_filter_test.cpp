@@ -357,6 +357,20 @@ TEST(ForwardFilter, OnlyTheLastFractionOfAStateWaits) {
   }
 }
 
+// The filter passed only where its entries can be non-zero (limit_to_support) and the full one
+// agree bit for bit after step t; `belief` gets the full one's occupancy.
+template <class Spec>
+void expect_same_bits(const ForwardFilter<Spec>& limited, const ForwardFilter<Spec>& full, std::size_t t,
+                      Vec<typename Spec::Scalar, Spec::N>& belief) {
+  Vec<typename Spec::Scalar, Spec::N> a;
+  ASSERT_TRUE(limited.belief(BeliefKind::occupancy, a));
+  ASSERT_TRUE(full.belief(BeliefKind::occupancy, belief));
+  for (int i = 0; i < Spec::N; ++i) {
+    ASSERT_EQ(limited.alpha()(i), full.alpha()(i)) << "step " << t << " state " << i;
+    ASSERT_EQ(a(i), belief(i)) << "step " << t << " state " << i;
+  }
+}
+
 // limit_to_support: the columns' pass stops at each state's last duration with pD > 0 (float
 // underflows the Gaussian's tails to 0), and the beliefs stay bit for bit those of the full
 // pass, with and without waiting states.
@@ -381,13 +395,8 @@ TEST(ForwardFilter, StoppingAtEachStatesSupportChangesNoBit) {
       clock(1) = (t / 30) % 2 ? 0.3f : 1.0f;  // state 1 waits in some stretches
       ASSERT_TRUE(limited.update(c.prepared, c.log_q_native[t], InitialSegment::standard, &clock, wait));
       ASSERT_TRUE(full.update(c.prepared, c.log_q_native[t], InitialSegment::standard, &clock, wait));
-      Vec<float, Long::N> a, b;
-      ASSERT_TRUE(limited.belief(BeliefKind::occupancy, a));
-      ASSERT_TRUE(full.belief(BeliefKind::occupancy, b));
-      for (int i = 0; i < Long::N; ++i) {
-        ASSERT_EQ(limited.alpha()(i), full.alpha()(i)) << "step " << t << " state " << i;
-        ASSERT_EQ(a(i), b(i)) << "step " << t << " state " << i;
-      }
+      Vec<float, Long::N> b;
+      ASSERT_NO_FATAL_FAILURE(expect_same_bits(limited, full, t, b));
     }
   }
 }
@@ -411,12 +420,9 @@ TEST(ForwardFilter, AStateNoSegmentEntersIsPassedOnlyWhereItIsNotZero) {
   for (std::size_t t = 0; t < c.log_q_native.size(); ++t) {
     ASSERT_TRUE(limited.update(c.prepared, c.log_q_native[t], InitialSegment::standard));
     ASSERT_TRUE(full.update(c.prepared, c.log_q_native[t], InitialSegment::standard));
-    Vec<float, Long::N> a, b;
-    ASSERT_TRUE(limited.belief(BeliefKind::occupancy, a));
-    ASSERT_TRUE(full.belief(BeliefKind::occupancy, b));
+    Vec<float, Long::N> b;
+    ASSERT_NO_FATAL_FAILURE(expect_same_bits(limited, full, t, b));
     for (int i = 0; i < Long::N; ++i) {
-      ASSERT_EQ(limited.alpha()(i), full.alpha()(i)) << "step " << t << " state " << i;
-      ASSERT_EQ(a(i), b(i)) << "step " << t << " state " << i;
       if (b(i) > 0.0f) reached[i] = true;
       (reached[i] ? left : unreached) += b(i) == 0.0f ? 1 : 0;
     }

@@ -167,9 +167,10 @@ TEST(Gmr, BoundedOffsetsChangeNothingInsideAndStopGrowingOutside) {
   EXPECT_NEAR((far_free.force - p.force_mean.col(2)).norm(), term_at_radius * 50.0 / 3.0, 1e-6 * term_at_radius * 17);
 }
 
-// conditional_orientation (SkillOptions::settle_rate): E[q | x] = sum_i h_i (mu_q + S_qx
-// S_xx^-1 (x - mu_x)), normalised, from the raw covariances; bounded, each state's offset is
-// cut to R standard deviations of its position marginal along the same ray.
+// conditional_orientation_whitened (SkillOptions::settle_rate), from the pose likelihood's
+// whitened position offsets as the step gives them: E[q | x] = sum_i h_i (mu_q + S_qx S_xx^-1
+// (x - mu_x)), normalised, from the raw covariances; bounded, each state's offset is cut to R
+// standard deviations of its position marginal along the same ray.
 TEST(Gmr, ConditionalOrientationIsTheBeliefsConditionalPoseMean) {
   Random rng(6);
   const Model<D4> m = test::random_model<D4>(rng, 30);
@@ -191,11 +192,16 @@ TEST(Gmr, ConditionalOrientationIsTheBeliefsConditionalPoseMean) {
   };
   const Vec<double, 3> near = 0.5 * (p.pose_mean.col(1).head<3>() + p.pose_mean.col(2).head<3>());
   const Vec<double, 3> far = near + Vec<double, 3>(0.3, -0.2, 0.1);
+  auto whitened = [&](const Vec<double, 3>& x) {  // the orientation does not enter the offsets
+    Vec<double, kPoseDim> pose;
+    pose << x, 1.0, 0.0, 0.0, 0.0;
+    return pose_likelihood(p, pose).whitened_position;
+  };
   Quat<double> got;
   for (const Vec<double, 3>& x : {near, far}) {
-    ASSERT_TRUE(conditional_orientation(p, h, x, 0.0, got));
+    ASSERT_TRUE(conditional_orientation_whitened(p, h, whitened(x), 0.0, got));
     EXPECT_LE((got - expected(x, 0)).norm(), 1e-10);
-    ASSERT_TRUE(conditional_orientation(p, h, x, 3.0, got));
+    ASSERT_TRUE(conditional_orientation_whitened(p, h, whitened(x), 3.0, got));
     EXPECT_LE((got - expected(x, 3)).norm(), 1e-10);
   }
   // The cut matters far away (the unbounded mean there is another orientation) ...
@@ -205,7 +211,7 @@ TEST(Gmr, ConditionalOrientationIsTheBeliefsConditionalPoseMean) {
   EXPECT_GT((expected(near, 0) - unconditional).norm(), 1e-3);
   // No state believed: no direction, the output untouched.
   const Quat<double> before = got;
-  EXPECT_FALSE(conditional_orientation(p, Vec<double, D4::N>::Zero().eval(), near, 3.0, got));
+  EXPECT_FALSE(conditional_orientation_whitened(p, Vec<double, D4::N>::Zero().eval(), whitened(near), 3.0, got));
   EXPECT_EQ(got, before);
 }
 

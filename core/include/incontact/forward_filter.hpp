@@ -152,11 +152,12 @@ class ForwardFilter {
     r[0] = scale * (b * pmf[0] + r[1]);
     Scalar m0 = Scalar(0), m1 = Scalar(0), m2 = Scalar(0), m3 = Scalar(0);
     const int full = support_[i] > 0 ? support_[i] : t_max;
-    const int support = b > Scalar(0) || support_[i] == 0 || extent_[i] > full ? full : extent_[i];
-    extent_[i] = static_cast<std::uint16_t>(b > Scalar(0) ? full : (support > 0 ? support - 1 : 0));
-    // Blocks of four from k = 1 while k + 4 < t_max and k < support, counted beforehand: one
+    // The entries this pass must write: from `reach` on they are 0 and stay 0.
+    const int reach = b > Scalar(0) || support_[i] == 0 || extent_[i] > full ? full : extent_[i];
+    extent_[i] = static_cast<std::uint16_t>(b > Scalar(0) ? full : (reach > 0 ? reach - 1 : 0));
+    // Blocks of four from k = 1 while k + 4 < t_max and k < reach, counted beforehand: one
     // pointer compare per block.
-    const int block_limit = support < t_max - 4 ? support : t_max - 4;
+    const int block_limit = reach < t_max - 4 ? reach : t_max - 4;
     const int blocks = block_limit > 1 ? (block_limit - 1 + 3) / 4 : 0;
     Scalar* rk = r + 1;
     const Scalar* pk = pmf + 1;
@@ -171,7 +172,7 @@ class ForwardFilter {
       m3 += rk[3];
     }
     int k = 1 + 4 * blocks;
-    if (k < support) {  // else every entry from k on is 0 and stays 0 (adding them changes no sum)
+    if (k < reach) {  // else every entry from k on is 0 and stays 0 (adding them changes no sum)
       for (; k + 1 < t_max; ++k) {
         r[k] = scale * (b * pmf[k] + r[k + 1]);
         m0 += r[k];

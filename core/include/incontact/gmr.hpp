@@ -113,22 +113,4 @@ bool conditional_orientation_whitened(const PreparedModel<Spec>& p, const Vec<ty
   return true;
 }
 
-// The same at the position x (its whitened offsets computed here).
-template <class Spec>
-bool conditional_orientation(const PreparedModel<Spec>& p, const Vec<typename Spec::Scalar, Spec::N>& h,
-                             const Vec<typename Spec::Scalar, 3>& x, typename Spec::Scalar offset_radius,
-                             Quat<typename Spec::Scalar>& out) {
-  using Scalar = typename Spec::Scalar;
-  Mat<Scalar, 3, Spec::N> whitened;
-  for (int i = 0; i < Spec::N; ++i) {
-    const Mat<Scalar, kPoseDim, kPoseDim>& l = p.pose_cholesky[i];  // inverse diagonal
-    for (int r = 0; r < 3; ++r) {
-      Scalar s = x(r) - p.pose_mean(r, i);
-      for (int k = 0; k < r; ++k) s -= l(r, k) * whitened(k, i);
-      whitened(r, i) = s * l(r, r);
-    }
-  }
-  return conditional_orientation_whitened(p, h, whitened, offset_radius, out);
-}
-
 }  // namespace incontact

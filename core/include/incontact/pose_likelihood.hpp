@@ -13,9 +13,8 @@ struct PoseLikelihood {
   Vec<typename Spec::Scalar, Spec::N> mahalanobis_squared;  // of the pose to each state
   typename Spec::Scalar min_mahalanobis_squared;   // over the states
   // The position's share, the same for any orientation: L_xx^-1 (x - mu_x) per state (the
-  // first rows of the whitening) and its squared norm.
+  // first rows of the whitening).
   Mat<typename Spec::Scalar, 3, Spec::N> whitened_position;
-  Vec<typename Spec::Scalar, Spec::N> position_mahalanobis_squared;
 };
 
 // The pose z = [x; q], q already on the model's hemisphere.
@@ -31,7 +30,6 @@ PoseLikelihood<Spec> pose_likelihood(const PreparedModel<Spec>& p, const Vec<typ
     const Scalar m2 =
         whiten_rows_inverse_diagonal<Scalar, kPoseDim, 3, kPoseDim>(p.pose_cholesky[i], pose, p.pose_mean.col(i), y, x2);
     for (int r = 0; r < 3; ++r) out.whitened_position(r, i) = y[r];
-    out.position_mahalanobis_squared(i) = x2;
     out.mahalanobis_squared(i) = m2;
     out.log_q(i) = p.pose_log_normaliser(i) - Scalar(0.5) * m2;
     if (m2 < out.min_mahalanobis_squared) out.min_mahalanobis_squared = m2;
@@ -49,9 +47,12 @@ Vec<typename Spec::Scalar, Spec::N> mahalanobis_squared_at_orientation(const Pre
   Vec<Scalar, Spec::N> out;
   for (int i = 0; i < Spec::N; ++i) {
     Scalar y[kPoseDim];
-    for (int r = 0; r < 3; ++r) y[r] = at.whitened_position(r, i);
-    out(i) = whiten_rows_inverse_diagonal<Scalar, kPoseDim, 3, kPoseDim>(p.pose_cholesky[i], pose, p.pose_mean.col(i), y,
-                                                                       at.position_mahalanobis_squared(i));
+    Scalar x2 = Scalar(0);  // summed as the whitening sums it
+    for (int r = 0; r < 3; ++r) {
+      y[r] = at.whitened_position(r, i);
+      x2 += y[r] * y[r];
+    }
+    out(i) = whiten_rows_inverse_diagonal<Scalar, kPoseDim, 3, kPoseDim>(p.pose_cholesky[i], pose, p.pose_mean.col(i), y, x2);
   }
   return out;
 }

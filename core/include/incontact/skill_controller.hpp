@@ -96,7 +96,7 @@ struct SkillOptions {
   bool damp_relative_to_regression = true;
   // > 0 (1/s): where the regressed rotation is slower than settle_speed, q* is drawn at this
   // rate towards the believed states' orientation given the measured position (E[q | x],
-  // conditional_orientation), the pull fading linearly to 0 at settle_speed. Eq. 13 alone
+  // conditional_orientation_whitened), the pull fading linearly to 0 at settle_speed. Eq. 13 alone
   // keeps any tilt q* took on; 0: eq. 13 as printed (docs/method.md, "Settling q*").
   double settle_rate = 5;
   double settle_speed = 10;  // deg/s; not > 0: no pull
