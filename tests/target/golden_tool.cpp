@@ -4,7 +4,8 @@
 //                                      fixtures/golden/target/)
 //   target_golden replay MODEL SCALAR OUT.bin [TRACE.csv]
 //                                      the golden inputs and this build's Commands: the
-//                                      fixture's random poses with no wrench, or with TRACE
+//                                      fixture's random poses (a synthetic press in the
+//                                      middle third: fixture_samples), or with TRACE
 //                                      the measured pose and wrench of a recorded
 //                                      reproduction (incontact experiment's traces: contact)
 //   target_golden fri MODEL SCALAR OUT.fri [TRACE.csv]
@@ -133,7 +134,7 @@ std::vector<Sample> trace_samples(const std::string& path) {
     for (std::string cell; std::getline(cells, cell, ',');) {
       char* end = nullptr;
       values.push_back(std::strtod(cell.c_str(), &end));
-      if (end == cell.c_str() || *end != '\0' || !std::isfinite(values.back())) values.back() = NAN;
+      if (end == cell.c_str() || *end != '\0' || !std::isfinite(values.back())) values.back() = std::nan("");
     }
     Sample s;
     for (int c = 0; c < 13; ++c) {

@@ -2,7 +2,7 @@
 # Writes what the on-target golden tests compile and compare against, from a host build:
 # the exported headers (incontact export), the golden replays (host Commands per step) and
 # the FRI datagram replays (host Session replies)
-#   - of the committed fixture models in fixtures/golden/target/ (random poses, no wrench;
+#   - of the committed fixture models in fixtures/golden/target/ (random poses, a synthetic press;
 #     n8f6: the 6-axis wrench model, host only: export_test.cpp);
 #   - of the golden experiments' skills (EXPERIMENTS_DIR, fixtures/golden/experiments) on
 #     their recorded reproductions, the measured pose and wrench through contact: the button

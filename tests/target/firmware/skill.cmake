@@ -8,7 +8,7 @@ if(NOT EXISTS "${golden_dir}/skill_n15_float.hpp")
                  "toolchain/target/make-golden.sh (see docs/porting.md)")
   return()
 endif()
-# n10/n15: the fixture models on random poses without a wrench; button/handle: the golden
+# n10/n15: the fixture models on random poses (a synthetic press in the middle); button/handle: the golden
 # experiments' skills (N = 10 and 15) on their recorded reproductions, through contact with the
 # measured wrench (make-golden.sh).
 if(INCONTACT_BOARD STREQUAL "mps2-an386")
