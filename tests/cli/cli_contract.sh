@@ -37,12 +37,12 @@ while read -r name value; do
   if cmp -s "$work/default.csv" "$work/given.csv"; then checked=$((checked + 1))
   else echo "FAIL --help says --$name defaults to $value: the replay with it differs"; failures=$((failures + 1)); fi
 done < <("$cli" replay --help | sed -nE 's/^  --([a-z-]+) .*\(default ([^)]+)\)$/\1 \2/p')
-if [ "$checked" -eq 21 ]; then echo "ok   21 skill defaults of --help are the code's"
-else echo "FAIL $checked skill defaults checked, want 21"; failures=$((failures + 1)); fi
+if [ "$checked" -eq 23 ]; then echo "ok   23 skill defaults of --help are the code's"
+else echo "FAIL $checked skill defaults checked, want 23"; failures=$((failures + 1)); fi
 # ... and the check can fail: a value other than the default changes that replay, for every option.
 for given in "belief ends" "conditioning joint" "initial-segment printed" "stiffness-law printed" "integrate measured" \
   "regression-orientation measured" "conditioning-radius 0" "touch-evidence 0.02" "evidence-weight 1" \
-  "measured-contact on" "contact-clock on" "release-clock on" "force-gain 0.5" "hold-contact-axes off" \
+  "measured-contact on" "contact-clock on" "release-clock on" "approach-clock on" "force-gain 0.5" "hold-contact-axes off" \
   "follow-released-axes off" "mask-pushed-axes off" "contact-damping-mass 0" "damp-relative-to-regression off" \
   "settle-rate 0" "settle-speed 20"; do
   read -r name value <<<"$given"
@@ -57,6 +57,13 @@ done
   --touch-wait-fraction 1 >/dev/null
 if cmp -s "$work/clock.csv" "$work/given.csv"; then
   echo "FAIL --touch-wait-fraction 1 replays as 0.25 with the contact clock on"; failures=$((failures + 1))
+fi
+# The signed gate acts through measured contact: against it on, it changes the replay.
+"$cli" replay --model "$src/fixtures/models/button.model" --input "$demo" --out "$work/gated.csv" --measured-contact on >/dev/null
+"$cli" replay --model "$src/fixtures/models/button.model" --input "$demo" --out "$work/given.csv" --measured-contact on \
+  --signed-contact-gate on >/dev/null
+if cmp -s "$work/gated.csv" "$work/given.csv"; then
+  echo "FAIL --signed-contact-gate on replays as off with measured contact on"; failures=$((failures + 1))
 fi
 skill_help() { "$cli" "$1" --help | sed -n '/^skill options/,$p'; }
 if [ "$(skill_help replay)" = "$(skill_help controller)" ]; then echo "ok   controller lists replay's skill options"

@@ -241,6 +241,44 @@ TEST(ContactOptions, MeasuredContactGatesTheStiffnessDropAndTheFeedForwardByTouc
   EXPECT_GT(gap_f, 1.0);    // N: and the feed-forward back
 }
 
+// The state i mostly leaves to (largest a_ij, j != i), -1 for none.
+int leaves_to(const PreparedModel<D4>& p, int i) {
+  int to = -1;
+  for (int j = 0; j < D4::N; ++j) {
+    if (j != i && p.transition(i, j) > (to < 0 ? 0.0 : p.transition(i, to))) to = j;
+  }
+  return to;
+}
+
+// Steps a Twin whose first controller runs a clock option and checks its belief against a
+// forward filter fed rate(i, wrench) per state; returns the slowest rate seen.
+template <class Rate>
+double expect_belief_of_clock(std::uint64_t seed, const SkillOptions& o, const SkillOptions& without, Rate rate) {
+  Twin t(seed, o, without, 90);
+  const PreparedModel<D4>& p = t.p();
+  ForwardFilter<D4> reference;
+  reference.reset();
+  double worst = 0, gap = 0, slowest = 1;
+  t.run(false, [&](std::size_t, const Vec<double, 6>& wrench, const Vec<double, kPoseDim>& z,
+                   const SkillStep<D4>& got, const SkillStep<D4>& base) {
+    Vec<double, D4::N> clock;
+    for (int i = 0; i < D4::N; ++i) {
+      clock(i) = rate(p, i, wrench);
+      slowest = std::min(slowest, clock(i));
+    }
+    const Vec<double, D4::N> log_q = pose_likelihood(p, z).log_q * o.evidence_weight;
+    ASSERT_TRUE(reference.update(p, log_q, o.initial_segment, &clock, o.touch_wait_fraction));
+    Vec<double, D4::N> h;
+    reference.belief(o.belief, h);
+    worst = std::max(worst, (got.belief - h).cwiseAbs().maxCoeff());
+    gap = std::max(gap, (got.belief - base.belief).cwiseAbs().maxCoeff());
+  });
+  // The same filter on the same log Q: only the clock's rounding (1e-16) can differ.
+  EXPECT_LT(worst, 1e-12);
+  EXPECT_GT(gap, 1e-3);  // the clock changes the belief
+  return slowest;
+}
+
 // contact_clock: state i's segment advances at prod_a (1 - onset_ai (1 - g_a)), waiting in its
 // last touch_wait_fraction of E_i: the belief equals a forward filter fed that clock.
 TEST(ContactOptions, ContactClockIsTheProductOverAxesOfOneMinusOnsetTimesNoTouch) {
@@ -250,30 +288,73 @@ TEST(ContactOptions, ContactClockIsTheProductOverAxesOfOneMinusOnsetTimesNoTouch
   ASSERT_FALSE(o.release_clock);
   SkillOptions without = o;
   without.contact_clock = false;
-  Twin t(64, o, without, 90);
-  const PreparedModel<D4>& p = t.p();
-  ForwardFilter<D4> reference;
-  reference.reset();
-  double worst = 0, gap = 0, slowest = 1;
-  t.run(false, [&](std::size_t, const Vec<double, 6>& wrench, const Vec<double, kPoseDim>& z,
-                   const SkillStep<D4>& got, const SkillStep<D4>& base) {
-    Vec<double, D4::N> clock = Vec<double, D4::N>::Ones();
-    for (int i = 0; i < D4::N; ++i) {
-      for (int a = 0; a < F; ++a) clock(i) *= 1 - p.touch_onset(a, i) * (1 - g_of(p, wrench, a));
-      slowest = std::min(slowest, clock(i));
-    }
-    const Vec<double, D4::N> log_q = pose_likelihood(p, z).log_q * o.evidence_weight;
-    ASSERT_TRUE(reference.update(p, log_q, o.initial_segment, &clock,
-                                 o.touch_wait_fraction));
-    Vec<double, D4::N> h;
-    reference.belief(o.belief, h);
-    worst = std::max(worst, (got.belief - h).cwiseAbs().maxCoeff());
-    gap = std::max(gap, (got.belief - base.belief).cwiseAbs().maxCoeff());
+  const double slowest = expect_belief_of_clock(64, o, without, [](const PreparedModel<D4>& p, int i, const Vec<double, 6>& w) {
+    double c = 1;
+    for (int a = 0; a < F; ++a) c *= 1 - p.touch_onset(a, i) * (1 - g_of(p, w, a));
+    return c;
   });
-  // The same filter on the same log Q: only the clock's rounding (1e-16) can differ.
-  EXPECT_LT(worst, 1e-12);
   EXPECT_LT(slowest, 0.1);  // a touch onset waits here
-  EXPECT_GT(gap, 1e-3);     // and the clock changes the belief
+}
+
+// approach_clock: state i, leaving mostly to state j, advances at prod_a (1 - (1 - tau_ai)
+// tau_aj (1 - g_a)): the free state before a push waits until touch is measured.
+TEST(ContactOptions, ApproachClockHoldsTheStateBeforeAPushUntilTouch) {
+  SkillOptions o;
+  o.touch_evidence = 0;
+  o.approach_clock = true;
+  ASSERT_FALSE(o.contact_clock || o.release_clock);
+  SkillOptions without = o;
+  without.approach_clock = false;
+  const double slowest = expect_belief_of_clock(64, o, without, [](const PreparedModel<D4>& p, int i, const Vec<double, 6>& w) {
+    double c = 1;
+    const int to = leaves_to(p, i);
+    for (int a = 0; to >= 0 && a < F; ++a) {
+      c *= 1 - (1 - p.touch_expectation(a, i)) * p.touch_expectation(a, to) * (1 - g_of(p, w, a));
+    }
+    return c;
+  });
+  EXPECT_LT(slowest, 0.1);  // an approach waits here
+}
+
+// signed_contact_gate: f*_a = f*_a g_a where the measured force points the way f*_a pushes
+// (f*_a f_a > 0), else 0; the step's force is the command's wrench without the damping.
+TEST(ContactOptions, SignedGateSendsTheFeedForwardOnlyAgainstAMeasuredForceAlongIt) {
+  SkillOptions o = plain_options(), without = plain_options();
+  o.measured_contact = without.measured_contact = true;
+  o.signed_contact_gate = true;
+  Twin t(65, o, without, 90);
+  int opposed = 0, along = 0;
+  t.run(false, [&](std::size_t k, const Vec<double, 6>& wrench, const Vec<double, kPoseDim>&,
+                   const SkillStep<D4>& got, const SkillStep<D4>& base) {
+    ASSERT_EQ(got.belief, base.belief);
+    ASSERT_EQ(base.force, base.command.wrench.head<F>()) << "step " << k;  // no damping injected
+    for (int a = 0; a < F; ++a) {
+      const bool agrees = base.force(a) * wrench(a) > 0;
+      EXPECT_EQ(got.force(a), agrees ? base.force(a) : 0.0) << "step " << k << " axis " << a;
+      opposed += !agrees && base.force(a) != 0;
+      along += agrees;
+    }
+    EXPECT_EQ(got.force, got.command.wrench.head<F>());
+  });
+  EXPECT_GT(opposed, 20);
+  EXPECT_GT(along, 20);
+}
+
+// SkillStep::force is f* before the injected damping: the same with and without it, and the
+// command's wrench the force plus the damping where the stiffness is released.
+TEST(ContactOptions, TheStepsForceIsTheFeedForwardBeforeTheInjectedDamping) {
+  SkillOptions o = plain_options(), without = plain_options();
+  o.measured_contact = without.measured_contact = true;
+  o.contact_damping_mass = 4;
+  Twin t(66, o, without, 90);
+  double injected = 0;
+  t.run(false, [&](std::size_t k, const Vec<double, 6>&, const Vec<double, kPoseDim>&, const SkillStep<D4>& got,
+                   const SkillStep<D4>& base) {
+    ASSERT_EQ(got.force, base.force) << "step " << k;
+    ASSERT_EQ(base.force, base.command.wrench.head<F>()) << "step " << k;
+    injected = std::max(injected, (got.command.wrench.head<F>() - got.force).cwiseAbs().maxCoeff());
+  });
+  EXPECT_GT(injected, 0.1);  // N: the damping was injected
 }
 
 // touch_evidence at 0 < g < 1: log Q_i = log N(z; mu_i, S_i) with the whitened residuals of the

@@ -146,7 +146,7 @@ TEST(HostEvaluate, TheSkillsFiguresAreAReplayOfTheFoldsModel) {
     const auto& demo = e.demos[held];
     double force = 0, states = 0, position = 0;
     int lost = 0, highest = 0, regression = 0;
-    double believed_entry = NAN;
+    double believed_entry = NAN, injected = 0;
     host::AnySkillStep step;
     for (std::size_t k = 0; k < demo.size(); ++k) {
       const auto& r = demo[k];
@@ -167,10 +167,11 @@ TEST(HostEvaluate, TheSkillsFiguresAreAReplayOfTheFoldsModel) {
       double in_contact = 0;
       for (int s : contact) in_contact += step.belief[s - 1];
       if (std::isnan(believed_entry) && in_contact > 0.5) believed_entry = r[0] - demo[0][0];
+      injected = std::max(injected, (step.command.wrench.head<3>() - step.force.head<3>()).norm());
       for (int a = 0; a < 3; ++a) {
         double mean = 0;
         for (int i = 0; i < p.states; ++i) mean += step.belief[i] * p.mean[i * p.obs_dim + 14 + a];
-        force += std::pow(step.command.wrench(a) - r[8 + a], 2);
+        force += std::pow(step.force(a) - r[8 + a], 2);
         states += std::pow(mean - r[8 + a], 2);
         position += std::pow(step.command.pose.position(a) - r[1 + a], 2);
       }
@@ -187,6 +188,7 @@ TEST(HostEvaluate, TheSkillsFiguresAreAReplayOfTheFoldsModel) {
     EXPECT_DOUBLE_EQ(m.entry_error, m.believed_entry - m.measured_entry);
     EXPECT_GT(m.force_rmse, 0);
     EXPECT_GT(m.peak_command, 0);
+    EXPECT_GT(injected, 0.01) << held;  // N: f* is the feed-forward, not the wrench with its damping
   }
   EXPECT_GT(regressions, 0);  // the order figure was exercised
 }

@@ -18,5 +18,6 @@ check() {  # check NAME [SKILL OPTIONS...]
   fi
 }
 check rim_defaults
-check rim_contact --measured-contact on --release-clock on --force-gain 0.25
+check rim_contact --measured-contact on --signed-contact-gate on --approach-clock on --release-clock on \
+  --touch-wait-fraction 0.1 --force-gain 0.25
 [ "$failures" -eq 0 ]

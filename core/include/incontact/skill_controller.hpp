@@ -67,6 +67,9 @@ struct SkillOptions {
   // for measured contact. Off (default): both follow the belief (eq. 20, eq. 11), as in the
   // paper (docs/method.md, "Measured contact").
   bool measured_contact = false;
+  // With measured_contact: f*_a waits for a measured force pointing the way f*_a pushes
+  // (f*_a f_a > 0); a force the other way (a lift, an offset) is no surface to push against.
+  bool signed_contact_gate = false;
   // A state that expects touch (its onset) waits, its duration not counting down, until touch
   // is measured (off by default: no campaign or real-set fold measured a benefit).
   bool contact_clock = false;
@@ -74,6 +77,9 @@ struct SkillOptions {
   // does not (its release) waits the same way while touch is measured. Off: as before (the
   // contact states end by their durations, however long the contact lasts).
   bool release_clock = false;
+  // The mirror for the start of a contact: a state expecting no touch where the state it leaves to
+  // expects it (its approach) waits the same way until touch is measured.
+  bool approach_clock = false;
   // What of such a state waits: a segment with less than this fraction of the state's expected
   // duration left; one with more counts down (1: the whole segment waits).
   double touch_wait_fraction = 0.25;
@@ -129,7 +135,8 @@ inline SkillOptions paper_options() {
 
 // Whether any option reads the measured wrench.
 inline bool reads_wrench(const SkillOptions& o) {
-  return o.touch_evidence > 0 || o.measured_contact || o.contact_clock || o.release_clock || o.hold_contact_axes ||
+  return o.touch_evidence > 0 || o.measured_contact || o.contact_clock || o.release_clock || o.approach_clock ||
+         o.hold_contact_axes ||
          o.follow_released_axes || o.mask_pushed_axes ||
          o.contact_damping_mass > 0;
 }
@@ -139,6 +146,9 @@ template <class Spec>
 struct SkillStep {
   using Scalar = typename Spec::Scalar;
   ImpedanceCommand<Scalar> command{};
+  // f*: the force channel's feed-forward (eq. 11 and the force options), the command's wrench
+  // before the injected damping (contact_damping_mass) adds to it.
+  Vec<Scalar, Spec::ForceDim> force = Vec<Scalar, Spec::ForceDim>::Zero();
   Vec<Scalar, Spec::N> belief = Vec<Scalar, Spec::N>::Zero();  // h
   std::uint8_t status = step_status::not_ready;
 };
@@ -173,6 +183,7 @@ class SkillController {
     last_.command.pose.orientation = on_hemisphere<Scalar>(measured.orientation.normalized(), model_.hemisphere);
     last_.command.pose.position = measured.position;
     last_.command.wrench.setZero();
+    last_.force.setZero();
     last_.command.stiffness = modulated_stiffness(model_, belief_, options_.stiffness_law);
     last_.command.damping = model_.damping;
     last_.belief = belief_;
@@ -220,17 +231,18 @@ class SkillController {
         for (int a = 0; a < F; ++a) clock(i) *= Scalar(1) - model_.touch_onset(a, i) * (Scalar(1) - g(a));
       }
     }
-    if (options_.release_clock) {
+    if (options_.release_clock || options_.approach_clock) {
       for (int i = 0; i < N; ++i) {
         const int to = leaves_to(i);
         if (to < 0) continue;
         for (int a = 0; a < F; ++a) {
-          const Scalar release = model_.touch_expectation(a, i) * (Scalar(1) - model_.touch_expectation(a, to));
-          clock(i) *= Scalar(1) - release * g(a);
+          const Scalar tau = model_.touch_expectation(a, i), tau_to = model_.touch_expectation(a, to);
+          if (options_.release_clock) clock(i) *= Scalar(1) - tau * (Scalar(1) - tau_to) * g(a);
+          if (options_.approach_clock) clock(i) *= Scalar(1) - (Scalar(1) - tau) * tau_to * (Scalar(1) - g(a));
         }
       }
     }
-    const bool clocked = options_.contact_clock || options_.release_clock;
+    const bool clocked = options_.contact_clock || options_.release_clock || options_.approach_clock;
     if (lik.min_mahalanobis_squared > lost_track_threshold_ ||
         !filter_.update(model_, log_q, options_.initial_segment, clocked ? &clock : nullptr,
                         static_cast<Scalar>(options_.touch_wait_fraction))) {
@@ -296,8 +308,12 @@ class SkillController {
     cmd.wrench.setZero();
     cmd.wrench.template head<F>() = regression.force;
     if (options_.measured_contact) {
-      for (int a = 0; a < F; ++a) cmd.wrench(a) *= g(a);
+      for (int a = 0; a < F; ++a) {
+        const bool opposed = options_.signed_contact_gate && !(cmd.wrench(a) * wrench(a) > Scalar(0));
+        cmd.wrench(a) = opposed ? Scalar(0) : cmd.wrench(a) * g(a);
+      }
     }
+    out.force = cmd.wrench.template head<F>();
     cmd.damping = model_.damping;
     if (options_.contact_damping_mass > 0 && has_previous_) {
       const Scalar mass = static_cast<Scalar>(options_.contact_damping_mass);
@@ -357,12 +373,14 @@ class SkillController {
     out.command.pose.position = position;
     out.command.pose.orientation = last_.command.pose.orientation;
     out.command.wrench.setZero();
+    out.force.setZero();
     out.command.stiffness = model_.stiffness_max;
     out.command.damping = model_.damping;
     out.belief = belief_;
     out.status = status;
     last_.command.pose.position = position;
     last_.command.wrench.setZero();
+    last_.force.setZero();
     return out;
   }
 

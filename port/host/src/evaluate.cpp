@@ -156,7 +156,7 @@ bool run_fold(const EvaluateRequest& rq, const std::vector<Demo>& demos, std::si
     skill->step(demo.pose[k], demo.wrench[k], step);
     if (step.status & step_status::lost_track) ++m.lost_track;
     const Vec<double, 3> f = demo.force(k);
-    const Vec<double, 3> command = step.command.wrench.head<3>();
+    const Vec<double, 3> command = step.force.head<3>();
     const Vec<double, 3> by_step = mean_at_step(training, k);
     const Vec<double, 3> by_fraction =
         mean_at_fraction(training, steps > 1 ? static_cast<double>(k) / static_cast<double>(steps - 1) : 0.0);

@@ -24,6 +24,7 @@ constexpr int duration_capacity(int states) { return 16384 / states; }
 struct AnySkillStep {
   AnySkillStep() { belief.reserve(kMaxStates); }
   ImpedanceCommand<double> command{};
+  Vec<double, 6> force = Vec<double, 6>::Zero();  // f*, SkillStep::force (zero beyond the model's axes)
   std::vector<double> belief;
   std::uint8_t status = step_status::not_ready;
 };
