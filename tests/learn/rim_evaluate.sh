@@ -7,7 +7,7 @@ rm -rf "$work"; mkdir -p "$work"
 failures=0
 check() {  # check NAME [SKILL OPTIONS...]
   local name=$1; shift
-  if ! "$cli" evaluate --demos "$src/fixtures/demos/rim" --states 10 --out "$work/$name" --no-plots "$@" \
+  if ! "$cli" evaluate --demos "$src/fixtures/demos/rim" --states 10 --contact-force 8 --out "$work/$name" --no-plots "$@" \
       >"$work/$name.log" 2>&1; then
     echo "FAIL $name: evaluate failed"; tail -5 "$work/$name.log"; failures=$((failures + 1)); return
   fi
@@ -19,5 +19,5 @@ check() {  # check NAME [SKILL OPTIONS...]
 }
 check rim_defaults
 check rim_contact --measured-contact on --signed-contact-gate on --approach-clock on --release-clock on \
-  --touch-wait-fraction 0.1 --force-gain 0.25
+  --touch-wait-fraction 0.05 --evidence-weight 0.0005 --force-gain 0.25
 [ "$failures" -eq 0 ]
