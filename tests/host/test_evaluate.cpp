@@ -96,8 +96,13 @@ TEST(HostEvaluate, TheBaselinesAndContactTimesAreThoseOfTheDemonstrations) {
         normalised += std::pow(by_fraction - demo[k][8 + a], 2);
       }
     }
+    double free_peak = 0;  // the training demonstrations' max |f| where |f| <= 5 N
     for (std::size_t d = 0; d < 4; ++d) {
-      for (const auto& row : e.demos[d]) peak = d == held ? peak : std::max(peak, force_norm(row));
+      for (const auto& row : e.demos[d]) {
+        if (d == held) continue;
+        peak = std::max(peak, force_norm(row));
+        if (force_norm(row) <= 5) free_peak = std::max(free_peak, force_norm(row));
+      }
     }
     const host::FoldMetrics& m = e.result.folds[held].metrics;
     const double n = static_cast<double>(steps);
@@ -105,6 +110,8 @@ TEST(HostEvaluate, TheBaselinesAndContactTimesAreThoseOfTheDemonstrations) {
     EXPECT_NEAR(m.elapsed_rmse, std::sqrt(elapsed / n), 1e-9) << held;
     EXPECT_NEAR(m.normalised_rmse, std::sqrt(normalised / n), 1e-9) << held;
     EXPECT_DOUBLE_EQ(m.peak_training, peak);
+    EXPECT_DOUBLE_EQ(m.peak_free_training, free_peak);
+    EXPECT_GT(free_peak, 0);
     // measured contact: |f| > 5 N from the first such sample to the one after the last
     std::size_t first = steps, last = 0;
     for (std::size_t k = 0; k < steps; ++k) {
@@ -146,7 +153,8 @@ TEST(HostEvaluate, TheSkillsFiguresAreAReplayOfTheFoldsModel) {
     const auto& demo = e.demos[held];
     double force = 0, states = 0, position = 0;
     int lost = 0, highest = 0, regression = 0;
-    double believed_entry = NAN, injected = 0;
+    double believed_entry = NAN, injected = 0, free_command = 0;
+    int free_steps = 0;
     host::AnySkillStep step;
     for (std::size_t k = 0; k < demo.size(); ++k) {
       const auto& r = demo[k];
@@ -167,6 +175,10 @@ TEST(HostEvaluate, TheSkillsFiguresAreAReplayOfTheFoldsModel) {
       double in_contact = 0;
       for (int s : contact) in_contact += step.belief[s - 1];
       if (std::isnan(believed_entry) && in_contact > 0.5) believed_entry = r[0] - demo[0][0];
+      if (std::sqrt(r[8] * r[8] + r[9] * r[9] + r[10] * r[10]) <= 5 && in_contact <= 0.5) {
+        free_command = std::max(free_command, step.force.head<3>().norm());
+        ++free_steps;
+      }
       injected = std::max(injected, (step.command.wrench.head<3>() - step.force.head<3>()).norm());
       for (int a = 0; a < 3; ++a) {
         double mean = 0;
@@ -188,7 +200,9 @@ TEST(HostEvaluate, TheSkillsFiguresAreAReplayOfTheFoldsModel) {
     EXPECT_DOUBLE_EQ(m.entry_error, m.believed_entry - m.measured_entry);
     EXPECT_GT(m.force_rmse, 0);
     EXPECT_GT(m.peak_command, 0);
-    EXPECT_GT(injected, 0.01) << held;  // N: f* is the feed-forward, not the wrench with its damping
+    EXPECT_GT(injected, 0.01) << held;
+    EXPECT_DOUBLE_EQ(m.peak_free_command, free_command) << held;
+    EXPECT_GT(free_steps, 0) << held;  // N: f* is the feed-forward, not the wrench with its damping
   }
   EXPECT_GT(regressions, 0);  // the order figure was exercised
 }

@@ -173,6 +173,7 @@ bool run_fold(const EvaluateRequest& rq, const std::vector<Demo>& demos, std::si
     m.order_regression = std::max(m.order_regression, highest - likely);
     measured_contact[k] = f.norm() > rq.contact_force;
     believed_contact[k] = in_contact > 0.5;
+    if (!measured_contact[k] && !believed_contact[k]) m.peak_free_command = std::max(m.peak_free_command, command.norm());
 
     position += (step.command.pose.position - demo.pose[k].position).squaredNorm();
     const double cosine = std::min(1.0, std::fabs(step.command.pose.orientation.normalized().dot(
@@ -203,7 +204,11 @@ bool run_fold(const EvaluateRequest& rq, const std::vector<Demo>& demos, std::si
   m.normalised_rmse = rms(normalised, steps);
   m.state_mean_rmse = rms(state_mean, steps);
   for (const Demo* d : training) {
-    for (std::size_t k = 0; k < d->size(); ++k) m.peak_training = std::max(m.peak_training, d->force(k).norm());
+    for (std::size_t k = 0; k < d->size(); ++k) {
+      const double f = d->force(k).norm();
+      m.peak_training = std::max(m.peak_training, f);
+      if (!(f > rq.contact_force)) m.peak_free_training = std::max(m.peak_free_training, f);
+    }
   }
   contact_times(demo.time, measured_contact, skill->period(), m.measured_entry, m.measured_exit);
   contact_times(demo.time, believed_contact, skill->period(), m.believed_entry, m.believed_exit);

@@ -49,7 +49,9 @@ std::vector<std::pair<const char*, double>> figures(const FoldMetrics& m) {
           {"normalised_rmse", m.normalised_rmse},
           {"state_mean_rmse", m.state_mean_rmse},
           {"peak_command", m.peak_command},
-          {"peak_training", m.peak_training}};
+          {"peak_training", m.peak_training},
+          {"peak_free_command", m.peak_free_command},
+          {"peak_free_training", m.peak_free_training}};
 }
 
 std::vector<double> mean_figures(const EvaluateResult& r) {
@@ -91,26 +93,30 @@ std::string evaluation_csv(const EvaluateResult& r) {
 }
 
 std::string evaluation_table(const EvaluateResult& r) {
-  std::string out = format("%-4s %-16s %3s %5s %5s %7s %7s %7s %7s %7s %8s %8s %8s %6s\n", "fold", "held out", "N",
-                           "order", "lost", "entry", "exit", "x* m", "q* deg", "f* N", "elapsed", "normal.", "states",
-                           "peak");
+  std::string out = format("%-4s %-16s %3s %5s %5s %7s %7s %7s %7s %7s %8s %8s %8s %6s %6s\n", "fold", "held out",
+                           "N", "order", "lost", "entry", "exit", "x* m", "q* deg", "f* N", "elapsed", "normal.",
+                           "states", "peak", "free");
   const auto line = [&out](const std::string& fold, const std::string& name, const std::vector<double>& v,
-                           double peak_ratio) {
+                           double peak_ratio, double free_ratio) {
     // v in figures() order: 0 states, 2 order, 3 lost, 6 entry error, 9 exit error, 10..15 RMSEs
-    out += format("%-4s %-16.16s %3s %5s %5s %s %s %s %s %s %s %s %s %s\n", fold.c_str(), name.c_str(),
+    out += format("%-4s %-16.16s %3s %5s %5s %s %s %s %s %s %s %s %s %s %s\n", fold.c_str(), name.c_str(),
                   cell(v[0], 3, 0).c_str(), cell(v[2], 5, 0).c_str(), cell(v[3], 5, 0).c_str(),
                   cell(v[6], 7, 2).c_str(), cell(v[9], 7, 2).c_str(), cell(v[10], 7, 4).c_str(),
                   cell(v[11], 7, 2).c_str(), cell(v[12], 7, 2).c_str(), cell(v[13], 8, 2).c_str(),
-                  cell(v[14], 8, 2).c_str(), cell(v[15], 8, 2).c_str(), cell(peak_ratio, 6, 2).c_str());
+                  cell(v[14], 8, 2).c_str(), cell(v[15], 8, 2).c_str(), cell(peak_ratio, 6, 2).c_str(),
+                  cell(free_ratio, 6, 2).c_str());
   };
-  double ratio = 0;
-  int below_normalised = 0, within_state_means = 0, in_order = 0, entry = 0, exit = 0, peak = 0;
+  double ratio = 0, free_ratio = 0;
+  int below_normalised = 0, within_state_means = 0, in_order = 0, entry = 0, exit = 0, peak = 0, free = 0;
   for (std::size_t k = 0; k < r.folds.size(); ++k) {
     const FoldMetrics& m = r.folds[k].metrics;
     std::vector<double> v;
     for (const auto& f : figures(m)) v.push_back(f.second);
-    line(std::to_string(k + 1), file_name(r.folds[k].held_out), v, m.peak_command / m.peak_training);
+    const double free_k = m.peak_free_command / m.peak_free_training;
+    line(std::to_string(k + 1), file_name(r.folds[k].held_out), v, m.peak_command / m.peak_training, free_k);
     ratio += m.peak_command / m.peak_training;
+    free_ratio += free_k;
+    free += m.peak_free_command <= m.peak_free_training;
     below_normalised += m.force_rmse < m.normalised_rmse;
     within_state_means += m.force_rmse <= m.state_mean_rmse;
     in_order += m.order_regression == 0;
@@ -119,14 +125,16 @@ std::string evaluation_table(const EvaluateResult& r) {
     peak += m.peak_command <= 1.2 * m.peak_training;
   }
   const int n = static_cast<int>(r.folds.size());
-  line("mean", "", mean_figures(r), ratio / n);
+  line("mean", "", mean_figures(r), ratio / n, free_ratio / n);
   out += format(
       "entry, exit: believed - measured contact (s); RMSE against the held-out demonstration; baselines: the\n"
       "training demonstrations' mean f at the same elapsed time, at the same normalised time, and the\n"
-      "belief-weighted state means; peak: max |f*| / the training demonstrations' max |f|\n"
+      "belief-weighted state means; peak: max |f*| / the training demonstrations' max |f|; free: the same\n"
+      "where the measurement and the belief say free space / their max |f| in free space\n"
       "folds with f* below the normalised-time baseline %d/%d, no worse than the state means %d/%d, belief in\n"
-      "order %d/%d, contact entry within 0.5 s %d/%d, exit %d/%d, peak |f*| <= 1.2x %d/%d\n",
-      below_normalised, n, within_state_means, n, in_order, n, entry, n, exit, n, peak, n);
+      "order %d/%d, contact entry within 0.5 s %d/%d, exit %d/%d, peak |f*| <= 1.2x %d/%d, free-space |f*|\n"
+      "within the demonstrations' %d/%d\n",
+      below_normalised, n, within_state_means, n, in_order, n, entry, n, exit, n, peak, n, free, n);
   return out;
 }
 

@@ -45,6 +45,11 @@ struct FoldMetrics {
   double state_mean_rmse = 0;   // N, baseline: sum_i h_i mu_f,i (eq. 11 without its conditioning terms)
   double peak_command = 0;      // N, max |f*|
   double peak_training = 0;     // N, max |f| over the training demonstrations
+  // In free space, said by the measurement (|f| <= contact_force) and the belief (the contact
+  // states' belief <= 1/2): max |f*| over those steps (0 if none), and max |f| over the training
+  // demonstrations' samples with |f| <= contact_force.
+  double peak_free_command = 0;
+  double peak_free_training = 0;
 };
 
 // One fold's series, one entry per step of the held-out demonstration (forces: 3 a step).
