@@ -9,3 +9,8 @@ add_test(NAME report_campaign_plots
                  ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign_plots.py --basetemp=${CMAKE_CURRENT_BINARY_DIR}/tmp)
 set_tests_properties(report_campaign_plots PROPERTIES LABELS report
                      ENVIRONMENT "INCONTACT_SOURCE_DIR=${PROJECT_SOURCE_DIR};MPLBACKEND=Agg")
+add_test(NAME report_demo_floor
+         COMMAND ${INCONTACT_REPORT_PYTHON} -m pytest -q -p no:cacheprovider
+                 ${CMAKE_CURRENT_SOURCE_DIR}/test_demo_floor.py --basetemp=${CMAKE_CURRENT_BINARY_DIR}/floor)
+set_tests_properties(report_demo_floor PROPERTIES LABELS report
+                     ENVIRONMENT "INCONTACT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
