@@ -60,6 +60,9 @@ constexpr const char* Step_orientation =
     "q*, shape (4,): the commanded orientation, w first (Racca et al., IROS 2016, eq. 13).";
 constexpr const char* Step_wrench =
     "F_cmd, shape (6,): the feed-forward wrench the tool exerts, N and Nm (Racca et al., IROS 2016, eq. 11, 14).";
+constexpr const char* Step_force =
+    "f*, shape (6,): the feed-forward force (eq. 11 and the force options) before the injected damping adds to the "
+    "wrench; zero beyond the model's force axes (Racca et al., IROS 2016, eq. 11).";
 constexpr const char* Step_stiffness =
     "k_c, shape (6,): the commanded stiffness, N/m (3), Nm/rad (3) (Racca et al., IROS 2016, eq. 20).";
 constexpr const char* Step_damping = "d_c, shape (6,): the normalised damping ratios (Racca et al., IROS 2016, eq. 14).";
@@ -94,7 +97,8 @@ what `incontact replay` computes, bit for bit. poses: an (T, 7) array x, y, z, q
 (T, 3), 'quaternion' (T, 4) and optionally 'force', 'torque' (T, 3) (a demonstration dict will
 do): the measured wrench the contact options read, as replay reads a file's fx, fy, fz.
 Returns belief (T, N), position (T, 3), orientation (T, 4), wrench (T, 6), stiffness (T, 6),
-damping (T, 6) and status (T,) uint8 (Racca et al., IROS 2016, eq. 8-14, 20).)";
+damping (T, 6), force (T, 6: f*, the wrench without the injected damping) and status (T,) uint8
+(Racca et al., IROS 2016, eq. 8-14, 20).)";
 constexpr const char* train = R"(train(demos, states=10, progress=None, **options) -> Model.
 
 Trains the HSMM by EM (Racca et al., IROS 2016, eq. 1-5), the contact model (eq. 15-18) and

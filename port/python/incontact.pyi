@@ -73,6 +73,8 @@ class Step:
     @property
     def wrench(self) -> npt.NDArray[np.float64]: ...  # (6,)
     @property
+    def force(self) -> npt.NDArray[np.float64]: ...  # (6,): f*, the wrench without the injected damping
+    @property
     def stiffness(self) -> npt.NDArray[np.float64]: ...  # (6,)
     @property
     def damping(self) -> npt.NDArray[np.float64]: ...  # (6,)
@@ -96,6 +98,7 @@ class ReplayResult(TypedDict):
     wrench: npt.NDArray[np.float64]  # (T, 6)
     stiffness: npt.NDArray[np.float64]  # (T, 6)
     damping: npt.NDArray[np.float64]  # (T, 6)
+    force: npt.NDArray[np.float64]  # (T, 6)
     status: npt.NDArray[np.uint8]  # (T,)
 
 class ExportResult(TypedDict):

@@ -98,10 +98,12 @@ py::dict replay(const std::shared_ptr<PyModel>& model, const py::object& poses_i
   const auto rows = static_cast<py::ssize_t>(poses.size());
   const py::ssize_t n = s.skill->states();
   py::array_t<double> belief({rows, n}), position({rows, py::ssize_t{3}}), orientation({rows, py::ssize_t{4}}),
-      wrench({rows, py::ssize_t{6}}), stiffness({rows, py::ssize_t{6}}), damping({rows, py::ssize_t{6}});
+      wrench({rows, py::ssize_t{6}}), stiffness({rows, py::ssize_t{6}}), damping({rows, py::ssize_t{6}}),
+      force({rows, py::ssize_t{6}});
   py::array_t<std::uint8_t> status(rows);
   double* const out[] = {belief.mutable_data(), position.mutable_data(), orientation.mutable_data(),
-                         wrench.mutable_data(), stiffness.mutable_data(), damping.mutable_data()};
+                         wrench.mutable_data(), stiffness.mutable_data(), damping.mutable_data(),
+                         force.mutable_data()};
   std::uint8_t* const out_status = status.mutable_data();
   {
     py::gil_scoped_release release;
@@ -116,11 +118,12 @@ py::dict replay(const std::shared_ptr<PyModel>& model, const py::object& poses_i
       std::copy(c.wrench.data(), c.wrench.data() + 6, out[3] + r * 6);
       std::copy(c.stiffness.data(), c.stiffness.data() + 6, out[4] + r * 6);
       std::copy(c.damping.data(), c.damping.data() + 6, out[5] + r * 6);
+      std::copy(step.force.data(), step.force.data() + 6, out[6] + r * 6);
       out_status[r] = step.status;
     }
   }
   return py::dict("belief"_a = belief, "position"_a = position, "orientation"_a = orientation, "wrench"_a = wrench,
-                  "stiffness"_a = stiffness, "damping"_a = damping, "status"_a = status);
+                  "stiffness"_a = stiffness, "damping"_a = damping, "force"_a = force, "status"_a = status);
 }
 
 // train(): the demonstrations as CSV text for the one reader, options through the one table,
@@ -382,6 +385,7 @@ PYBIND11_MODULE(incontact, m) {
                              doc::Step_orientation)
       .def_property_readonly("wrench", [](const host::AnySkillStep& s) { return copy_of(s.command.wrench); },
                              doc::Step_wrench)
+      .def_property_readonly("force", [](const host::AnySkillStep& s) { return copy_of(s.force); }, doc::Step_force)
       .def_property_readonly("stiffness", [](const host::AnySkillStep& s) { return copy_of(s.command.stiffness); },
                              doc::Step_stiffness)
       .def_property_readonly("damping", [](const host::AnySkillStep& s) { return copy_of(s.command.damping); },

@@ -47,6 +47,20 @@ def test_the_skill_runs_a_press(button_model, button_demos):
     assert np.argmax(r["belief"][-1]) == 9
 
 
+def test_the_force_is_the_wrench_without_the_injected_damping(button_model, button_demos):
+    d = button_demos[0]
+    plain = incontact.replay(button_model, d, contact_damping_mass=0)
+    damped = incontact.replay(button_model, d)
+    # The damping acts on the wrench only: f* is the same, and without it the wrench is f*.
+    assert np.array_equal(plain["force"], damped["force"]) and np.array_equal(plain["force"], plain["wrench"])
+    assert np.abs(damped["wrench"] - damped["force"]).max() > 0.1
+    skill = incontact.Skill(button_model)
+    pose = np.concatenate([d["position"][0], d["quaternion"][0]])
+    skill.reset(pose)
+    step = skill.step(pose, np.concatenate([d["force"][0], np.zeros(3)]))
+    assert np.array_equal(step.force, damped["force"][0])
+
+
 def test_the_option_tables_are_the_command_lines():
     assert list(incontact.skill_options()) == ["paper", "belief", "conditioning", "initial_segment", "stiffness_law",
                                                "integrate", "regression_orientation", "conditioning_radius", "force_gain",
