@@ -37,8 +37,8 @@ while read -r name value; do
   if cmp -s "$work/default.csv" "$work/given.csv"; then checked=$((checked + 1))
   else echo "FAIL --help says --$name defaults to $value: the replay with it differs"; failures=$((failures + 1)); fi
 done < <("$cli" replay --help | sed -nE 's/^  --([a-z-]+) .*\(default ([^)]+)\)$/\1 \2/p')
-if [ "$checked" -eq 23 ]; then echo "ok   23 skill defaults of --help are the code's"
-else echo "FAIL $checked skill defaults checked, want 23"; failures=$((failures + 1)); fi
+if [ "$checked" -eq 24 ]; then echo "ok   24 skill defaults of --help are the code's"
+else echo "FAIL $checked skill defaults checked, want 24"; failures=$((failures + 1)); fi
 # ... and the check can fail: a value other than the default changes that replay, for every option.
 for given in "belief ends" "conditioning joint" "initial-segment printed" "stiffness-law printed" "integrate measured" \
   "regression-orientation measured" "conditioning-radius 0" "touch-evidence 0.02" "evidence-weight 1" \
@@ -60,11 +60,14 @@ if cmp -s "$work/clock.csv" "$work/given.csv"; then
 fi
 # The signed gate acts through measured contact: against it on, it changes the replay.
 "$cli" replay --model "$src/fixtures/models/button.model" --input "$demo" --out "$work/gated.csv" --measured-contact on >/dev/null
-"$cli" replay --model "$src/fixtures/models/button.model" --input "$demo" --out "$work/given.csv" --measured-contact on \
-  --signed-contact-gate on >/dev/null
-if cmp -s "$work/gated.csv" "$work/given.csv"; then
-  echo "FAIL --signed-contact-gate on replays as off with measured contact on"; failures=$((failures + 1))
-fi
+for given in "signed-contact-gate on" "full-touch-force 20"; do
+  read -r name value <<<"$given"
+  "$cli" replay --model "$src/fixtures/models/button.model" --input "$demo" --out "$work/given.csv" --measured-contact on \
+    "--$name" "$value" >/dev/null
+  if cmp -s "$work/gated.csv" "$work/given.csv"; then
+    echo "FAIL --$name $value replays as the default with measured contact on"; failures=$((failures + 1))
+  fi
+done
 skill_help() { "$cli" "$1" --help | sed -n '/^skill options/,$p'; }
 if [ "$(skill_help replay)" = "$(skill_help controller)" ]; then echo "ok   controller lists replay's skill options"
 else echo "FAIL controller and replay list different skill options"; failures=$((failures + 1)); fi

@@ -241,6 +241,32 @@ TEST(ContactOptions, MeasuredContactGatesTheStiffnessDropAndTheFeedForwardByTouc
   EXPECT_GT(gap_f, 1.0);    // N: and the feed-forward back
 }
 
+// full_touch_force N: the measured touch is g_a = touch_function(max(s_a, N / 6), |f_a|), s_a the
+// model's scale; with measured contact f*_a is eq. 11 times that g. N = 12 s: the floor doubles it.
+TEST(ContactOptions, FullTouchForceRaisesTheMeasuredTouchsScale) {
+  SkillOptions o = plain_options(), without = plain_options();
+  o.measured_contact = without.measured_contact = true;
+  const double scale = Twin(67, without, without, 1).p().touch_scale.maxCoeff();
+  o.full_touch_force = 12 * scale;
+  Twin t(67, o, without, 90);
+  const PreparedModel<D4>& plain = t.off.model();
+  double worst = 0, gap = 0;
+  t.run(false, [&](std::size_t, const Vec<double, 6>& wrench, const Vec<double, kPoseDim>& z, const SkillStep<D4>& got,
+                   const SkillStep<D4>& base) {
+    ASSERT_EQ(got.belief, base.belief);
+    Vec<double, 3> v;
+    Vec<double, F> f;
+    regression(plain, got.belief, z, kUnmasked, v, f);
+    for (int a = 0; a < F; ++a) {
+      f(a) *= touch_function(std::max(plain.touch_scale(a), o.full_touch_force / 6), std::fabs(wrench(a)));
+    }
+    worst = std::max(worst, (got.force - f).cwiseAbs().maxCoeff());
+    gap = std::max(gap, (got.force - base.force).cwiseAbs().maxCoeff());
+  });
+  EXPECT_LT(worst, kForceTolerance);
+  EXPECT_GT(gap, 1.0);  // N: the floor holds the feed-forward back where the model's scale would not
+}
+
 // The state i mostly leaves to (largest a_ij, j != i), -1 for none.
 int leaves_to(const PreparedModel<D4>& p, int i) {
   int to = -1;

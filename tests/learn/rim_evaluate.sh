@@ -18,6 +18,6 @@ check() {  # check NAME [SKILL OPTIONS...]
   fi
 }
 check rim_defaults
-check rim_contact --measured-contact on --signed-contact-gate on --approach-clock on --release-clock on \
-  --touch-wait-fraction 0.05 --evidence-weight 0.0005 --force-gain 0.25
+check rim_contact --measured-contact on --full-touch-force 8 --signed-contact-gate on --approach-clock on \
+  --release-clock on --touch-wait-fraction 0.05 --evidence-weight 0.0005 --force-gain 0.25
 [ "$failures" -eq 0 ]

@@ -64,7 +64,7 @@ def test_the_force_is_the_wrench_without_the_injected_damping(button_model, butt
 def test_the_option_tables_are_the_command_lines():
     assert list(incontact.skill_options()) == ["paper", "belief", "conditioning", "initial_segment", "stiffness_law",
                                                "integrate", "regression_orientation", "conditioning_radius", "force_gain",
-                                               "touch_evidence", "evidence_weight", "measured_contact", "signed_contact_gate",
+                                               "touch_evidence", "evidence_weight", "measured_contact", "full_touch_force", "signed_contact_gate",
                                                "contact_clock", "release_clock", "approach_clock", "touch_wait_fraction", "hold_contact_axes", "follow_released_axes", "mask_pushed_axes",
                                                "contact_damping_mass", "damp_relative_to_regression",
                                                "settle_rate", "settle_speed"]

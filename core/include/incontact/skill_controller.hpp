@@ -67,6 +67,10 @@ struct SkillOptions {
   // for measured contact. Off (default): both follow the belief (eq. 20, eq. 11), as in the
   // paper (docs/method.md, "Measured contact").
   bool measured_contact = false;
+  // > 0 (N): measured touch is full from no less than this force (touch_function's scale at
+  // least a sixth of it, no touch below half of it), for a sensor whose free-space offsets reach
+  // the model's touch scale; 0: the model's scale (6 spreads of its quietest state's force).
+  double full_touch_force = 0;
   // With measured_contact: f*_a waits for a measured force pointing the way f*_a pushes
   // (f*_a f_a > 0); a force the other way (a lift, an offset) is no surface to push against.
   bool signed_contact_gate = false;
@@ -356,6 +360,9 @@ class SkillController {
     settle_rate_ = static_cast<Scalar>(options.settle_rate);
     settle_speed_ = static_cast<Scalar>(options.settle_speed * kRadiansPerDegree);
     reads_wrench_ = reads_wrench(options);
+    for (int a = 0; a < F; ++a) {  // the measured touch's scale only: each state's tau keeps the model's
+      model_.touch_scale(a) = std::fmax(model_.touch_scale(a), static_cast<Scalar>(options.full_touch_force / 6));
+    }
     filter_.limit_to_support(model_);
     loaded_ = true;
     ready_ = false;

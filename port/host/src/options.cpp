@@ -98,6 +98,8 @@ const std::vector<SkillRow>& rows() {
              "log Q of each step scaled by W (1: eq. 7 as printed)"),
       flag("measured-contact", &O::measured_contact,
            "the stiffness drop and the feed-forward force wait for measured contact (off: both follow the belief)"),
+      number("full-touch-force", "N", &O::full_touch_force, false, 0, 1000, false, "N",
+             "measured touch is full from no less than N newtons, none below N / 2 (0: the model's scale)"),
       flag("signed-contact-gate", &O::signed_contact_gate,
            "with measured contact, f* along an axis waits for a measured force pointing the way f* pushes"),
       flag("contact-clock", &O::contact_clock,
