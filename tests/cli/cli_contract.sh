@@ -58,7 +58,7 @@ done
 if cmp -s "$work/clock.csv" "$work/given.csv"; then
   echo "FAIL --touch-wait-fraction 1 replays as 0.25 with the contact clock on"; failures=$((failures + 1))
 fi
-# The signed gate acts through measured contact: against it on, it changes the replay.
+# The signed gate and the full touch force act on measured contact: against it on, each changes the replay.
 "$cli" replay --model "$src/fixtures/models/button.model" --input "$demo" --out "$work/gated.csv" --measured-contact on >/dev/null
 for given in "signed-contact-gate on" "full-touch-force 20"; do
   read -r name value <<<"$given"

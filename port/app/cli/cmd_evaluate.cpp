@@ -125,7 +125,10 @@ std::string usage() {
       "  believed: the belief of the states with touch expectation > 1/2 above 1/2); x*, q*, f* RMSE\n"
       "  against the held-out demonstration; baselines' f RMSE: elapsed = the training demonstrations'\n"
       "  mean f at the same time from the start, normal. = at the same fraction of the demonstration,\n"
-      "  states = sum_i h_i mu_f,i; peak = max |f*| / the training demonstrations' max |f|\n";
+      "  states = sum_i h_i mu_f,i; peak = max |f*| / the training demonstrations' max |f|; free = max |f*|\n"
+      "  where |f| <= the contact force and the contact states' belief <= 1/2 / the training\n"
+      "  demonstrations' max |f| where |f| <= the contact force; f* is the feed-forward without the\n"
+      "  injected damping\n";
   const auto list = [&u](const char* title, const std::vector<host::OptionInfo>& table) {
     u += title;
     for (const host::OptionInfo& o : table) {
