@@ -14,3 +14,8 @@ add_test(NAME report_demo_floor
                  ${CMAKE_CURRENT_SOURCE_DIR}/test_demo_floor.py --basetemp=${CMAKE_CURRENT_BINARY_DIR}/floor)
 set_tests_properties(report_demo_floor PROPERTIES LABELS report
                      ENVIRONMENT "INCONTACT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+add_test(NAME report_force_order
+         COMMAND ${INCONTACT_REPORT_PYTHON} -m pytest -q -p no:cacheprovider
+                 ${CMAKE_CURRENT_SOURCE_DIR}/test_force_order.py --basetemp=${CMAKE_CURRENT_BINARY_DIR}/order)
+set_tests_properties(report_force_order PROPERTIES LABELS report
+                     ENVIRONMENT "INCONTACT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")

@@ -38,6 +38,18 @@ def errors(run, demo):
     return np.array([position, orientation, force])
 
 
+def normalised(demo, length):
+    """demo resampled onto `length` samples over the same span (normalised time, linear; the
+    quaternions renormalised): each demonstration stretched onto the reproduction's length."""
+    t, td = np.linspace(0, 1, length), np.linspace(0, 1, len(demo[0]))
+
+    def resample(a):
+        return np.stack([np.interp(t, td, a[:, k]) for k in range(a.shape[1])], 1)
+
+    q = resample(demo[1])
+    return resample(demo[0]), q / np.linalg.norm(q, axis=1, keepdims=True), resample(demo[2])
+
+
 def reproduction_errors(run, demos):
     """The experiment's figure: the mean over the demonstrations."""
     return np.mean([errors(run, d) for d in demos], 0)
