@@ -42,7 +42,7 @@ const char* const kTeachOptions[] = {"count",        "noise",     "variability",
                                      "retries",      "tempo-spread", "ft-offset", "ft-drift",
                                      "ft-drift-time", "force-spread"};
 const char* const kExperimentOptions[] = {"variants",         "conditioning-radius",       "covariance-prior",
-                                          "covariance-prior-relative", "floors", "duration-spread", "period-ms",
+                                          "covariance-prior-relative", "floors", "duration-spread", "tare", "period-ms",
                                           "remote", "faults", "conditions"};
 
 bool parse_seeds(const std::string& text, long& first, long& last) {
@@ -230,7 +230,7 @@ extern const incontact::app::Command incontact_cmd_campaign = {
     "                      --retries, --tempo-spread, --ft-offset, --ft-drift, --ft-drift-time,\n"
     "                      --force-spread\n"
     "  experiment options: --variants, --conditioning-radius, --covariance-prior,\n"
-    "                      --covariance-prior-relative, --floors, --duration-spread, --fri, --period-ms,\n"
+    "                      --covariance-prior-relative, --floors, --duration-spread, --tare, --fri, --period-ms,\n"
     "                      --remote, --conditions, --faults LIST (the fault campaign: one FRI run per\n"
     "                      profile and seed; CAMPAIGN.md then checks every run done or held safely)\n"
     "The scene options change the reproduction's scene, not the demonstrations'. Exit code 3\n"

@@ -66,7 +66,7 @@ int run(int argc, char** argv) {
       {"demos", true},     {"out", true},        {"model", true},      {"plots", true},
       {"no-plots", false}, {"quiet", false},     {"fri", false},       {"period-ms", true},
       {"conditioning-radius", true}, {"covariance-prior", true}, {"covariance-prior-relative", true},
-      {"floors", true},    {"duration-spread", true}, {"variants", true},  {"sensor-seed", true},
+      {"floors", true},    {"duration-spread", true}, {"tare", true}, {"variants", true},  {"sensor-seed", true},
       {"remote", true},    {"faults", true},     {"conditions", true}};
   incontact::sim_cli::add_scene_option_specs(specs);
   if (!args.parse(self(), argc, argv, specs)) return incontact::app::kExitUsage;
@@ -111,7 +111,7 @@ int run(int argc, char** argv) {
   if (fri_period_ms < 1 || fri_period_ms > 100) return usage_error(self(), "--period-ms must be 1..100 (friOpen)");
   std::vector<std::string> train_options;
   std::string training = "Model trained with `incontact train`'s defaults.";
-  for (const char* option : {"covariance-prior", "covariance-prior-relative", "floors", "duration-spread"}) {
+  for (const char* option : {"covariance-prior", "covariance-prior-relative", "floors", "duration-spread", "tare"}) {
     if (!args.has(option)) continue;
     if (args.has("model")) return usage_error(self(), std::string("--") + option + " is a training option: not with --model");
     train_options.push_back(std::string("--") + option);
@@ -353,6 +353,7 @@ extern const incontact::app::Command incontact_cmd_experiment = {
     "  --covariance-prior NU, --covariance-prior-relative R  passed to `incontact train` (the\n"
     "                  states' breadth; docs/experiments.md, \"The covariance prior\")\n"
     "  --floors F, --duration-spread C  passed to `incontact train` (docs/training.md, \"Floors\")\n"
+    "  --tare S        passed to `incontact train`: each demonstration's wrench tared over its first S s\n"
     "  --variants LIST comma-separated variants (default: default,paper,commanded,occupancy,joint,\n"
     "                  bounded); the ablation's: touch-evidence, no-tempering, tempered-0.03,\n"
     "                  measured-contact, clock, full-wait, no-hold, no-follow, no-mask, no-damping,\n"

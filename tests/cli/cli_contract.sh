@@ -23,6 +23,8 @@ expect "controller bad law" 2 "--stiffness-law takes compliant or printed or con
 expect "controller bad feed" 2 "--feed must be none or force, not 'half'" "$cli" controller --model "$model" --feed half
 expect "controller bad krc" 2 "--krc '10.0.0.1:0' is not ADDR or ADDR:PORT" "$cli" controller --model "$model" --krc 10.0.0.1:0
 expect "train bad gamma" 2 "--gamma must be in \\(0, 2\\]" "$cli" train --demos "$src/fixtures/demos/button" --states 2 --gamma 3 --out "$work/m.model"
+expect "train bad tare" 2 "--tare takes a time in \\[0, 10\\] s \\(0: off\\)" "$cli" train --demos "$src/fixtures/demos/button" --states 2 --tare -1 --out "$work/m.model"
+expect "train tare" 0 "demo_01.csv: tared over the first 0.3 s: subtracted \\(" "$cli" train --demos "$src/fixtures/demos/button" --states 2 --tare 0.3 --out "$work/m.model"
 expect "train bad kmin" 2 "--kmin: 'soft' is not a number" "$cli" train --demos "$src/fixtures/demos/button" --states 2 --kmin soft --out "$work/m.model"
 expect "evaluate bad contact force" 2 "--contact-force must be > 0 N" "$cli" evaluate --demos "$src/fixtures/demos/button" --states 2 --out "$work/e" --contact-force 0
 expect "evaluate one demonstration" 1 "leave-one-out needs at least 2 demonstrations, got 1" "$cli" evaluate --demos "$src/fixtures/demos/button/demo_01.csv" --states 2 --out "$work/e"

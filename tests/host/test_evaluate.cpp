@@ -207,6 +207,36 @@ TEST(HostEvaluate, TheSkillsFiguresAreAReplayOfTheFoldsModel) {
   EXPECT_GT(regressions, 0);  // the order figure was exercised
 }
 
+// With train --tare, the held-out demonstration's wrench is tared as the training's were: the
+// measured force the fold replays and scores is the file's minus its mean over the first 0.05 s
+// (5 samples), and each fold's model is train_model's on the others with the same tare.
+TEST(HostEvaluate, TheTareAppliesToTheReplayedDemonstrationAsToTraining) {
+  const Evaluated& e = evaluated();
+  host::EvaluateRequest rq = e.request;
+  rq.train.tare_seconds = 0.05;
+  const host::EvaluateResult r = host::evaluate(rq);
+  ASSERT_TRUE(r.ok()) << r.error;
+  for (std::size_t held = 0; held < 4; ++held) {
+    const auto& demo = e.demos[held];
+    double tare[3] = {0, 0, 0};
+    for (int k = 0; k < 5; ++k) {
+      for (int a = 0; a < 3; ++a) tare[a] += demo[k][8 + a] / 5;
+    }
+    EXPECT_GT(std::fabs(tare[2]), 1e-3) << held;  // the files' forces do not start at 0
+    const std::vector<double>& measured = r.folds[held].trace.measured;
+    ASSERT_EQ(measured.size(), 3 * demo.size());
+    for (std::size_t k = 0; k < demo.size(); ++k) {
+      for (int a = 0; a < 3; ++a) EXPECT_NEAR(measured[3 * k + a], demo[k][8 + a] - tare[a], 1e-12) << held << " " << k;
+    }
+  }
+  host::TrainRequest train = rq.train;
+  train.texts = {rq.demos[0], rq.demos[1], rq.demos[3]};
+  const host::TrainResult t = host::train_model(train);
+  ASSERT_TRUE(t.ok()) << t.error;
+  EXPECT_TRUE(t.model == r.folds[2].model);
+  EXPECT_FALSE(t.model == e.result.folds[2].model);
+}
+
 TEST(HostEvaluate, TheCsvHasAFoldARowAndTheirMean) {
   const Evaluated& e = evaluated();
   ASSERT_TRUE(e.result.ok()) << e.result.error;

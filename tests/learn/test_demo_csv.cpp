@@ -258,6 +258,33 @@ TEST(DemoCsv, ResampleStillRefusesAGap) {
   EXPECT_STREQ(diag.message, "gap.csv:7:1: column t: gap in time: interval 1.0135 s, more than 3 x 0.0135 s");
 }
 
+// valid_csv's force is (0.5, -0.25, -2 k): over the first 0.03 s (k = 0, 1, 2) its mean is
+// (0.5, -0.25, -2); a 6-axis file's torques are tared the same way.
+TEST(DemoCsv, TareSubtractsTheMeanOverTheFirstSeconds) {
+  EXPECT_EQ(tare_samples(0.03, 0.01, 10), 3);
+  EXPECT_EQ(tare_samples(0.025, 0.01, 10), 3);  // t = 0, 0.01, 0.02 lie within 0.025 s
+  EXPECT_EQ(tare_samples(0.001, 0.01, 10), 1);  // at least the first sample
+  EXPECT_EQ(tare_samples(5, 0.01, 10), 10);     // at most the demonstration
+  DemoReadOptions o;
+  o.tare_seconds = 0.03;
+  auto set = std::make_unique<Set3>();
+  DemoDiagnostic diag;
+  const std::string text = valid_csv(10);
+  ASSERT_EQ(add_demo_csv(*set, "offset.csv", text.data(), text.size(), o, diag), DemoError::none) << diag.message;
+  EXPECT_EQ(set->tare[0], (Vec<double, 3>(0.5, -0.25, -2.0)));
+  const auto* z = set->sequence(0);
+  for (int k = 0; k < 10; ++k) {
+    EXPECT_EQ(z[k].segment<3>(L3::force), (Vec<double, 3>(0, 0, -2.0 * k + 2.0))) << k;
+  }
+  EXPECT_EQ(z[4].segment<3>(L3::position), (Vec<double, 3>(0.004, 0.2, 0.3)));  // the pose is untouched
+  auto six = std::make_unique<Set6>();
+  const std::string wrench = "t,x,y,z,qw,qx,qy,qz,fx,fy,fz,tx,ty,tz\n0,0,0,0,1,0,0,0,1,2,3,4,5,6\n0.01,0,0,0,1,0,0,0,1,2,3,4,5,6.5\n";
+  o.tare_seconds = 0.005;  // the first sample only
+  ASSERT_EQ(add_demo_csv(*six, "six.csv", wrench.data(), wrench.size(), o, diag), DemoError::none);
+  EXPECT_EQ(six->sequence(0)[0].segment<6>(ObservationLayout<6>::force), (Vec<double, 6>::Zero()));
+  EXPECT_EQ(six->sequence(0)[1](ObservationLayout<6>::force + 5), 0.5);
+}
+
 TEST(DemoCsv, EmptyFileEmptyLineAndCapacity) {
   Read r = read("");
   EXPECT_EQ(r.error, DemoError::empty_file);

@@ -10,6 +10,7 @@
 #include "incontact/host/csv.hpp"
 #include "incontact/host/format.hpp"
 #include "incontact/host/model_io.hpp"
+#include "incontact/learn/demo_csv.hpp"
 #include "incontact/prepared_model.hpp"
 #include "incontact/quaternion.hpp"
 #include "incontact/types.hpp"
@@ -61,6 +62,18 @@ bool parse_demo(const DemoText& d, Demo& out, std::string& error) {
     out.wrench.push_back(w);
   }
   return true;
+}
+
+// The training's tare (train --tare, learn::DemoReadOptions) on the replayed wrench as well: the
+// held-out demonstration is replayed and scored as the model's training saw the others.
+void tare_demo(double seconds, Demo& demo) {
+  if (!(seconds > 0) || demo.size() < 2) return;
+  const double period = demo.time.back() / static_cast<double>(demo.size() - 1);
+  const int n = learn::tare_samples(seconds, period, static_cast<int>(demo.size()));
+  Vec<double, 6> tare = Vec<double, 6>::Zero();
+  for (int k = 0; k < n; ++k) tare += demo.wrench[static_cast<std::size_t>(k)];
+  tare /= static_cast<double>(n);
+  for (Vec<double, 6>& w : demo.wrench) w -= tare;
 }
 
 // The training demonstrations' mean force at step k (each held at its last sample beyond its end).
@@ -247,6 +260,7 @@ EvaluateResult evaluate(const EvaluateRequest& rq) {
   std::vector<Demo> demos(rq.demos.size());
   for (std::size_t d = 0; d < demos.size(); ++d) {
     if (!parse_demo(rq.demos[d], demos[d], r.error)) return r;
+    tare_demo(rq.train.tare_seconds, demos[d]);
   }
   for (std::size_t k = 0; k < demos.size(); ++k) {
     Fold fold;

@@ -47,6 +47,7 @@ TrainResult train(TrainRequest& rq) {
   auto set = std::make_unique<Set>();
   learn::DemoReadOptions read_options;
   read_options.resample_period = rq.resample_period;
+  read_options.tare_seconds = rq.tare_seconds;
   const auto add = [&](const std::string& name, const std::string& text) {
     learn::DemoDiagnostic diag;
     if (learn::add_demo_csv(*set, name.c_str(), text.data(), text.size(), read_options, diag) ==
@@ -55,6 +56,12 @@ TrainResult train(TrainRequest& rq) {
       if (rq.resample_period > 0) {
         log(format("%s: %.4g Hz, %d samples, resampled onto %.4g Hz: %d samples", name.c_str(),
                    1 / set->source_period[d], set->source_samples[d], 1 / rq.resample_period, set->length[d]));
+      }
+      if (rq.tare_seconds > 0) {
+        std::string tare;
+        for (int a = 0; a < Set::kForceDim; ++a) tare += (a == 0 ? "" : ", ") + format("%.4g", set->tare[d](a));
+        log(format("%s: tared over the first %.4g s: subtracted (%s) %s", name.c_str(), rq.tare_seconds,
+                   tare.c_str(), Set::kForceDim == 3 ? "N" : "N, Nm"));
       }
       return true;
     }

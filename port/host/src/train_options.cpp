@@ -67,6 +67,10 @@ const std::vector<OptionInfo>& train_options() {
          "resample every demonstration onto the period TAU (linear; the quaternion normalised-linear; "
          "docs/demo-format.md)",
          "TAU in [0.0001, 1] s", ""},
+        {"tare", true, false,
+         "subtract from each demonstration's wrench its mean over the first S seconds (a sensor offset; "
+         "the demonstration must start in free space)",
+         "S in [0, 10] s (0: off)", ""},
         {"strict", false, false, "refuse the demonstrations when a data-quality check warns", "", ""},
         {"quiet", false, false, "no per-iteration progress", "", ""},
     };
@@ -139,6 +143,8 @@ bool set_train_option(TrainRequest& rq, const std::string& name, const std::vect
     rq.strict = true;
   } else if (name == "resample") {
     return one_number(values, shown, rq.resample_period, error);
+  } else if (name == "tare") {
+    return one_number(values, shown, rq.tare_seconds, error);
   } else if (name == "states") {
     if (values.size() == 1 && values[0] == "auto") {
       rq.states = 0;
@@ -237,6 +243,8 @@ bool check_train_request(const TrainRequest& rq, const std::string& prefix, std:
     error = prefix + "tolerance must not be negative";
   } else if (!(rq.resample_period == 0 || (rq.resample_period >= 1e-4 && rq.resample_period <= 1))) {
     error = prefix + "resample takes a period in [0.0001, 1] s";
+  } else if (!(rq.tare_seconds >= 0 && rq.tare_seconds <= 10)) {
+    error = prefix + "tare takes a time in [0, 10] s (0: off)";
   }
   for (int a = 0; a < 6 && error.empty(); ++a) {
     if (!(rq.ranges.stiffness_min(a) >= 0 && rq.ranges.stiffness_min(a) <= rq.ranges.stiffness_max(a))) {

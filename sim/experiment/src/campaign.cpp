@@ -395,7 +395,8 @@ bool write_campaign_report(const std::string& path, const std::string& scene, co
   const bool button = scene == "button";
   f << "# Campaign: " << scene << ", " << seeds.size() << " demonstration sets\n\n";
   f << "Made by `" << command << "`. Each seed teaches its own demonstration set, trains with the "
-       "learner's defaults and runs every condition and variant (campaign.csv: one row each). "
+       "learner's defaults (but for the command's training options) and runs every condition and "
+       "variant the command selects (campaign.csv: one row each). "
        "Counts are seeds, with 95 % Wilson intervals.\n\n";
   if (!gaps.demos_failed.empty()) {
     f << "Seeds whose demonstrations failed (teach.log; no model trained, counted in no rate below; "

@@ -60,7 +60,18 @@ struct DemoReadOptions {
   // > 0: each file is resampled onto this period (s) (resample_demo): its intervals may vary,
   // and only a gap (TimeColumn) is an error.
   double resample_period = 0;
+  // > 0: each demonstration's wrench is tared: the mean over its first tare_seconds
+  // (tare_samples) is subtracted from every sample (a sensor offset; the demonstration starts
+  // in free space). 0: as recorded.
+  double tare_seconds = 0;
 };
+
+// The samples a tare averages: those within the first `seconds` at `period` (t - t_0 < seconds),
+// at least one and at most `samples`.
+inline int tare_samples(double seconds, double period, int samples) {
+  const double n = std::ceil(seconds / period - 1e-9);
+  return n < 1 ? 1 : (n > samples ? samples : static_cast<int>(n));
+}
 
 // The time column's rules, one sample at a time: time increases; the first interval is at least
 // kMinPeriod; every interval within period_tolerance of the first (a longer one is a gap, a
@@ -120,6 +131,7 @@ struct DemoSet {
   std::array<std::array<char, 160>, MaxDemos> name{};
   std::array<double, MaxDemos> source_period{};  // the file's mean interval (differs when resampled)
   std::array<int, MaxDemos> source_samples{};
+  std::array<Vec<double, ForceDim>, MaxDemos> tare{};  // subtracted from the wrench (DemoReadOptions)
   bool has_reference = false;
   Vec<double, 4> reference_orientation = Vec<double, 4>(1, 0, 0, 0);
   std::array<Observation, static_cast<std::size_t>(MaxDemos) * MaxSamples> z;
@@ -258,6 +270,13 @@ DemoError add_demo_csv(DemoSet<ForceDim, MaxDemos, MaxSamples>& set, const char*
     }
   }
   auto* z = set.sequence(d);
+  set.tare[d].setZero();
+  if (options.tare_seconds > 0) {
+    const int n = tare_samples(options.tare_seconds, period, samples);
+    for (int t = 0; t < n; ++t) set.tare[d] += z[t].template segment<ForceDim>(L::force);
+    set.tare[d] /= static_cast<double>(n);
+    for (int t = 0; t < samples; ++t) z[t].template segment<ForceDim>(L::force) -= set.tare[d];
+  }
   if (!set.has_reference) {
     set.reference_orientation = z[0].template segment<4>(L::orientation);
     set.has_reference = true;

@@ -35,6 +35,7 @@ struct TrainRequest {
   int states_max = 10;
   bool wrench = false;  // 6-axis wrench demonstrations (columns tx, ty, tz)
   double resample_period = 0;  // > 0: every demonstration resampled onto it (s), DemoReadOptions
+  double tare_seconds = 0;     // > 0: every demonstration's wrench tared over its first S s, DemoReadOptions
   bool strict = false;         // a data-quality warning is an error
   learn::TrainOptions options;  // its states and progress fields are set by train_model
   learn::ControllerRanges ranges;
