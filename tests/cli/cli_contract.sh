@@ -39,8 +39,8 @@ while read -r name value; do
   if cmp -s "$work/default.csv" "$work/given.csv"; then checked=$((checked + 1))
   else echo "FAIL --help says --$name defaults to $value: the replay with it differs"; failures=$((failures + 1)); fi
 done < <("$cli" replay --help | sed -nE 's/^  --([a-z-]+) .*\(default ([^)]+)\)$/\1 \2/p')
-if [ "$checked" -eq 24 ]; then echo "ok   24 skill defaults of --help are the code's"
-else echo "FAIL $checked skill defaults checked, want 24"; failures=$((failures + 1)); fi
+if [ "$checked" -eq 26 ]; then echo "ok   26 skill defaults of --help are the code's"
+else echo "FAIL $checked skill defaults checked, want 26"; failures=$((failures + 1)); fi
 # ... and the check can fail: a value other than the default changes that replay, for every option.
 for given in "belief ends" "conditioning joint" "initial-segment printed" "stiffness-law printed" "integrate measured" \
   "regression-orientation measured" "conditioning-radius 0" "touch-evidence 0.02" "evidence-weight 1" \
@@ -60,9 +60,10 @@ done
 if cmp -s "$work/clock.csv" "$work/given.csv"; then
   echo "FAIL --touch-wait-fraction 1 replays as 0.25 with the contact clock on"; failures=$((failures + 1))
 fi
-# The signed gate and the full touch force act on measured contact: against it on, each changes the replay.
+# The signed gate, the full touch force, the free states' means and the release rate act on
+# measured contact: against it on, each changes the replay.
 "$cli" replay --model "$src/fixtures/models/button.model" --input "$demo" --out "$work/gated.csv" --measured-contact on >/dev/null
-for given in "signed-contact-gate on" "full-touch-force 20"; do
+for given in "signed-contact-gate on" "full-touch-force 20" "gate-to-free-means on" "release-rate 10"; do
   read -r name value <<<"$given"
   "$cli" replay --model "$src/fixtures/models/button.model" --input "$demo" --out "$work/given.csv" --measured-contact on \
     "--$name" "$value" >/dev/null

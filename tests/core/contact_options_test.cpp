@@ -113,8 +113,10 @@ struct Twin {
   SkillController<D4> on, off;
   std::vector<Vec<double, kPoseDim>> poses;
   bool ready = false;
-  Twin(std::uint64_t seed, const SkillOptions& with, const SkillOptions& without, int steps)
+  Twin(std::uint64_t seed, const SkillOptions& with, const SkillOptions& without, int steps,
+       void (*adjust)(Model<D4>&) = nullptr)
       : rng(seed), model(pressing_model(rng)) {
+    if (adjust != nullptr) adjust(model);
     ready = on.load(model, with).ok() && off.load(model, without).ok();
     poses = test::random_poses<D4>(rng, model, steps);
     ready = ready && on.reset(pose_of(poses[0])) && off.reset(pose_of(poses[0]));
@@ -241,6 +243,24 @@ TEST(ContactOptions, MeasuredContactGatesTheStiffnessDropAndTheFeedForwardByTouc
   EXPECT_GT(gap_f, 1.0);    // N: and the feed-forward back
 }
 
+// Steps a Twin whose beliefs agree and returns the largest |f* - gate(a, eq. 11's f_a, wrench, h)|
+// over its steps and axes; gap: the largest |f*| difference between the two controllers.
+template <class Gate>
+double worst_gated_force(Twin& t, const PreparedModel<D4>& p, double& gap, Gate gate) {
+  double worst = 0;
+  t.run(false, [&](std::size_t, const Vec<double, 6>& wrench, const Vec<double, kPoseDim>& z, const SkillStep<D4>& got,
+                   const SkillStep<D4>& base) {
+    ASSERT_EQ(got.belief, base.belief);
+    Vec<double, 3> v;
+    Vec<double, F> f;
+    regression(p, got.belief, z, kUnmasked, v, f);
+    for (int a = 0; a < F; ++a) f(a) = gate(a, f(a), wrench, got.belief);
+    worst = std::max(worst, (got.force - f).cwiseAbs().maxCoeff());
+    gap = std::max(gap, (got.force - base.force).cwiseAbs().maxCoeff());
+  });
+  return worst;
+}
+
 // full_touch_force N: the measured touch is g_a = touch_function(max(s_a, N / 6), |f_a|), s_a the
 // model's scale; with measured contact f*_a is eq. 11 times that g. N = 12 s: the floor doubles it.
 TEST(ContactOptions, FullTouchForceRaisesTheMeasuredTouchsScale) {
@@ -250,18 +270,9 @@ TEST(ContactOptions, FullTouchForceRaisesTheMeasuredTouchsScale) {
   o.full_touch_force = 12 * scale;
   Twin t(67, o, without, 90);
   const PreparedModel<D4>& plain = t.off.model();
-  double worst = 0, gap = 0;
-  t.run(false, [&](std::size_t, const Vec<double, 6>& wrench, const Vec<double, kPoseDim>& z, const SkillStep<D4>& got,
-                   const SkillStep<D4>& base) {
-    ASSERT_EQ(got.belief, base.belief);
-    Vec<double, 3> v;
-    Vec<double, F> f;
-    regression(plain, got.belief, z, kUnmasked, v, f);
-    for (int a = 0; a < F; ++a) {
-      f(a) *= touch_function(std::max(plain.touch_scale(a), o.full_touch_force / 6), std::fabs(wrench(a)));
-    }
-    worst = std::max(worst, (got.force - f).cwiseAbs().maxCoeff());
-    gap = std::max(gap, (got.force - base.force).cwiseAbs().maxCoeff());
+  double gap = 0;
+  const double worst = worst_gated_force(t, plain, gap, [&](int a, double f, const Vec<double, 6>& wrench, const Vec<double, D4::N>&) {
+    return f * touch_function(std::max(plain.touch_scale(a), o.full_touch_force / 6), std::fabs(wrench(a)));
   });
   EXPECT_LT(worst, kForceTolerance);
   EXPECT_GT(gap, 1.0);  // N: the floor holds the feed-forward back where the model's scale would not
@@ -340,6 +351,96 @@ TEST(ContactOptions, ApproachClockHoldsTheStateBeforeAPushUntilTouch) {
     return c;
   });
   EXPECT_LT(slowest, 0.1);  // an approach waits here
+}
+
+// release_rate R: once touch (g >= 1/2) was measured along a state's push, pointing the way its
+// mean force does, a share min(1, R T prod_a (1 - g_a)) of its segments going on ends now as
+// segments of the last touching state of its run (following leaves_to): the belief equals a
+// forward filter fed that release, computed here; before any touch it is the belief without.
+TEST(ContactOptions, ReleaseEndsAPushingStatesSegmentsIntoTheLastStateOfItsContactOnceTouchIsGone) {
+  SkillOptions o;
+  o.touch_evidence = 0;
+  o.release_rate = 10;
+  SkillOptions without = o;
+  without.release_rate = 0;
+  Twin t(66, o, without, 90);
+  const PreparedModel<D4>& p = t.p();
+  const auto touches = [&](int i) { return p.touch_expectation.col(i).maxCoeff() > 0.5; };
+  ForwardFilter<D4> reference;
+  reference.reset();
+  bool touched[F][2] = {};
+  double worst = 0, gap = 0, largest = 0;
+  int jumps = 0;
+  t.run(false, [&](std::size_t k, const Vec<double, 6>& wrench, const Vec<double, kPoseDim>& z,
+                   const SkillStep<D4>& got, const SkillStep<D4>& base) {
+    for (int a = 0; a < F; ++a) {
+      if (g_of(p, wrench, a) >= 0.5) touched[a][wrench(a) > 0] = true;
+    }
+    Vec<double, D4::N> release = Vec<double, D4::N>::Zero();
+    std::int8_t release_to[D4::N];
+    for (int i = 0; i < D4::N; ++i) {
+      release_to[i] = static_cast<std::int8_t>(i);
+      double untouched = 1;
+      bool pushes = false;
+      for (int a = 0; a < F; ++a) {
+        if (p.touch_expectation(a, i) > 0.5 && touched[a][p.force_mean(a, i) > 0]) {
+          untouched *= 1 - g_of(p, wrench, a);
+          pushes = true;
+        }
+      }
+      if (!pushes) continue;
+      release(i) = std::min(1.0, o.release_rate * p.period * untouched);
+      largest = std::max(largest, release(i));
+      int last = i;
+      for (int n = 0; n + 1 < D4::N; ++n) {
+        const int to = leaves_to(p, last);
+        if (to < 0 || to == i || !touches(to)) break;
+        last = to;
+      }
+      release_to[i] = static_cast<std::int8_t>(last);
+      jumps += last != i && release(i) > 0;
+    }
+    const Vec<double, D4::N> log_q = pose_likelihood(p, z).log_q * o.evidence_weight;
+    ASSERT_TRUE(reference.update(p, log_q, o.initial_segment, nullptr, 1.0, &release, release_to));
+    Vec<double, D4::N> h;
+    reference.belief(o.belief, h);
+    worst = std::max(worst, (got.belief - h).cwiseAbs().maxCoeff());
+    gap = std::max(gap, (got.belief - base.belief).cwiseAbs().maxCoeff());
+    if (k < 10) {
+      ASSERT_EQ(got.belief, base.belief) << "step " << k;  // the first block: no touch yet
+    }
+  });
+  EXPECT_LT(worst, 1e-12);
+  EXPECT_GT(gap, 1e-3);       // the release changes the belief
+  EXPECT_NEAR(largest, 0.1, 1e-12);  // R T where no touch is measured
+  EXPECT_GT(jumps, 0);        // state 1 ends as state 2, the end of the press
+}
+
+// gate_to_free_means: with measured contact, f*_a = eq. 11 g_a + (1 - g_a) sum_i h_i mu_f,ai
+// over the free states (no touch expectation above 1/2); without it f*_a g_a.
+TEST(ContactOptions, GateToFreeMeansSendsTheFreeStatesMeanForceWhereTheGateHoldsFStarBack) {
+  SkillOptions o = plain_options(), without = plain_options();
+  o.measured_contact = without.measured_contact = true;
+  o.gate_to_free_means = true;
+  // State 0 measures 2 N along y (below 3 spreads of every state's force: still free).
+  Twin t(68, o, without, 90, [](Model<D4>& m) {
+    for (int i = 0; i < D4::N; ++i) m.covariance[i](L::force + 1, L::force + 1) = std::max(m.covariance[i](L::force + 1, L::force + 1), 1.0);
+    m.mean(L::force + 1, 0) = 2.0;
+    for (int a = 0; a < F; ++a) m.contact_probability(a, 0) = m.contact[a].contact_probability(m.mean(L::force + a, 0));
+  });
+  ASSERT_LT(t.p().touch_expectation.col(0).maxCoeff(), 0.5);
+  const PreparedModel<D4>& p = t.p();
+  double gap = 0;
+  const double worst = worst_gated_force(t, p, gap, [&](int a, double f, const Vec<double, 6>& wrench, const Vec<double, D4::N>& h) {
+    double free_mean = 0;
+    for (int i = 0; i < D4::N; ++i) {
+      if (p.touch_expectation.col(i).maxCoeff() <= 0.5) free_mean += h(i) * p.force_mean(a, i);
+    }
+    const double g = g_of(p, wrench, a);
+    return f * g + (1 - g) * free_mean;
+  });
+  EXPECT_LT(worst, kForceTolerance);
+  EXPECT_GT(gap, 0.1);  // N: the free states' means reach f* where the gate closes
 }
 
 // signed_contact_gate: f*_a = f*_a g_a where the measured force points the way f*_a pushes

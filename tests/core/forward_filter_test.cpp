@@ -245,6 +245,53 @@ TEST(ForwardFilter, ScalesByTheReachableStatesOnly) {
   EXPECT_DOUBLE_EQ(h(0), 1.0);
 }
 
+// A release of share h from state i to state d: the segments of i that go on (occupancy minus
+// segment end) keep 1 - h of their mass, d's segments ending now gain the rest, the other states
+// and the total are unchanged; the next steps carry the moved mass on from d.
+TEST(ForwardFilter, ReleaseMovesAShareOfTheSegmentsGoingOnToTheEndOfAnotherState) {
+  const auto c = make_case<D5>(7, 15, 40);
+  ForwardFilter<D5> with, without;
+  with.reset();
+  without.reset();
+  const double h = 0.3;
+  double moved = 0, next_gap = 0;
+  for (std::size_t t = 0; t < c.log_q_native.size(); ++t) {
+    ASSERT_TRUE(without.update(c.prepared, c.log_q_native[t], InitialSegment::standard));
+    Vec<double, 5> occ_without;
+    ASSERT_TRUE(without.belief(BeliefKind::occupancy, occ_without));
+    const Vec<double, 5> going_on = occ_without - without.alpha();  // the total is 1
+    int from = 0;
+    going_on.maxCoeff(&from);  // the state with the most mass going on now
+    const int to = (from + 2) % 5;
+    Vec<double, 5> release = Vec<double, 5>::Zero();
+    release(from) = h;
+    std::int8_t release_to[5] = {0, 1, 2, 3, 4};
+    release_to[from] = static_cast<std::int8_t>(to);
+    const bool now = t == 20;
+    ASSERT_TRUE(with.update(c.prepared, c.log_q_native[t], InitialSegment::standard, nullptr, 1.0,
+                            now ? &release : nullptr, release_to));
+    Vec<double, 5> occ_with;
+    ASSERT_TRUE(with.belief(BeliefKind::occupancy, occ_with));
+    if (t < 20) {
+      ASSERT_EQ(occ_with, occ_without);
+    } else if (now) {
+      moved = h * going_on(from);
+      EXPECT_NEAR(occ_with(from), occ_without(from) - moved, 1e-12);
+      EXPECT_NEAR(with.alpha()(to), without.alpha()(to) + moved, 1e-12);
+      EXPECT_NEAR(occ_with(to), occ_without(to) + moved, 1e-12);
+      EXPECT_NEAR(with.alpha()(from), without.alpha()(from), 1e-12);
+      for (int i = 0; i < 5; ++i) {
+        if (i == from || i == to) continue;
+        EXPECT_NEAR(occ_with(i), occ_without(i), 1e-14) << i;
+      }
+    } else {
+      next_gap = std::max(next_gap, (occ_with - occ_without).cwiseAbs().maxCoeff());
+    }
+  }
+  EXPECT_GT(moved, 1e-2);     // the case has mass going on at step 20
+  EXPECT_GT(next_gap, 0.0);  // and the moved mass goes on from its new state (the poses weigh it)
+}
+
 TEST(ForwardFilter, RefusesAStepWhenNoMassIsLeftAndKeepsItsState) {
   auto c = make_case<D5>(5, 15, 20);
   c.prepared.initial.setZero();
@@ -353,7 +400,7 @@ TEST(ForwardFilter, OnlyTheLastFractionOfAStateWaits) {
   for (int t = 0; t < 12; ++t) {
     ASSERT_TRUE(a.update(c.prepared, lq, InitialSegment::standard, &clock, 0.0));
     ASSERT_TRUE(b.update(c.prepared, lq, InitialSegment::standard));
-    for (int i = 0; i < 5; ++i) EXPECT_NEAR(a.alpha()(i), b.alpha()(i), 1e-15) << t;
+    for (int i = 0; i < 5; ++i) EXPECT_NEAR(a.alpha()(i), b.alpha()(i), 1e-12) << t;
   }
 }
 

@@ -19,5 +19,6 @@ check() {  # check NAME [SKILL OPTIONS...]
 }
 check rim_defaults
 check rim_contact --measured-contact on --full-touch-force 8 --signed-contact-gate on --approach-clock on \
-  --release-clock on --touch-wait-fraction 0.05 --evidence-weight 0.0005 --force-gain 0.25
+  --release-clock on --touch-wait-fraction 0.05 --evidence-weight 0.0005 --force-gain 0.25 \
+  --release-rate 10 --gate-to-free-means on
 [ "$failures" -eq 0 ]

@@ -65,7 +65,8 @@ def test_the_option_tables_are_the_command_lines():
     assert list(incontact.skill_options()) == ["paper", "belief", "conditioning", "initial_segment", "stiffness_law",
                                                "integrate", "regression_orientation", "conditioning_radius", "force_gain",
                                                "touch_evidence", "evidence_weight", "measured_contact", "full_touch_force", "signed_contact_gate",
-                                               "contact_clock", "release_clock", "approach_clock", "touch_wait_fraction", "hold_contact_axes", "follow_released_axes", "mask_pushed_axes",
+                                               "gate_to_free_means", "contact_clock", "release_clock", "approach_clock",
+                                               "release_rate", "touch_wait_fraction", "hold_contact_axes", "follow_released_axes", "mask_pushed_axes",
                                                "contact_damping_mass", "damp_relative_to_regression",
                                                "settle_rate", "settle_speed"]
     train = incontact.train_options()

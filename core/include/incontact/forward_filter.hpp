@@ -66,8 +66,11 @@ class ForwardFilter {
   // clock (optional): the rate at which each state's segment advances. With wait_fraction < 1
   // only a segment with less than that fraction of the state's expected duration left is
   // slowed, the others advance at 1; with 1 every segment of the state is slowed.
+  // release (optional, with release_to): per state i, the share of its segments going on after
+  // now that ends now as a segment of release_to[i] instead (the mass moves, the total stays).
   bool update(const PreparedModel<Spec>& p, const Vec<Scalar, N>& log_q, InitialSegment initial,
-              const Vec<Scalar, N>* clock = nullptr, Scalar wait_fraction = Scalar(1)) {
+              const Vec<Scalar, N>* clock = nullptr, Scalar wait_fraction = Scalar(1),
+              const Vec<Scalar, N>* release = nullptr, const std::int8_t* release_to = nullptr) {
     const bool first = steps_ == 0;
     Vec<Scalar, N> entry;  // b_i: a segment of i starts now
     if (first) {
@@ -112,6 +115,11 @@ class ForwardFilter {
           wait_state(p, i, q_scaled(i) / total, entry(i), (*clock)(i), wait_below);
         } else {
           shift_state(p, i, q_scaled(i) / total, entry(i));
+        }
+      }
+      if (release != nullptr && release_to != nullptr) {
+        for (int i = 0; i < N; ++i) {
+          if ((*release)(i) > Scalar(0)) end_as(p, i, (*release)(i), release_to[i]);
         }
       }
     }
@@ -224,6 +232,18 @@ class ForwardFilter {
     alpha_(i) = r[0];
     carried_(i) = carried;
     extent_[i] = static_cast<std::uint16_t>(end);
+  }
+
+  // A share h of the segments of i that go on after now ends now as a segment of `to`.
+  void end_as(const PreparedModel<Spec>& p, int i, Scalar h, int to) {
+    Scalar* r = residual_.col(i).data();
+    const Scalar keep = Scalar(1) - h;
+    const int end = extent_[i] < p.t_max ? extent_[i] : p.t_max;
+    for (int k = 1; k < end; ++k) r[k] *= keep;
+    residual_(0, to) += h * carried_(i);
+    alpha_(to) = residual_(0, to);
+    carried_(i) *= keep;
+    if (extent_[to] < 1) extent_[to] = 1;
   }
 
   Mat<Scalar, TMax, N> residual_;

@@ -74,6 +74,10 @@ struct SkillOptions {
   // With measured_contact: f*_a waits for a measured force pointing the way f*_a pushes
   // (f*_a f_a > 0); a force the other way (a lift, an offset) is no surface to push against.
   bool signed_contact_gate = false;
+  // With measured_contact: where the gate holds f*_a back, f*_a is the free states' (no touch
+  // expectation above 1/2) belief-weighted mean force instead of 0, the force the
+  // demonstrations measured there. Off: 0.
+  bool gate_to_free_means = false;
   // A state that expects touch (its onset) waits, its duration not counting down, until touch
   // is measured (off by default: no campaign or real-set fold measured a benefit).
   bool contact_clock = false;
@@ -84,6 +88,12 @@ struct SkillOptions {
   // The mirror for the start of a contact: a state expecting no touch where the state it leaves to
   // expects it (its approach) waits the same way until touch is measured.
   bool approach_clock = false;
+  // > 0 (1/s): once touch along a state's push has been measured (touch >= 1/2, the force
+  // pointing the way its mean does), the state's segments end at this rate times
+  // prod_a (1 - g_a) over the axes it pushes along, as segments of the last state of its contact
+  // (the state its run of touching states leaves from): a contact that has ended leaves the
+  // contact states now, not when their durations run out. 0 (default): by their durations.
+  double release_rate = 0;
   // What of such a state waits: a segment with less than this fraction of the state's expected
   // duration left; one with more counts down (1: the whole segment waits).
   double touch_wait_fraction = 0.25;
@@ -139,7 +149,7 @@ inline SkillOptions paper_options() {
 
 // Whether any option reads the measured wrench.
 inline bool reads_wrench(const SkillOptions& o) {
-  return o.touch_evidence > 0 || o.measured_contact || o.contact_clock || o.release_clock || o.approach_clock ||
+  return o.touch_evidence > 0 || o.measured_contact || o.contact_clock || o.release_clock || o.approach_clock || o.release_rate > 0 ||
          o.hold_contact_axes ||
          o.follow_released_axes || o.mask_pushed_axes ||
          o.contact_damping_mass > 0;
@@ -183,6 +193,7 @@ class SkillController {
     if (!loaded_ || !valid_pose(measured)) return false;
     filter_.reset();
     has_previous_ = false;
+    touched_ = 0;
     belief_ = model_.initial;
     last_.command.pose.orientation = on_hemisphere<Scalar>(measured.orientation.normalized(), model_.hemisphere);
     last_.command.pose.position = measured.position;
@@ -246,10 +257,14 @@ class SkillController {
         }
       }
     }
+    Vec<Scalar, N> release;  // set by contact_release, read only with the option on
+    std::int8_t release_to[N];
+    if (options_.release_rate > 0) contact_release(g, wrench, release, release_to);
     const bool clocked = options_.contact_clock || options_.release_clock || options_.approach_clock;
     if (lik.min_mahalanobis_squared > lost_track_threshold_ ||
         !filter_.update(model_, log_q, options_.initial_segment, clocked ? &clock : nullptr,
-                        static_cast<Scalar>(options_.touch_wait_fraction))) {
+                        static_cast<Scalar>(options_.touch_wait_fraction),
+                        options_.release_rate > 0 ? &release : nullptr, options_.release_rate > 0 ? release_to : nullptr)) {
       return hold(out, x, step_status::lost_track);
     }
     std::uint8_t status = step_status::ok;
@@ -312,9 +327,16 @@ class SkillController {
     cmd.wrench.setZero();
     cmd.wrench.template head<F>() = regression.force;
     if (options_.measured_contact) {
+      Vec<Scalar, F> held_back = Vec<Scalar, F>::Zero();  // what f* falls to where the gate closes
+      if (options_.gate_to_free_means) {
+        for (int i = 0; i < N; ++i) {
+          if (!touches(i)) held_back += belief_(i) * model_.force_mean.col(i);
+        }
+      }
       for (int a = 0; a < F; ++a) {
         const bool opposed = options_.signed_contact_gate && !(cmd.wrench(a) * wrench(a) > Scalar(0));
-        cmd.wrench(a) = opposed ? Scalar(0) : cmd.wrench(a) * g(a);
+        const Scalar pass = opposed ? Scalar(0) : g(a);
+        cmd.wrench(a) = cmd.wrench(a) * pass + (Scalar(1) - pass) * held_back(a);
       }
     }
     out.force = cmd.wrench.template head<F>();
@@ -343,6 +365,49 @@ class SkillController {
   bool ready() const { return ready_; }
 
  private:
+  // Whether state i expects touch along some axis (touch expectation above 1/2).
+  bool touches(int i) const {
+    for (int a = 0; a < F; ++a)
+      if (model_.touch_expectation(a, i) > Scalar(0.5)) return true;
+    return false;
+  }
+
+  // The release option: per state, the share of its segments that ends now and the state they
+  // end as (SkillOptions::release_rate). Touch is remembered per axis and sign.
+  void contact_release(const Vec<Scalar, F>& g, const Vec<Scalar, 6>& wrench, Vec<Scalar, N>& release,
+                       std::int8_t* release_to) {
+    static_assert(F <= 8, "touched_ holds two bits an axis");
+    const auto bit = [](int a, bool positive) { return static_cast<std::uint16_t>(1u << (2 * a + (positive ? 1 : 0))); };
+    for (int a = 0; a < F; ++a) {
+      if (g(a) >= Scalar(0.5) && wrench(a) != Scalar(0)) touched_ |= bit(a, wrench(a) > Scalar(0));
+    }
+    std::int8_t next[N];
+    for (int i = 0; i < N; ++i) next[i] = static_cast<std::int8_t>(touches(i) ? leaves_to(i) : -1);
+    const Scalar rate = static_cast<Scalar>(options_.release_rate) * model_.period;
+    for (int i = 0; i < N; ++i) {
+      release(i) = Scalar(0);
+      release_to[i] = static_cast<std::int8_t>(i);
+      Scalar untouched = Scalar(1);
+      bool pushes = false;
+      for (int a = 0; a < F; ++a) {
+        if (!(model_.touch_expectation(a, i) > Scalar(0.5))) continue;
+        if (!(touched_ & bit(a, model_.force_mean(a, i) > Scalar(0)))) continue;
+        untouched *= Scalar(1) - g(a);
+        pushes = true;
+      }
+      if (!pushes || !(untouched > Scalar(0))) continue;
+      release(i) = std::fmin(Scalar(1), rate * untouched);
+      // The last touching state of the run from i (bounded: at most N - 1 steps, no cycle back).
+      int last = i;
+      for (int n = 0; n < N - 1; ++n) {
+        const int to = next[last];
+        if (to < 0 || to == i || !touches(to)) break;
+        last = to;
+      }
+      release_to[i] = static_cast<std::int8_t>(last);
+    }
+  }
+
   // The state i mostly leaves to (the largest a_ij, j != i), -1 for a final state.
   int leaves_to(int i) const {
     int to = -1;
@@ -402,6 +467,7 @@ class SkillController {
   Scalar settle_speed_ = Scalar(1);  // rad/s
   Vec<Scalar, 3> previous_x_ = Vec<Scalar, 3>::Zero();  // the last measured position
   bool has_previous_ = false;
+  std::uint16_t touched_ = 0;  // release_rate: bit 2a (+1 if positive) once touch along a was measured
   bool reads_wrench_ = false;
   bool loaded_ = false;
   bool ready_ = false;
