@@ -401,7 +401,11 @@ TEST(ContactOptions, ReleaseEndsAPushingStatesSegmentsIntoTheLastStateOfItsConta
       jumps += last != i && release(i) > 0;
     }
     const Vec<double, D4::N> log_q = pose_likelihood(p, z).log_q * o.evidence_weight;
-    ASSERT_TRUE(reference.update(p, log_q, o.initial_segment, nullptr, 1.0, &release, release_to));
+    const auto released = [&](int i, int& to) {
+      to = release_to[i];
+      return release(i);
+    };
+    ASSERT_TRUE(reference.update(p, log_q, o.initial_segment, nullptr, 1.0, &released));
     Vec<double, D4::N> h;
     reference.belief(o.belief, h);
     worst = std::max(worst, (got.belief - h).cwiseAbs().maxCoeff());

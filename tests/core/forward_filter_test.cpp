@@ -268,8 +268,12 @@ TEST(ForwardFilter, ReleaseMovesAShareOfTheSegmentsGoingOnToTheEndOfAnotherState
     std::int8_t release_to[5] = {0, 1, 2, 3, 4};
     release_to[from] = static_cast<std::int8_t>(to);
     const bool now = t == 20;
+    const auto released = [&](int i, int& dest) {
+      dest = release_to[i];
+      return release(i);
+    };
     ASSERT_TRUE(with.update(c.prepared, c.log_q_native[t], InitialSegment::standard, nullptr, 1.0,
-                            now ? &release : nullptr, release_to));
+                            now ? &released : nullptr));
     Vec<double, 5> occ_with;
     ASSERT_TRUE(with.belief(BeliefKind::occupancy, occ_with));
     if (t < 20) {

@@ -31,6 +31,11 @@ enum class BeliefKind : std::uint8_t { segment_end, occupancy };
 // printed, which forces the first segment to end at t = 1.
 enum class InitialSegment : std::uint8_t { standard, printed };
 
+// No release (ForwardFilter::update's default).
+struct NoRelease {
+  double operator()(int, int&) const { return 0; }
+};
+
 template <class Spec>
 class ForwardFilter {
  public:
@@ -66,11 +71,13 @@ class ForwardFilter {
   // clock (optional): the rate at which each state's segment advances. With wait_fraction < 1
   // only a segment with less than that fraction of the state's expected duration left is
   // slowed, the others advance at 1; with 1 every segment of the state is slowed.
-  // release (optional, with release_to): per state i, the share of its segments going on after
-  // now that ends now as a segment of release_to[i] instead (the mass moves, the total stays).
+  // release (optional): (*release)(i, to) is the share of state i's segments going on after now
+  // that ends now as segments of state `to` (set by it, i on entry) instead: the mass moves, the
+  // total stays. A callable, not a table, keeps the N shares off the caller's stack.
+  template <class Release = NoRelease>
   bool update(const PreparedModel<Spec>& p, const Vec<Scalar, N>& log_q, InitialSegment initial,
               const Vec<Scalar, N>* clock = nullptr, Scalar wait_fraction = Scalar(1),
-              const Vec<Scalar, N>* release = nullptr, const std::int8_t* release_to = nullptr) {
+              const Release* release = nullptr) {
     const bool first = steps_ == 0;
     Vec<Scalar, N> entry;  // b_i: a segment of i starts now
     if (first) {
@@ -117,9 +124,11 @@ class ForwardFilter {
           shift_state(p, i, q_scaled(i) / total, entry(i));
         }
       }
-      if (release != nullptr && release_to != nullptr) {
+      if (release != nullptr) {
         for (int i = 0; i < N; ++i) {
-          if ((*release)(i) > Scalar(0)) end_as(p, i, (*release)(i), release_to[i]);
+          int to = i;
+          const Scalar h = static_cast<Scalar>((*release)(i, to));
+          if (h > Scalar(0)) end_as(p, i, h, to);
         }
       }
     }

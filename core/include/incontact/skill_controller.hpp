@@ -257,14 +257,13 @@ class SkillController {
         }
       }
     }
-    Vec<Scalar, N> release;  // set by contact_release, read only with the option on
-    std::int8_t release_to[N];
-    if (options_.release_rate > 0) contact_release(g, wrench, release, release_to);
+    if (options_.release_rate > 0) remember_touch(g, wrench);
+    const auto release = [&](int i, int& to) { return contact_release(g, i, to); };
     const bool clocked = options_.contact_clock || options_.release_clock || options_.approach_clock;
     if (lik.min_mahalanobis_squared > lost_track_threshold_ ||
         !filter_.update(model_, log_q, options_.initial_segment, clocked ? &clock : nullptr,
                         static_cast<Scalar>(options_.touch_wait_fraction),
-                        options_.release_rate > 0 ? &release : nullptr, options_.release_rate > 0 ? release_to : nullptr)) {
+                        options_.release_rate > 0 ? &release : nullptr)) {
       return hold(out, x, step_status::lost_track);
     }
     std::uint8_t status = step_status::ok;
@@ -327,16 +326,16 @@ class SkillController {
     cmd.wrench.setZero();
     cmd.wrench.template head<F>() = regression.force;
     if (options_.measured_contact) {
-      Vec<Scalar, F> held_back = Vec<Scalar, F>::Zero();  // what f* falls to where the gate closes
-      if (options_.gate_to_free_means) {
-        for (int i = 0; i < N; ++i) {
-          if (!touches(i)) held_back += belief_(i) * model_.force_mean.col(i);
-        }
-      }
       for (int a = 0; a < F; ++a) {
         const bool opposed = options_.signed_contact_gate && !(cmd.wrench(a) * wrench(a) > Scalar(0));
         const Scalar pass = opposed ? Scalar(0) : g(a);
-        cmd.wrench(a) = cmd.wrench(a) * pass + (Scalar(1) - pass) * held_back(a);
+        Scalar held_back = Scalar(0);  // what f*_a falls to where the gate closes
+        if (options_.gate_to_free_means) {
+          for (int i = 0; i < N; ++i) {
+            if (!touches(i)) held_back += belief_(i) * model_.force_mean(a, i);
+          }
+        }
+        cmd.wrench(a) = cmd.wrench(a) * pass + (Scalar(1) - pass) * held_back;
       }
     }
     out.force = cmd.wrench.template head<F>();
@@ -372,40 +371,35 @@ class SkillController {
     return false;
   }
 
-  // The release option: per state, the share of its segments that ends now and the state they
-  // end as (SkillOptions::release_rate). Touch is remembered per axis and sign.
-  void contact_release(const Vec<Scalar, F>& g, const Vec<Scalar, 6>& wrench, Vec<Scalar, N>& release,
-                       std::int8_t* release_to) {
+  // The release option (SkillOptions::release_rate): touch is remembered per axis and sign.
+  static std::uint16_t touch_bit(int a, bool positive) {
+    return static_cast<std::uint16_t>(1u << (2 * a + (positive ? 1 : 0)));
+  }
+  void remember_touch(const Vec<Scalar, F>& g, const Vec<Scalar, 6>& wrench) {
     static_assert(F <= 8, "touched_ holds two bits an axis");
-    const auto bit = [](int a, bool positive) { return static_cast<std::uint16_t>(1u << (2 * a + (positive ? 1 : 0))); };
     for (int a = 0; a < F; ++a) {
-      if (g(a) >= Scalar(0.5) && wrench(a) != Scalar(0)) touched_ |= bit(a, wrench(a) > Scalar(0));
+      if (g(a) >= Scalar(0.5) && wrench(a) != Scalar(0)) touched_ |= touch_bit(a, wrench(a) > Scalar(0));
     }
-    std::int8_t next[N];
-    for (int i = 0; i < N; ++i) next[i] = static_cast<std::int8_t>(touches(i) ? leaves_to(i) : -1);
-    const Scalar rate = static_cast<Scalar>(options_.release_rate) * model_.period;
-    for (int i = 0; i < N; ++i) {
-      release(i) = Scalar(0);
-      release_to[i] = static_cast<std::int8_t>(i);
-      Scalar untouched = Scalar(1);
-      bool pushes = false;
-      for (int a = 0; a < F; ++a) {
-        if (!(model_.touch_expectation(a, i) > Scalar(0.5))) continue;
-        if (!(touched_ & bit(a, model_.force_mean(a, i) > Scalar(0)))) continue;
-        untouched *= Scalar(1) - g(a);
-        pushes = true;
-      }
-      if (!pushes || !(untouched > Scalar(0))) continue;
-      release(i) = std::fmin(Scalar(1), rate * untouched);
-      // The last touching state of the run from i (bounded: at most N - 1 steps, no cycle back).
-      int last = i;
-      for (int n = 0; n < N - 1; ++n) {
-        const int to = next[last];
-        if (to < 0 || to == i || !touches(to)) break;
-        last = to;
-      }
-      release_to[i] = static_cast<std::int8_t>(last);
+  }
+  // The share of state i's segments that ends now, and in `to` the state they end as.
+  Scalar contact_release(const Vec<Scalar, F>& g, int i, int& to) const {
+    Scalar untouched = Scalar(1);
+    bool pushes = false;
+    for (int a = 0; a < F; ++a) {
+      if (!(model_.touch_expectation(a, i) > Scalar(0.5))) continue;
+      if (!(touched_ & touch_bit(a, model_.force_mean(a, i) > Scalar(0)))) continue;
+      untouched *= Scalar(1) - g(a);
+      pushes = true;
     }
+    if (!pushes || !(untouched > Scalar(0))) return Scalar(0);
+    // The last touching state of the run from i (bounded: at most N - 1 steps, no cycle back).
+    to = i;
+    for (int n = 0; n < N - 1; ++n) {
+      const int next = leaves_to(to);
+      if (next < 0 || next == i || !touches(next)) break;
+      to = next;
+    }
+    return std::fmin(Scalar(1), static_cast<Scalar>(options_.release_rate) * model_.period * untouched);
   }
 
   // The state i mostly leaves to (the largest a_ij, j != i), -1 for a final state.
