@@ -365,7 +365,7 @@ TEST(ContactOptions, ReleaseEndsAPushingStatesSegmentsIntoTheLastStateOfItsConta
   without.release_rate = 0;
   Twin t(66, o, without, 90);
   const PreparedModel<D4>& p = t.p();
-  const auto touches = [&](int i) { return p.touch_expectation.col(i).maxCoeff() > 0.5; };
+  const auto touches = [&](int i) { return p.touch_push_mask[i] != 0; };  // pushes_along some axis
   ForwardFilter<D4> reference;
   reference.reset();
   bool touched[F][2] = {};
@@ -373,7 +373,7 @@ TEST(ContactOptions, ReleaseEndsAPushingStatesSegmentsIntoTheLastStateOfItsConta
   int jumps = 0;
   t.run(false, [&](std::size_t k, const Vec<double, 6>& wrench, const Vec<double, kPoseDim>& z,
                    const SkillStep<D4>& got, const SkillStep<D4>& base) {
-    for (int a = 0; a < F; ++a) {
+    for (int a = 0; a < F; ++a) {  // F = 3 here: every axis a state can push along
       if (g_of(p, wrench, a) >= 0.5) touched[a][wrench(a) > 0] = true;
     }
     Vec<double, D4::N> release = Vec<double, D4::N>::Zero();
@@ -383,7 +383,7 @@ TEST(ContactOptions, ReleaseEndsAPushingStatesSegmentsIntoTheLastStateOfItsConta
       double untouched = 1;
       bool pushes = false;
       for (int a = 0; a < F; ++a) {
-        if (p.touch_expectation(a, i) > 0.5 && touched[a][p.force_mean(a, i) > 0]) {
+        if (((p.touch_push_mask[i] >> a) & 1u) && touched[a][p.force_mean(a, i) > 0]) {
           untouched *= 1 - g_of(p, wrench, a);
           pushes = true;
         }
@@ -438,7 +438,7 @@ TEST(ContactOptions, GateToFreeMeansSendsTheFreeStatesMeanForceWhereTheGateHolds
   const double worst = worst_gated_force(t, p, gap, [&](int a, double f, const Vec<double, 6>& wrench, const Vec<double, D4::N>& h) {
     double free_mean = 0;
     for (int i = 0; i < D4::N; ++i) {
-      if (p.touch_expectation.col(i).maxCoeff() <= 0.5) free_mean += h(i) * p.force_mean(a, i);
+      if (p.touch_push_mask[i] == 0) free_mean += h(i) * p.force_mean(a, i);
     }
     const double g = g_of(p, wrench, a);
     return f * g + (1 - g) * free_mean;

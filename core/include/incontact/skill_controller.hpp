@@ -330,10 +330,8 @@ class SkillController {
         const bool opposed = options_.signed_contact_gate && !(cmd.wrench(a) * wrench(a) > Scalar(0));
         const Scalar pass = opposed ? Scalar(0) : g(a);
         Scalar held_back = Scalar(0);  // what f*_a falls to where the gate closes
-        if (options_.gate_to_free_means) {
-          for (int i = 0; i < N; ++i) {
-            if (!touches(i)) held_back += belief_(i) * model_.force_mean(a, i);
-          }
+        for (int i = 0; options_.gate_to_free_means && i < N; ++i) {
+          if (!touches(i)) held_back += belief_(i) * model_.force_mean(a, i);
         }
         cmd.wrench(a) = cmd.wrench(a) * pass + (Scalar(1) - pass) * held_back;
       }
@@ -364,20 +362,15 @@ class SkillController {
   bool ready() const { return ready_; }
 
  private:
-  // Whether state i expects touch along some axis (touch expectation above 1/2).
-  bool touches(int i) const {
-    for (int a = 0; a < F; ++a)
-      if (model_.touch_expectation(a, i) > Scalar(0.5)) return true;
-    return false;
-  }
+  // Whether state i pushes along some axis (pushes_along; the evaluation's contact states).
+  bool touches(int i) const { return model_.touch_push_mask[i] != 0; }
 
   // The release option (SkillOptions::release_rate): touch is remembered per axis and sign.
-  static std::uint16_t touch_bit(int a, bool positive) {
-    return static_cast<std::uint16_t>(1u << (2 * a + (positive ? 1 : 0)));
+  static std::uint8_t touch_bit(int a, bool positive) {
+    return static_cast<std::uint8_t>(1u << (2 * a + (positive ? 1 : 0)));
   }
   void remember_touch(const Vec<Scalar, F>& g, const Vec<Scalar, 6>& wrench) {
-    static_assert(F <= 8, "touched_ holds two bits an axis");
-    for (int a = 0; a < F; ++a) {
+    for (int a = 0; a < 3 && a < F; ++a) {  // the axes a state can push along
       if (g(a) >= Scalar(0.5) && wrench(a) != Scalar(0)) touched_ |= touch_bit(a, wrench(a) > Scalar(0));
     }
   }
@@ -385,8 +378,8 @@ class SkillController {
   Scalar contact_release(const Vec<Scalar, F>& g, int i, int& to) const {
     Scalar untouched = Scalar(1);
     bool pushes = false;
-    for (int a = 0; a < F; ++a) {
-      if (!(model_.touch_expectation(a, i) > Scalar(0.5))) continue;
+    for (int a = 0; a < 3 && a < F; ++a) {
+      if (!((model_.touch_push_mask[i] >> a) & 1u)) continue;
       if (!(touched_ & touch_bit(a, model_.force_mean(a, i) > Scalar(0)))) continue;
       untouched *= Scalar(1) - g(a);
       pushes = true;
@@ -461,7 +454,7 @@ class SkillController {
   Scalar settle_speed_ = Scalar(1);  // rad/s
   Vec<Scalar, 3> previous_x_ = Vec<Scalar, 3>::Zero();  // the last measured position
   bool has_previous_ = false;
-  std::uint16_t touched_ = 0;  // release_rate: bit 2a (+1 if positive) once touch along a was measured
+  std::uint8_t touched_ = 0;  // release_rate: bit 2a (+1 if positive) once touch along a was measured
   bool reads_wrench_ = false;
   bool loaded_ = false;
   bool ready_ = false;
